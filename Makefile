@@ -1,0 +1,156 @@
+# libsampling: the library (C11, libc + libm only), four tools, tests, man pages.
+# Conventions: PREFIX, DESTDIR, CFLAGS, CPPFLAGS, LDFLAGS honoured; quiet unless V=1.
+
+VERSION    := 0.1.0
+PREFIX     ?= /usr/local
+BINDIR     ?= $(PREFIX)/bin
+LIBDIR     ?= $(PREFIX)/lib
+INCLUDEDIR ?= $(PREFIX)/include
+MANDIR     ?= $(PREFIX)/share/man
+PKGCONFIGDIR ?= $(LIBDIR)/pkgconfig
+
+CC      ?= cc
+AR      ?= ar
+CFLAGS  ?= -O2 -g
+WARN    := -std=c11 -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes
+DEPFLAGS = -MMD -MP
+BASECPPFLAGS := -D_POSIX_C_SOURCE=200809L -Iinclude
+# Sanitized build: make test SANITIZE=1 (ASan + UBSan), objects kept apart.
+ifeq ($(SANITIZE),1)
+  SANFLAGS := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+  BUILD    := build/san
+else
+  SANFLAGS :=
+  BUILD    := build/rel
+endif
+ALL_CFLAGS  = $(WARN) $(CFLAGS) $(SANFLAGS)
+ALL_CPPFLAGS = $(BASECPPFLAGS) $(CPPFLAGS)
+
+ifeq ($(V),1)
+  Q :=
+  say = @:
+else
+  Q := @
+  say = @printf '  %-6s %s\n'
+endif
+
+# Optional dependencies of the tools (not of the library).
+EXR_CFLAGS := $(shell pkg-config --cflags-only-I OpenEXR 2>/dev/null || echo -I/usr/include/OpenEXR)
+EXR_LIBS   := -lOpenEXRCore
+PNG_CFLAGS := $(shell pkg-config --cflags libpng 2>/dev/null)
+PNG_LIBS   := $(shell pkg-config --libs libpng 2>/dev/null || echo -lpng16)
+CMOCKA_LIBS := $(shell pkg-config --libs cmocka 2>/dev/null || echo -lcmocka)
+
+LIB_SRC    := $(sort $(wildcard lib/*.c))
+LIB_OBJ    := $(LIB_SRC:%.c=$(BUILD)/%.o)
+LIBA       := $(if $(filter 1,$(SANITIZE)),$(BUILD)/libsampling.a,lib/libsampling.a)
+
+COMMON_SRC := $(sort $(wildcard tools/common/*.c))
+COMMON_OBJ := $(COMMON_SRC:%.c=$(BUILD)/%.o)
+TOOLS      := $(patsubst tools/%.c,%,$(sort $(wildcard tools/*.c)))
+BINDIR_B   := $(if $(filter 1,$(SANITIZE)),$(BUILD)/bin,bin)
+TOOL_BIN   := $(TOOLS:%=$(BINDIR_B)/%)
+TOOL_LIBS  := $(EXR_LIBS) $(PNG_LIBS) -lm -lpthread
+
+TEST_SRC   := $(sort $(wildcard tests/test_*.c))
+TEST_BIN   := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
+TEST_SUPPORT_SRC := $(sort $(wildcard tests/support/*.c))
+TEST_SUPPORT_OBJ := $(TEST_SUPPORT_SRC:%.c=$(BUILD)/%.o)
+
+MAN_PAGES  := $(sort $(wildcard man/*.1 man/*.3))
+
+.PHONY: all lib tools test check deps demo bench install uninstall clean man-lint
+all: lib tools
+
+lib: $(LIBA)
+tools: $(TOOL_BIN)
+
+$(LIBA): $(LIB_OBJ)
+	$(say) AR $@
+	$(Q)mkdir -p $(dir $@)
+	$(Q)rm -f $@ && $(AR) rcs $@ $^
+
+# The library: libc and libm only, nothing else on its include path.
+$(BUILD)/lib/%.o: lib/%.c
+	$(say) CC $<
+	$(Q)mkdir -p $(dir $@)
+	$(Q)$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) $(DEPFLAGS) -c $< -o $@
+
+$(BUILD)/tools/%.o: tools/%.c
+	$(say) CC $<
+	$(Q)mkdir -p $(dir $@)
+	$(Q)$(CC) $(ALL_CPPFLAGS) -Itools/common $(EXR_CFLAGS) $(PNG_CFLAGS) $(ALL_CFLAGS) $(DEPFLAGS) -c $< -o $@
+
+$(BINDIR_B)/%: $(BUILD)/tools/%.o $(COMMON_OBJ) $(LIBA)
+	$(say) LD $@
+	$(Q)mkdir -p $(dir $@)
+	$(Q)$(CC) $(ALL_CFLAGS) $(LDFLAGS) $^ $(TOOL_LIBS) -o $@
+
+$(BUILD)/tests/%.o: tests/%.c
+	$(say) CC $<
+	$(Q)mkdir -p $(dir $@)
+	$(Q)$(CC) $(ALL_CPPFLAGS) -Itools/common -Itests/support $(EXR_CFLAGS) $(PNG_CFLAGS) $(ALL_CFLAGS) $(DEPFLAGS) -c $< -o $@
+
+$(BUILD)/tests/test_%: $(BUILD)/tests/test_%.o $(TEST_SUPPORT_OBJ) $(COMMON_OBJ) $(LIBA)
+	$(say) LD $@
+	$(Q)$(CC) $(ALL_CFLAGS) $(LDFLAGS) $^ $(CMOCKA_LIBS) $(TOOL_LIBS) -o $@
+
+# Tests: every cmocka binary, then the man pages; a summary line closes the run.
+test check: deps $(TEST_BIN) $(TOOL_BIN)
+	$(Q)SAMPLING_BIN=$(abspath $(BINDIR_B)) sh tests/run-all.sh $(TEST_BIN)
+	$(Q)$(MAKE) --no-print-directory man-lint
+
+man-lint:
+	$(Q)if command -v mandoc >/dev/null 2>&1; then \
+	  for m in $(MAN_PAGES); do mandoc -Tlint -Wwarning $$m || exit 1; done; \
+	  echo "man pages: mandoc -Tlint -Wwarning clean ($(words $(MAN_PAGES)) pages)"; \
+	else echo "man-lint: mandoc not installed (make deps installs it)"; exit 1; fi
+
+# Installs only what is missing, with apt-get; does nothing when everything is there.
+DEB_PKGS := libopenexr-dev libpng-dev libcmocka-dev mandoc pkg-config
+deps:
+	$(Q)missing=""; for p in $(DEB_PKGS); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q 'ok installed' || missing="$$missing $$p"; done; \
+	if [ -n "$$missing" ]; then \
+	  echo "make deps: installing$$missing"; \
+	  if [ "$$(id -u)" = 0 ]; then SUDO=; else SUDO=sudo; fi; \
+	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $$missing >/dev/null || exit 1; \
+	fi
+
+demo: deps tools
+	$(Q)sh tests/demo.sh $(abspath bin)
+
+bench: deps tools
+	$(Q)sh bench/run.sh $(abspath bin)
+
+sampling.pc: Makefile
+	$(say) GEN $@
+	$(Q)printf '%s\n' 'prefix=$(PREFIX)' 'libdir=$(LIBDIR)' 'includedir=$(INCLUDEDIR)' '' \
+	  'Name: sampling' 'Description: sample generators, discrepancy, reconstruction filters and spectra' \
+	  'Version: $(VERSION)' 'Libs: -L$${libdir} -lsampling' 'Libs.private: -lm' 'Cflags: -I$${includedir}' > $@
+
+install: all sampling.pc
+	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(LIBDIR) $(DESTDIR)$(PKGCONFIGDIR) \
+	  $(DESTDIR)$(INCLUDEDIR)/sampling $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(MANDIR)/man3
+	install -m 755 $(TOOL_BIN) $(DESTDIR)$(BINDIR)
+	install -m 644 $(LIBA) $(DESTDIR)$(LIBDIR)
+	install -m 644 include/sampling.h $(DESTDIR)$(INCLUDEDIR)
+	install -m 644 include/sampling/*.h $(DESTDIR)$(INCLUDEDIR)/sampling
+	install -m 644 sampling.pc $(DESTDIR)$(PKGCONFIGDIR)
+	install -m 644 $(wildcard man/*.1) $(DESTDIR)$(MANDIR)/man1
+	install -m 644 $(wildcard man/*.3) $(DESTDIR)$(MANDIR)/man3
+
+uninstall:
+	rm -f $(TOOLS:%=$(DESTDIR)$(BINDIR)/%) $(DESTDIR)$(LIBDIR)/libsampling.a \
+	  $(DESTDIR)$(INCLUDEDIR)/sampling.h $(DESTDIR)$(PKGCONFIGDIR)/sampling.pc \
+	  $(patsubst man/%,$(DESTDIR)$(MANDIR)/man1/%,$(wildcard man/*.1)) \
+	  $(patsubst man/%,$(DESTDIR)$(MANDIR)/man3/%,$(wildcard man/*.3))
+	rm -rf $(DESTDIR)$(INCLUDEDIR)/sampling
+
+clean:
+	rm -rf build bin lib/libsampling.a sampling.pc demo-out
+
+-include $(LIB_OBJ:.o=.d) $(COMMON_OBJ:.o=.d) $(TEST_BIN:=.d) $(TOOLS:%=$(BUILD)/tools/%.d) $(TEST_SUPPORT_OBJ:.o=.d)
+
+# Keep intermediate objects (pattern-rule chains would delete them).
+.SECONDARY:

@@ -1,0 +1,115 @@
+/*
+ * libsampling: sample generators, discrepancy, reconstruction filters and
+ * power spectra for rendering and quasi-Monte Carlo work.
+ *
+ * One prefix, smp_, on every public name.  The library does no I/O, keeps no
+ * mutable global state and reports errors by return value (enum smp_status).
+ * Every sample value lies in [0,1) -- never 1.0 -- for every index accepted.
+ */
+#ifndef SAMPLING_H
+#define SAMPLING_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define SMP_VERSION "0.1.0"
+
+/* The largest double below 1: every value the library returns is <= this. */
+#define SMP_ONE_MINUS_EPSILON 0x1.fffffffffffffp-1
+
+enum smp_status {
+    SMP_OK = 0,
+    SMP_EINVAL,     /* an argument is out of its documented range */
+    SMP_ENOMEM,     /* an allocation failed */
+    SMP_ENOTSUP,    /* the sampler does not take this option (e.g. a scramble) */
+    SMP_ERANGE,     /* a size or index beyond the sampler's limits */
+    SMP_EFULL       /* a whole-set sampler could not place all N points */
+};
+
+/* A short English description of a status code (static storage). */
+const char *smp_strerror(int status);
+
+/* ---- Randomizations, separate from the constructions -------------------- */
+enum smp_scramble {
+    SMP_SCRAMBLE_NONE = 0,
+    SMP_SCRAMBLE_SHIFT,     /* Cranley-Patterson rotation, per dimension */
+    SMP_SCRAMBLE_XOR,       /* random digital shift (base 2) / digit permutations (base b) */
+    SMP_SCRAMBLE_OWEN,      /* exact nested uniform scrambling, any base */
+    SMP_SCRAMBLE_FASTOWEN,  /* hash-based nested scrambling, base 2 (Laine-Karras/Burley) */
+    SMP_SCRAMBLE_COUNT
+};
+#define SMP_SCRAMBLE_BIT(s) (1u << (s))
+
+/* Name <-> value, for command lines; NULL / -1 when unknown. */
+const char *smp_scramble_name(enum smp_scramble s);
+int smp_scramble_from_name(const char *name);
+
+/* ---- The sampler registry ------------------------------------------------ */
+enum smp_kind {
+    SMP_KIND_SEQUENCE = 0,  /* value of (i, dim) is a pure function: random access */
+    SMP_KIND_WHOLE_SET      /* needs N up front; generated at once on creation */
+};
+
+struct smp_sampler_info {
+    const char *name;
+    const char *alias;         /* another accepted name, or NULL */
+    const char *summary;       /* one line, what it is */
+    enum smp_kind kind;
+    unsigned max_dims;
+    int needs_n;               /* N must be known up front (Hammersley, N-rooks, ...) */
+    int progressive;           /* every prefix is well distributed */
+    unsigned scrambles;        /* SMP_SCRAMBLE_BIT() of every accepted randomization */
+    uint64_t max_n;            /* largest N (or index + 1) accepted */
+};
+
+/* Every sampler, in a fixed order: how many, and entry k (NULL past the end). */
+size_t smp_sampler_list_count(void);
+const struct smp_sampler_info *smp_sampler_list_at(size_t k);
+/* The entry for a name or an alias, or NULL. */
+const struct smp_sampler_info *smp_sampler_find(const char *name);
+
+/* Parameters of a sampler.  Zero-initialise, then set what you need;
+ * smp_params_default() gives the documented defaults. */
+struct smp_params {
+    unsigned dims;             /* dimensions asked for (>= 1) */
+    uint64_t n;                /* points in the set (needed by needs_n samplers) */
+    uint64_t seed;             /* seeds every randomization and random sampler */
+    enum smp_scramble scramble;
+    double jitter;             /* jitter amplitude in [0,1] (stratified samplers) */
+    double radius;             /* disk radius for Poisson-disk samplers; 0 = from N */
+    int torus;                 /* toroidal distance for Poisson-disk samplers */
+    unsigned max_attempts;     /* dart-throwing attempts (0 = the sampler's default) */
+    unsigned candidates;       /* best-candidate factor k (0 = default 10) */
+};
+void smp_params_default(struct smp_params *p);
+
+typedef struct smp_sampler smp_sampler;
+
+/* Creates a sampler by registry name.  Sequences build their tables here, for
+ * the dimensions asked only.  Whole-set samplers generate their N points here;
+ * SMP_EFULL means fewer than N fit (smp_sampler_count() tells how many). */
+int smp_sampler_create(const char *name, const struct smp_params *p, smp_sampler **out);
+void smp_sampler_free(smp_sampler *s);
+
+const struct smp_sampler_info *smp_sampler_get_info(const smp_sampler *s);
+/* Points available: the N generated for whole sets, max_n for sequences. */
+uint64_t smp_sampler_count(const smp_sampler *s);
+
+/* Random access: coordinate dim of point i.  Thread-safe on a const sampler. */
+double smp_sampler_value(const smp_sampler *s, uint64_t i, unsigned dim);
+
+/* The fast path: points start .. start+count-1, all dimensions, point-major,
+ * into the caller's buffer of count * dims doubles. */
+int smp_sampler_fill(const smp_sampler *s, uint64_t start, uint64_t count, double *out);
+
+#ifdef __cplusplus
+}
+#endif
+
+#include "sampling/sequence.h"
+
+#endif

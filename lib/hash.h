@@ -1,0 +1,73 @@
+/* Internal: integer hashes and a small counter-based generator, shared by every
+ * randomized construction.  Pure functions: the same bits on every platform. */
+#ifndef SMP_HASH_H
+#define SMP_HASH_H
+
+#include <stdint.h>
+
+/* The 64-bit finalizer of SplitMix64 (Steele, Lea, Flood 2014): a bijection
+ * with full avalanche, used to turn (seed, counter) into independent bits. */
+static inline uint64_t smp_mix64(uint64_t x)
+{
+    x ^= x >> 30;
+    x *= 0xbf58476d1ce4e5b9u;
+    x ^= x >> 27;
+    x *= 0x94d049bb133111ebu;
+    x ^= x >> 31;
+    return x;
+}
+
+/* Hash of a seed and two counters, e.g. (seed, dimension, index). */
+static inline uint64_t smp_hash3(uint64_t seed, uint64_t a, uint64_t b)
+{
+    return smp_mix64(smp_mix64(smp_mix64(seed + 0x9e3779b97f4a7c15u) ^ a) + b);
+}
+
+/* The top 53 bits as a double in [0,1): exact, never 1.0. */
+static inline double smp_unit_from_bits(uint64_t bits)
+{
+    return (double)(bits >> 11) * 0x1p-53;
+}
+
+/* A uniform integer in [0, bound) from 64 random bits, by the multiply-shift
+ * method (Lemire 2019) without rejection: bias below bound / 2^64. */
+static inline uint64_t smp_bounded(uint64_t bits, uint64_t bound)
+{
+    uint64_t hi = bits >> 32, lo = bits & 0xffffffffu;
+    uint64_t bh = bound >> 32, bl = bound & 0xffffffffu;
+    /* high 64 bits of the 128-bit product bits * bound */
+    uint64_t t = lo * bl;
+    uint64_t m1 = hi * bl + (t >> 32);
+    uint64_t m2 = lo * bh + (m1 & 0xffffffffu);
+    return hi * bh + (m1 >> 32) + (m2 >> 32);
+}
+
+/* PCG32 (O'Neill 2014), for whole-set samplers that draw sequentially. */
+struct smp_pcg32 { uint64_t state, inc; };
+
+static inline uint32_t smp_pcg32_next(struct smp_pcg32 *g)
+{
+    uint64_t old = g->state;
+    g->state = old * 6364136223846793005u + g->inc;
+    uint32_t xorshifted = (uint32_t)(((old >> 18) ^ old) >> 27);
+    uint32_t rot = (uint32_t)(old >> 59);
+    return (xorshifted >> rot) | (xorshifted << ((32 - rot) & 31));
+}
+
+static inline void smp_pcg32_seed(struct smp_pcg32 *g, uint64_t seed, uint64_t stream)
+{
+    g->state = 0;
+    g->inc = (stream << 1) | 1u;
+    smp_pcg32_next(g);
+    g->state += seed;
+    smp_pcg32_next(g);
+}
+
+/* A double in [0,1) with 53 random bits from two draws. */
+static inline double smp_pcg32_unit(struct smp_pcg32 *g)
+{
+    uint64_t hi = smp_pcg32_next(g), lo = smp_pcg32_next(g);
+    return smp_unit_from_bits((hi << 32) | lo);
+}
+
+#endif

@@ -1,0 +1,44 @@
+/* Shared by the four tools: messages and exit codes, number parsing, and
+ * output files that appear whole or not at all. */
+#ifndef CLI_H
+#define CLI_H
+
+#include <stdint.h>
+#include <stdio.h>
+
+enum { EXIT_DATA = 1, EXIT_USAGE = 2 };
+
+/* Sets the program name used in messages and arranges that pending output
+ * files are removed on every error exit. */
+void cli_init(const char *progname);
+const char *cli_progname(void);
+
+/* One line "prog: message" on stderr, pending outputs removed, then exit 2
+ * (usage) or 1 (data or I/O). */
+_Noreturn void cli_usage_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+_Noreturn void cli_data_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+/* A warning or note on stderr, "prog: message". */
+void cli_note(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+
+/* Strict parsers: the whole string must be the number; 0 on success, -1 if not. */
+int cli_parse_u64(const char *s, uint64_t *out);
+int cli_parse_unsigned(const char *s, unsigned *out);
+int cli_parse_double(const char *s, double *out);
+
+/* Same, exiting with a usage error naming the option on failure. */
+uint64_t cli_opt_u64(const char *opt, const char *arg);
+unsigned cli_opt_unsigned(const char *opt, const char *arg);
+double cli_opt_double(const char *opt, const char *arg);
+
+/* An output file written to a temporary beside it and renamed into place by
+ * cli_output_commit().  "-" or NULL is stdout.  On any error exit (cli_*_error)
+ * every uncommitted temporary is removed, so no partial file is ever left. */
+FILE *cli_output_open(const char *path);
+/* Flushes, checks for write errors (a full disk), closes and renames; exits
+ * with a data error naming the file when any step fails. */
+void cli_output_commit(FILE *fp);
+
+/* The extension of a path, lower-case, without the dot ("" if none). */
+const char *cli_extension(const char *path, char *buf, size_t len);
+
+#endif

@@ -1,0 +1,155 @@
+/* sampgen: make point sets with any sampler of libsampling. */
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sampling.h"
+#include "cli.h"
+#include "pointio.h"
+
+static const char usage_text[] =
+"usage: sampgen [-s SAMPLER] [-n N] [-d D] [-m SETS] [--seed S]\n"
+"               [--scramble none|shift|xor|owen|fastowen] [--start I] [-o FILE]\n"
+"               [--jitter A] [-r RADIUS] [--torus] [--max-attempts K] [-k K]\n"
+"               [--list] [-h|--help] [--version]\n"
+"Writes N points of D dimensions, SETS times, as text on stdout or to FILE\n"
+"(.txt/.dat text, .f64 raw doubles, .bin UTK binary, .exr OpenEXR).\n"
+"Defaults: -s sobol -n 1024 -d 2 -m 1 --seed 1 --scramble none.  See sampgen(1).\n";
+
+static void list_samplers(void)
+{
+    printf("%-20s %-6s %-8s %-6s %-11s %-28s %s\n", "name", "kind", "max-d", "N-first",
+           "progressive", "randomizations", "description");
+    for (size_t k = 0; k < smp_sampler_list_count(); k++) {
+        const struct smp_sampler_info *in = smp_sampler_list_at(k);
+        char scr[64] = "";
+        for (int s = 0; s < SMP_SCRAMBLE_COUNT; s++)
+            if (in->scrambles & SMP_SCRAMBLE_BIT(s)) {
+                if (*scr) strcat(scr, ",");
+                strcat(scr, smp_scramble_name((enum smp_scramble)s));
+            }
+        char name[32];
+        snprintf(name, sizeof name, "%s%s%s", in->name, in->alias ? "|" : "",
+                 in->alias ? in->alias : "");
+        printf("%-20s %-6s %-8u %-6s %-11s %-28s %s\n", name,
+               in->kind == SMP_KIND_SEQUENCE ? "seq" : "set", in->max_dims,
+               in->needs_n ? "yes" : "no", in->progressive ? "yes" : "no", scr, in->summary);
+    }
+}
+
+enum { OPT_SEED = 256, OPT_SCRAMBLE, OPT_START, OPT_LIST, OPT_VERSION, OPT_JITTER,
+       OPT_TORUS, OPT_MAXATT };
+
+int main(int argc, char **argv)
+{
+    cli_init(argv[0]);
+    const char *name = "sobol", *out = NULL;
+    struct smp_params p;
+    smp_params_default(&p);
+    uint64_t sets = 1, start = 0;
+    static const struct option longopts[] = {
+        {"sampler", required_argument, 0, 's'}, {"seed", required_argument, 0, OPT_SEED},
+        {"scramble", required_argument, 0, OPT_SCRAMBLE}, {"start", required_argument, 0, OPT_START},
+        {"list", no_argument, 0, OPT_LIST}, {"help", no_argument, 0, 'h'},
+        {"version", no_argument, 0, OPT_VERSION}, {"jitter", required_argument, 0, OPT_JITTER},
+        {"radius", required_argument, 0, 'r'}, {"torus", no_argument, 0, OPT_TORUS},
+        {"max-attempts", required_argument, 0, OPT_MAXATT}, {0, 0, 0, 0}};
+    opterr = 0;
+    int c;
+    while ((c = getopt_long(argc, argv, ":s:n:d:m:o:r:k:h", longopts, NULL)) != -1) {
+        switch (c) {
+        case 's': name = optarg; break;
+        case 'n': p.n = cli_opt_u64("-n", optarg); break;
+        case 'd': p.dims = cli_opt_unsigned("-d", optarg); break;
+        case 'm': sets = cli_opt_u64("-m", optarg); break;
+        case 'o': out = optarg; break;
+        case 'r': p.radius = cli_opt_double("-r", optarg); break;
+        case 'k': p.candidates = cli_opt_unsigned("-k", optarg); break;
+        case OPT_SEED: p.seed = cli_opt_u64("--seed", optarg); break;
+        case OPT_START: start = cli_opt_u64("--start", optarg); break;
+        case OPT_JITTER: p.jitter = cli_opt_double("--jitter", optarg); break;
+        case OPT_TORUS: p.torus = 1; break;
+        case OPT_MAXATT: p.max_attempts = cli_opt_unsigned("--max-attempts", optarg); break;
+        case OPT_SCRAMBLE: {
+            int s = smp_scramble_from_name(optarg);
+            if (s < 0)
+                cli_usage_error("--scramble: unknown randomization '%s' (none, shift, xor, owen, fastowen)", optarg);
+            p.scramble = (enum smp_scramble)s;
+            break;
+        }
+        case OPT_LIST: list_samplers(); return 0;
+        case 'h': fputs(usage_text, stdout); return 0;
+        case OPT_VERSION: printf("sampgen (libsampling) %s\n", SMP_VERSION); return 0;
+        case ':': cli_usage_error("option '%s' needs a value (see sampgen --help)", argv[optind - 1]);
+        default: cli_usage_error("unknown option '%s' (see sampgen --help)", argv[optind - 1]);
+        }
+    }
+    if (optind < argc)
+        cli_usage_error("unexpected argument '%s' (see sampgen --help)", argv[optind]);
+    const struct smp_sampler_info *info = smp_sampler_find(name);
+    if (!info)
+        cli_usage_error("-s: unknown sampler '%s' (see sampgen --list)", name);
+    if (p.n == 0) cli_usage_error("-n: N must be at least 1");
+    if (p.dims == 0) cli_usage_error("-d: D must be at least 1");
+    if (sets == 0 || sets > 0xffffffffu) cli_usage_error("-m: SETS must be in 1..4294967295");
+    if (p.dims > info->max_dims)
+        cli_usage_error("-d: %s has at most %u dimensions", info->name, info->max_dims);
+    if (!(info->scrambles & SMP_SCRAMBLE_BIT(p.scramble)))
+        cli_usage_error("--scramble: %s does not take '%s'", info->name, smp_scramble_name(p.scramble));
+    if (p.n > info->max_n || start > info->max_n - p.n)
+        cli_usage_error("-n/--start: %s gives at most %llu points", info->name,
+                        (unsigned long long)info->max_n);
+    if (start && info->kind == SMP_KIND_WHOLE_SET)
+        cli_usage_error("--start: %s is a whole set, not a sequence", info->name);
+    if (!(p.jitter >= 0 && p.jitter <= 1))
+        cli_usage_error("--jitter: A must lie in [0,1]");
+    if (p.radius < 0 || p.radius >= 0.5)
+        cli_usage_error("-r: RADIUS must lie in [0, 0.5)");
+    int fmt = ps_format_of(out);
+    if (fmt < 0)
+        cli_usage_error("-o: '%s': unknown extension (.txt, .dat, .f64, .bin, .exr)", out);
+
+    /* Needs-N samplers (Hammersley) see the whole range; sequences ignore n. */
+    struct smp_params sp = p;
+    sp.n = start + p.n;
+    FILE *fp = cli_output_open(out);
+    char err[256];
+    struct ps_writer *w = ps_writer_open(fp, (enum ps_format)fmt, p.dims, p.n, (unsigned)sets,
+                                         err, sizeof err);
+    if (!w)
+        cli_data_error("%s: %s", out ? out : "<stdout>", err);
+    enum { CHUNK = 4096 };
+    double *buf = malloc((size_t)CHUNK * p.dims * sizeof *buf);
+    if (!buf)
+        cli_data_error("out of memory");
+    for (uint64_t m = 0; m < sets; m++) {
+        sp.seed = p.seed + m;
+        smp_sampler *s;
+        int rc = smp_sampler_create(info->name, &sp, &s);
+        if (rc == SMP_EFULL) {
+            uint64_t got = smp_sampler_count(s);
+            smp_sampler_free(s);
+            cli_data_error("%s: placed only %llu of %llu points (radius too large or too few attempts)",
+                           info->name, (unsigned long long)got, (unsigned long long)p.n);
+        }
+        if (rc != SMP_OK)
+            cli_usage_error("%s: %s", info->name, smp_strerror(rc));
+        for (uint64_t i = 0; i < p.n; i += CHUNK) {
+            size_t cnt = p.n - i < CHUNK ? (size_t)(p.n - i) : CHUNK;
+            rc = smp_sampler_fill(s, start + i, cnt, buf);
+            if (rc != SMP_OK)
+                cli_data_error("%s: %s", info->name, smp_strerror(rc));
+            if (ps_writer_points(w, buf, cnt))
+                cli_data_error("%s: write error", out ? out : "<stdout>");
+        }
+        smp_sampler_free(s);
+        if (m + 1 < sets && ps_writer_end_set(w))
+            cli_data_error("%s: write error", out ? out : "<stdout>");
+    }
+    free(buf);
+    if (ps_writer_close(w, err, sizeof err))
+        cli_data_error("%s: %s", out ? out : "<stdout>", err);
+    cli_output_commit(fp);
+    return 0;
+}
