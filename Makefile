@@ -120,8 +120,8 @@ deps:
 demo: deps tools
 	$(Q)sh tests/demo.sh $(abspath bin)
 
-bench: deps tools
-	$(Q)sh bench/run.sh $(abspath bin)
+bench: deps tools bench-bin
+	$(Q)sh bench/run.sh $(abspath bin) $(abspath $(BUILD)/bench)
 
 sampling.pc: Makefile
 	$(say) GEN $@
@@ -154,3 +154,15 @@ clean:
 
 # Keep intermediate objects (pattern-rule chains would delete them).
 .SECONDARY:
+
+# Benchmarks: bench/bench_*.c link the library and the tools' common code.
+BENCH_SRC := $(sort $(wildcard bench/bench_*.c))
+BENCH_BIN := $(BENCH_SRC:bench/%.c=$(BUILD)/bench/%)
+$(BUILD)/bench/%.o: bench/%.c
+	$(say) CC $<
+	$(Q)mkdir -p $(dir $@)
+	$(Q)$(CC) $(ALL_CPPFLAGS) -Itools/common $(EXR_CFLAGS) $(PNG_CFLAGS) $(ALL_CFLAGS) -O3 $(DEPFLAGS) -c $< -o $@
+$(BUILD)/bench/bench_%: $(BUILD)/bench/bench_%.o $(COMMON_OBJ) $(LIBA)
+	$(say) LD $@
+	$(Q)$(CC) $(ALL_CFLAGS) $(LDFLAGS) $^ $(TOOL_LIBS) -o $@
+bench-bin: $(BENCH_BIN)
