@@ -1,11 +1,14 @@
 #!/bin/sh
 # make demo: the main pipeline on built-in defaults, with output a person reads.
+# Each step is a file tests/demo.d/NN-topic.sh, run in order with the tools on
+# PATH and $OUT the output directory.
 set -e
 BIN=$1
-OUT=demo-out
+OUT=${OUT:-demo-out}
 mkdir -p "$OUT"
 PATH="$BIN:$PATH"
-echo "== sampgen: the first 8 points of the 2-D sequence (default sampler)"
-sampgen -n 8
-sampgen -n 4096 -o "$OUT/points.txt"
-echo "== wrote $OUT/points.txt ($(wc -l < "$OUT/points.txt") points)"
+export PATH OUT
+for step in tests/demo.d/*.sh; do
+    sh "$step"
+done
+echo "== demo done: files in $OUT/"
