@@ -9,6 +9,6 @@ mkdir -p "$OUT"
 PATH="$BIN:$PATH"
 export PATH OUT
 for step in tests/demo.d/*.sh; do
-    sh "$step"
+    sh -e "$step"
 done
 echo "== demo done: files in $OUT/"
