@@ -2,6 +2,7 @@
  * with the library's FFT, shifted so DC sits at (h/2, w/2) like the point-set
  * windows.  For recon's output: aliasing shows as energy folded back into
  * the window (seed, "Aliasing"). */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -13,7 +14,7 @@ static double image_mean(const double *img, size_t total)
     double s = 0, c = 0;
     for (size_t i = 0; i < total; i++) {
         double t = s + img[i];
-        c += (s >= img[i] || s <= -img[i]) ? (s - t) + img[i] : (img[i] - t) + s;
+        c += fabs(s) >= fabs(img[i]) ? (s - t) + img[i] : (img[i] - t) + s;
         s = t;
     }
     return (s + c) / (double)total;
