@@ -1,0 +1,427 @@
+/* spectrum: power spectra of point sets and images -- the 2-D periodogram as
+ * an EXR or PNG picture, the radially averaged power and the anisotropy as
+ * text columns for plotting. */
+#include <getopt.h>
+#include <math.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "sampling.h"
+#include "cli.h"
+#include "imageio.h"
+#include "pointio.h"
+
+static const char usage_text[] =
+"usage: spectrum [-r RES] [--fmax F] [--dims I[,J[,K]]] [--nodc] [-o OUT.exr|OUT.png]\n"
+"                [--radial FILE|-] [--anisotropy] [--normalize] [--tol T] [-j THREADS]\n"
+"                [--image IMG] [FILE...]\n"
+"The power spectrum (periodogram) of the point sets in FILE... (all sets of all\n"
+"files averaged; standard input when none), or of the image IMG: -o writes the\n"
+"2-D spectrum with DC in the centre (.exr raw power, .png tone mapped),\n"
+"--radial the columns 'frequency power [anisotropy_dB]'.  Default -r: about\n"
+"10 N^(1/dims) frequencies across; default output: --radial -.  See spectrum(1).\n";
+
+/* Everything the command line says. */
+struct opts {
+    unsigned res;           /* 0: from N */
+    double fmax;            /* 0: res/2 at step 1 */
+    unsigned dims[3], ndims;/* ndims 0: from the data */
+    int nodc, anisotropy, normalize, quiet;
+    double tol;             /* > 0: NUFFT */
+    unsigned threads;
+    const char *out, *radial, *image;
+};
+
+/* The averaged spectrum: res^dim values, frequency step, sets, N. */
+struct spectrum {
+    unsigned dim, res, w, h;
+    double step;
+    double *power;
+    size_t sets, n;
+};
+
+static void parse_dims(const char *arg, struct opts *o)
+{
+    char buf[64];
+    if (strlen(arg) >= sizeof buf)
+        cli_usage_error("--dims: '%s' is not I, I,J or I,J,K", arg);
+    strcpy(buf, arg);
+    o->ndims = 0;
+    for (char *tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {
+        if (o->ndims == 3 || cli_parse_unsigned(tok, &o->dims[o->ndims]))
+            cli_usage_error("--dims: '%s' is not I, I,J or I,J,K (coordinates from 0)", arg);
+        o->ndims++;
+    }
+    if (o->ndims == 0 || arg[strlen(arg) - 1] == ',')
+        cli_usage_error("--dims: '%s' is not I, I,J or I,J,K (coordinates from 0)", arg);
+}
+
+static int image_ext(const char *path)
+{
+    char ext[16];
+    cli_extension(path, ext, sizeof ext);
+    return !strcmp(ext, "exr") || !strcmp(ext, "png");
+}
+
+enum { OPT_FMAX = 256, OPT_DIMS, OPT_NODC, OPT_RADIAL, OPT_ANISO, OPT_IMAGE, OPT_FILTER,
+       OPT_VERSION, OPT_NORMALIZE, OPT_TOL };
+
+static void parse_args(int argc, char **argv, struct opts *o)
+{
+    static const struct option longopts[] = {
+        {"res", required_argument, 0, 'r'}, {"fmax", required_argument, 0, OPT_FMAX},
+        {"dims", required_argument, 0, OPT_DIMS}, {"nodc", no_argument, 0, OPT_NODC},
+        {"output", required_argument, 0, 'o'}, {"radial", required_argument, 0, OPT_RADIAL},
+        {"anisotropy", no_argument, 0, OPT_ANISO}, {"image", required_argument, 0, OPT_IMAGE},
+        {"filter", required_argument, 0, OPT_FILTER}, {"normalize", no_argument, 0, OPT_NORMALIZE},
+        {"tol", required_argument, 0, OPT_TOL}, {"threads", required_argument, 0, 'j'},
+        {"quiet", no_argument, 0, 'q'}, {"help", no_argument, 0, 'h'},
+        {"version", no_argument, 0, OPT_VERSION}, {0, 0, 0, 0}};
+    opterr = 0;
+    int c;
+    while ((c = getopt_long(argc, argv, ":r:o:j:qh", longopts, NULL)) != -1) {
+        switch (c) {
+        case 'r': o->res = cli_opt_unsigned("-r", optarg); break;
+        case 'o': o->out = optarg; break;
+        case 'j': o->threads = cli_opt_unsigned("-j", optarg); break;
+        case 'q': o->quiet = 1; break;
+        case OPT_FMAX: o->fmax = cli_opt_double("--fmax", optarg); break;
+        case OPT_DIMS: parse_dims(optarg, o); break;
+        case OPT_NODC: o->nodc = 1; break;
+        case OPT_RADIAL: o->radial = optarg; break;
+        case OPT_ANISO: o->anisotropy = 1; break;
+        case OPT_IMAGE: o->image = optarg; break;
+        case OPT_NORMALIZE: o->normalize = 1; break;
+        case OPT_TOL: o->tol = cli_opt_double("--tol", optarg); break;
+        case OPT_FILTER: cli_usage_error("--filter: not available in this build (see spectrum(1))");
+        case 'h': fputs(usage_text, stdout); exit(0);
+        case OPT_VERSION: printf("spectrum (libsampling) %s\n", SMP_VERSION); exit(0);
+        case ':': cli_usage_error("option '%s' needs a value (see spectrum --help)", argv[optind - 1]);
+        default: cli_usage_error("unknown option '%s' (see spectrum --help)", argv[optind - 1]);
+        }
+    }
+}
+
+static void check_args(const struct opts *o, int nfiles)
+{
+    if (o->res && (o->res < 2 || o->res > 16384))
+        cli_usage_error("-r: RES must lie in 2..16384");
+    if (o->fmax && !(o->fmax > 0 && o->fmax <= 8192))
+        cli_usage_error("--fmax: F must lie in (0, 8192]");
+    if (o->tol && !(o->tol >= 1e-13 && o->tol <= 1e-2))
+        cli_usage_error("--tol: T must lie in [1e-13, 1e-2]");
+    if (o->threads > 256)
+        cli_usage_error("-j: at most 256 threads");
+    if (o->out && !image_ext(o->out))
+        cli_usage_error("-o: '%s': the spectrum is written as .exr or .png", o->out);
+    if (o->image && nfiles)
+        cli_usage_error("--image takes no point-set files");
+    if (o->image && o->ndims)
+        cli_usage_error("--dims applies to point sets, not to --image");
+    if (o->out && o->ndims && o->ndims != 2)
+        cli_usage_error("-o: a picture needs a 2-D spectrum (--dims I,J)");
+    if (o->anisotropy && !o->radial && o->out)
+        cli_usage_error("--anisotropy is a column of --radial");
+    if (o->out && o->radial && !strcmp(o->out, o->radial))
+        cli_usage_error("-o and --radial name the same file");
+}
+
+/* ---- Point sets ---------------------------------------------------------- */
+
+static void read_sets(int nfiles, char **files, struct ps_list *list)
+{
+    char err[512];
+    struct ps_read_opts ro = {0};
+    if (nfiles == 0 && ps_read("-", &ro, list, err, sizeof err))
+        cli_data_error("%s", err);
+    for (int k = 0; k < nfiles; k++) {
+        if (ps_format_of(files[k]) < 0)
+            cli_usage_error("%s: unknown point-set extension (.txt, .dat, .f64, .bin, .exr)", files[k]);
+        if (ps_read(files[k], &ro, list, err, sizeof err))
+            cli_data_error("%s", err);
+    }
+    if (list->count == 0)
+        cli_data_error("%s: no points", nfiles ? files[nfiles - 1] : "<stdin>");
+    for (size_t s = 1; s < list->count; s++)
+        if (list->sets[s].d != list->sets[0].d)
+            cli_data_error("set %zu has %u coordinates, the first set %u", s + 1,
+                           list->sets[s].d, list->sets[0].d);
+}
+
+/* Which coordinates, how many frequencies, what step. */
+static void choose_window(struct opts *o, const struct ps_list *list, struct spectrum *sp)
+{
+    unsigned d = list->sets[0].d;
+    if (!o->ndims) {
+        o->ndims = d == 1 ? 1 : d == 3 ? 3 : 2;
+        for (unsigned j = 0; j < o->ndims; j++)
+            o->dims[j] = j;
+    }
+    for (unsigned j = 0; j < o->ndims; j++)
+        if (o->dims[j] >= d)
+            cli_data_error("--dims: coordinate %u asked, the sets have %u (counted from 0)",
+                           o->dims[j], d);
+    if (o->out && o->ndims != 2)
+        cli_usage_error("-o: a picture needs a 2-D spectrum (the sets have %u coordinates; use --dims I,J)", d);
+    sp->dim = o->ndims;
+    sp->n = list->sets[0].n;
+    unsigned res = o->res;
+    if (!res && o->fmax)
+        res = 2 * (unsigned)floor(o->fmax) + 1;
+    if (!res) /* PSA and UTK: about 10 N^(1/dims) frequencies across */
+        res = 2 * (unsigned)lround(5 * pow((double)sp->n, 1.0 / sp->dim));
+    if (res < 2)
+        res = 2;
+    double cells = pow((double)res, sp->dim);
+    if (cells > 4.0e8)
+        cli_usage_error("-r: %u^%u frequencies is too many (at most 4e8)", res, sp->dim);
+    sp->res = sp->w = sp->h = res;
+    sp->step = o->fmax ? o->fmax / (double)(res / 2) : 1.0;
+}
+
+/* One thread's share: band t of every set, in set order. */
+struct job {
+    const struct ps_list *list;
+    const struct opts *o;
+    const struct spectrum *sp;
+    unsigned band, nbands;
+    int rc;
+};
+
+static void *run_band(void *arg)
+{
+    struct job *j = arg;
+    struct smp_spectrum_window w = {j->sp->res, j->sp->step};
+    for (size_t s = 0; s < j->list->count && j->rc == SMP_OK; s++) {
+        const struct ps_set *set = &j->list->sets[s];
+        if (j->sp->dim == 2)
+            j->rc = smp_periodogram2(set->x, set->n, set->d, j->o->dims[0], j->o->dims[1], &w,
+                                     j->band, j->nbands, j->sp->power);
+        else
+            j->rc = smp_periodogram3(set->x, set->n, set->d, j->o->dims, &w, j->band,
+                                     j->nbands, j->sp->power);
+    }
+    return NULL;
+}
+
+static int run_threads(const struct ps_list *list, const struct opts *o, struct spectrum *sp)
+{
+    unsigned nt = o->threads;
+    if (!nt) {
+        long cpus = sysconf(_SC_NPROCESSORS_ONLN);
+        nt = cpus > 0 && cpus < 64 ? (unsigned)cpus : 1;
+    }
+    struct job jobs[256];
+    pthread_t tid[256];
+    int rc = SMP_OK;
+    for (unsigned t = 0; t < nt; t++) {
+        jobs[t] = (struct job){list, o, sp, t, nt, SMP_OK};
+        if (t > 0 && pthread_create(&tid[t], NULL, run_band, &jobs[t]))
+            cli_data_error("cannot start a thread");
+    }
+    run_band(&jobs[0]);
+    for (unsigned t = 0; t < nt; t++) {
+        if (t > 0)
+            pthread_join(tid[t], NULL);
+        if (jobs[t].rc != SMP_OK)
+            rc = jobs[t].rc;
+    }
+    return rc;
+}
+
+static void point_spectrum(struct opts *o, int nfiles, char **files, struct spectrum *sp)
+{
+    struct ps_list list = {0};
+    read_sets(nfiles, files, &list);
+    choose_window(o, &list, sp);
+    size_t cells = 1;
+    for (unsigned j = 0; j < sp->dim; j++)
+        cells *= sp->res;
+    sp->power = calloc(cells, sizeof *sp->power);
+    if (!sp->power)
+        cli_data_error("out of memory for %zu frequencies", cells);
+    sp->sets = list.count;
+    double work = (double)sp->n * (double)cells;
+    struct smp_spectrum_window w = {sp->res, sp->step};
+    int rc = SMP_OK;
+    if (sp->dim == 2 && (o->tol > 0 || work > 2e11)) {
+        if (!o->tol && !o->quiet)
+            cli_note("%zu points at %u^2 frequencies: using the NUFFT at --tol 1e-9", sp->n, sp->res);
+        for (size_t s = 0; s < list.count && rc == SMP_OK; s++)
+            rc = smp_periodogram2_nufft(list.sets[s].x, list.sets[s].n, list.sets[s].d, o->dims[0],
+                                        o->dims[1], &w, o->tol ? o->tol : 1e-9, sp->power);
+    } else if (sp->dim == 1) {
+        for (size_t s = 0; s < list.count && rc == SMP_OK; s++)
+            rc = smp_periodogram1(list.sets[s].x, list.sets[s].n, list.sets[s].d, o->dims[0], &w,
+                                  sp->power);
+    } else {
+        rc = run_threads(&list, o, sp);
+    }
+    if (rc != SMP_OK)
+        cli_data_error("spectrum: %s", smp_strerror(rc));
+    for (size_t i = 0; i < cells; i++)
+        sp->power[i] /= (double)list.count;
+    if (o->nodc)
+        sp->power[sp->dim == 1 ? sp->res / 2 : sp->dim == 2 ? (size_t)(sp->res / 2) * sp->res + sp->res / 2
+                  : ((size_t)(sp->res / 2) * sp->res + sp->res / 2) * sp->res + sp->res / 2] = 0;
+    ps_list_free(&list);
+}
+
+/* ---- Images -------------------------------------------------------------- */
+
+static void image_spectrum(const struct opts *o, struct spectrum *sp)
+{
+    struct image im = {0};
+    char err[512];
+    if (image_read(o->image, &im, err, sizeof err))
+        cli_data_error("%s", err);
+    size_t total = (size_t)im.w * (size_t)im.h;
+    double *lum = malloc(total * sizeof *lum);
+    sp->power = malloc(total * sizeof *sp->power);
+    if (!lum || !sp->power)
+        cli_data_error("%s: out of memory", o->image);
+    for (size_t i = 0; i < total; i++) {
+        /* luminance, Rec. 709 weights; alpha ignored */
+        const float *p = im.px + i * (size_t)im.c;
+        lum[i] = im.c >= 3 ? 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2] : p[0];
+    }
+    int rc = smp_image_spectrum(lum, (size_t)im.w, (size_t)im.h, o->nodc, sp->power);
+    if (rc != SMP_OK)
+        cli_data_error("%s: %s", o->image, smp_strerror(rc));
+    sp->dim = 2;
+    sp->w = (unsigned)im.w;
+    sp->h = (unsigned)im.h;
+    sp->res = im.w == im.h ? (unsigned)im.w : 0;
+    sp->step = 1;
+    sp->sets = 1;
+    sp->n = total;
+    free(lum);
+    image_free(&im);
+}
+
+/* ---- Outputs ------------------------------------------------------------- */
+
+/* Display value of a power for the PNG: P / (1 + P) as the sRGB-encoded grey
+ * (white noise's mean 1 is mid grey, a dark ring black, peaks white), handed
+ * to image_write as the linear value that encodes to it. */
+static float tone(double p)
+{
+    double t = p / (1 + p);
+    return (float)(t <= 0.04045 ? t / 12.92 : pow((t + 0.055) / 1.055, 2.4));
+}
+
+static FILE *write_picture(const struct opts *o, const struct spectrum *sp)
+{
+    struct image im;
+    if (image_alloc(&im, (int)sp->w, (int)sp->h, 1))
+        cli_data_error("%s: out of memory", o->out);
+    char ext[16];
+    int png = !strcmp(cli_extension(o->out, ext, sizeof ext), "png");
+    for (unsigned b = 0; b < sp->h; b++)
+        for (unsigned a = 0; a < sp->w; a++) {
+            /* top row: the highest y frequency */
+            double p = sp->power[(size_t)(sp->h - 1 - b) * sp->w + a];
+            im.px[(size_t)b * sp->w + a] = png ? tone(p) : (float)p;
+        }
+    FILE *fp = cli_output_open(o->out);
+    char err[512];
+    if (image_write(fp, o->out, &im, err, sizeof err))
+        cli_data_error("%s", err);
+    image_free(&im);
+    return fp;
+}
+
+static FILE *write_radial(const struct opts *o, const struct spectrum *sp)
+{
+    size_t nr = sp->res / 2 + 1;
+    double *mean = malloc(nr * sizeof *mean), *anis = malloc(nr * sizeof *anis);
+    if (!mean || !anis)
+        cli_data_error("out of memory");
+    int rc = smp_spectrum_radial(sp->power, sp->res, sp->dim, nr, mean, anis, NULL);
+    if (rc != SMP_OK)
+        cli_data_error("radial average: %s", smp_strerror(rc));
+    double unit = o->normalize ? sp->step / sqrt((double)sp->n) : sp->step;
+    FILE *fp = cli_output_open(o->radial);
+    fprintf(fp, "# frequency%s power%s\n", o->normalize ? "/sqrt(N)" : "",
+            o->anisotropy ? " anisotropy_dB" : "");
+    for (size_t r = 0; r < nr; r++) {
+        char f[32], p[32], a[32];
+        ps_format_double((double)r * unit, f);
+        ps_format_double(mean[r], p);
+        if (o->anisotropy) {
+            if (isnan(anis[r]))
+                strcpy(a, "nan");
+            else
+                ps_format_double(anis[r], a);
+            fprintf(fp, "%s %s %s\n", f, p, a);
+        } else {
+            fprintf(fp, "%s %s\n", f, p);
+        }
+    }
+    free(mean);
+    free(anis);
+    return fp;
+}
+
+int main(int argc, char **argv)
+{
+    cli_init(argv[0]);
+    struct opts o = {0};
+    parse_args(argc, argv, &o);
+    int nfiles = argc - optind;
+    check_args(&o, nfiles);
+    if (!o.out && !o.radial)
+        o.radial = "-";
+    struct spectrum sp = {0};
+    if (o.image)
+        image_spectrum(&o, &sp);
+    else
+        point_spectrum(&o, nfiles, argv + optind, &sp);
+    if (o.radial && !sp.res)
+        cli_data_error("%s: --radial needs a square image (%ux%u)", o.image, sp.w, sp.h);
+    /* both outputs written in full before either is renamed into place */
+    FILE *pic = o.out ? write_picture(&o, &sp) : NULL;
+    FILE *rad = o.radial ? write_radial(&o, &sp) : NULL;
+    if (pic)
+        cli_output_commit(pic);
+    if (rad)
+        cli_output_commit(rad);
+    free(sp.power);
+    return 0;
+}
+
+/* Until tools/common/imageio.c lands: weak stand-ins, replaced at link time
+ * by the real implementation. */
+__attribute__((weak)) int image_read(const char *path, struct image *im, char *err, size_t errlen)
+{
+    (void)im;
+    snprintf(err, errlen, "%s: image reading is not available in this build", path);
+    return -1;
+}
+
+__attribute__((weak)) int image_write(FILE *fp, const char *path, const struct image *im,
+                                      char *err, size_t errlen)
+{
+    (void)fp;
+    (void)im;
+    snprintf(err, errlen, "%s: image writing is not available in this build", path);
+    return -1;
+}
+
+__attribute__((weak)) int image_alloc(struct image *im, int w, int h, int c)
+{
+    im->w = w;
+    im->h = h;
+    im->c = c;
+    im->px = calloc((size_t)w * (size_t)h * (size_t)c, sizeof *im->px);
+    return im->px ? 0 : -1;
+}
+
+__attribute__((weak)) void image_free(struct image *im)
+{
+    free(im->px);
+    im->px = NULL;
+}
