@@ -99,6 +99,7 @@ $(BUILD)/tests/test_%: $(BUILD)/tests/test_%.o $(TEST_SUPPORT_OBJ) $(COMMON_OBJ)
 test check: deps $(TEST_BIN) $(TOOL_BIN)
 	$(Q)SAMPLING_BIN=$(abspath $(BINDIR_B)) sh tests/run-all.sh $(TEST_BIN)
 	$(Q)$(MAKE) --no-print-directory man-lint
+	$(Q)MAKE=$(MAKE) sh tests/install-check.sh
 
 man-lint:
 	$(Q)if command -v mandoc >/dev/null 2>&1; then \
@@ -123,7 +124,7 @@ demo: deps tools
 bench: deps tools bench-bin
 	$(Q)sh bench/run.sh $(abspath bin) $(abspath $(BUILD)/bench)
 
-sampling.pc: Makefile
+sampling.pc: FORCE
 	$(say) GEN $@
 	$(Q)printf '%s\n' 'prefix=$(PREFIX)' 'libdir=$(LIBDIR)' 'includedir=$(INCLUDEDIR)' '' \
 	  'Name: sampling' 'Description: sample generators, discrepancy, reconstruction filters and spectra' \
@@ -166,3 +167,5 @@ $(BUILD)/bench/bench_%: $(BUILD)/bench/bench_%.o $(COMMON_OBJ) $(LIBA)
 	$(say) LD $@
 	$(Q)$(CC) $(ALL_CFLAGS) $(LDFLAGS) $^ $(TOOL_LIBS) -o $@
 bench-bin: $(BENCH_BIN)
+
+FORCE:
