@@ -99,7 +99,7 @@ $(BUILD)/tests/test_%: $(BUILD)/tests/test_%.o $(TEST_SUPPORT_OBJ) $(COMMON_OBJ)
 test check: deps $(TEST_BIN) $(TOOL_BIN)
 	$(Q)SAMPLING_BIN=$(abspath $(BINDIR_B)) sh tests/run-all.sh $(TEST_BIN)
 	$(Q)$(MAKE) --no-print-directory man-lint
-	$(Q)MAKE=$(MAKE) sh tests/install-check.sh
+	$(Q)$(if $(filter 1,$(SANITIZE)),echo "install-check: skipped in the sanitized build",MAKE=$(MAKE) sh tests/install-check.sh)
 
 man-lint:
 	$(Q)if command -v mandoc >/dev/null 2>&1; then \
