@@ -59,7 +59,7 @@ TEST_SUPPORT_OBJ := $(TEST_SUPPORT_SRC:%.c=$(BUILD)/%.o)
 
 MAN_PAGES  := $(sort $(wildcard man/*.1 man/*.3))
 
-.PHONY: all lib tools test check deps demo bench install uninstall clean man-lint
+.PHONY: all lib tools test check test-valgrind deps demo bench bench-bin install uninstall clean man-lint FORCE
 all: lib tools
 
 lib: $(LIBA)
@@ -101,6 +101,12 @@ test check: deps $(TEST_BIN) $(TOOL_BIN)
 	$(Q)$(MAKE) --no-print-directory man-lint
 	$(Q)$(if $(filter 1,$(SANITIZE)),echo "install-check: skipped in the sanitized build",MAKE=$(MAKE) sh tests/install-check.sh)
 
+# The end-to-end tests with every tool under valgrind memcheck.
+test-valgrind: deps $(TEST_BIN) $(TOOL_BIN)
+	$(Q)command -v valgrind >/dev/null || { echo "test-valgrind: valgrind not installed"; exit 1; }
+	$(Q)SAMPLING_BIN=$$(sh tests/valgrind-wrap.sh $(abspath $(BINDIR_B)) $(abspath $(BUILD)/valgrind-bin)) \
+	  sh tests/run-all.sh $(filter %_cli,$(TEST_BIN))
+
 man-lint:
 	$(Q)if command -v mandoc >/dev/null 2>&1; then \
 	  for m in $(MAN_PAGES); do mandoc -Tlint -Wwarning $$m || exit 1; done; \
@@ -108,7 +114,7 @@ man-lint:
 	else echo "man-lint: mandoc not installed (make deps installs it)"; exit 1; fi
 
 # Installs only what is missing, with apt-get; does nothing when everything is there.
-DEB_PKGS := libopenexr-dev libpng-dev libcmocka-dev mandoc pkg-config
+DEB_PKGS := libopenexr-dev libpng-dev libcmocka-dev mandoc pkg-config valgrind
 deps:
 	$(Q)missing=""; for p in $(DEB_PKGS); do \
 	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q 'ok installed' || missing="$$missing $$p"; done; \
