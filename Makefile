@@ -59,7 +59,7 @@ TEST_SUPPORT_OBJ := $(TEST_SUPPORT_SRC:%.c=$(BUILD)/%.o)
 
 MAN_PAGES  := $(sort $(wildcard man/*.1 man/*.3))
 
-.PHONY: all lib tools test check test-valgrind deps demo bench bench-bin install uninstall clean man-lint FORCE
+.PHONY: all lib tools test check test-valgrind deps demo bench bench-bin install uninstall clean man-lint FORCE fuzz fuzz-bin
 all: lib tools
 
 lib: $(LIBA)
@@ -175,3 +175,29 @@ $(BUILD)/bench/bench_%: $(BUILD)/bench/bench_%.o $(COMMON_OBJ) $(LIBA)
 bench-bin: $(BENCH_BIN)
 
 FORCE:
+
+# Fuzzing (libFuzzer, clang): make fuzz [FUZZ_SECONDS=60] runs every harness
+# tests/fuzz/fuzz_*.c for that long, from its seed corpus tests/fuzz/corpus/NAME.
+FUZZ_CC      ?= clang
+FUZZ_SECONDS ?= 60
+FUZZ_BUILD   := build/fuzz
+FUZZ_CFLAGS  := -std=c11 -g -O1 -fno-omit-frame-pointer -fsanitize=address,undefined
+FUZZ_SRC     := $(sort $(wildcard tests/fuzz/fuzz_*.c))
+FUZZ_BIN     := $(FUZZ_SRC:tests/fuzz/%.c=$(FUZZ_BUILD)/%)
+FUZZ_OBJ     := $(LIB_SRC:%.c=$(FUZZ_BUILD)/%.o) $(COMMON_SRC:%.c=$(FUZZ_BUILD)/%.o)
+$(FUZZ_BUILD)/%.o: %.c
+	$(say) FUZZCC $<
+	$(Q)mkdir -p $(dir $@)
+	$(Q)$(FUZZ_CC) $(ALL_CPPFLAGS) -Itools/common $(EXR_CFLAGS) $(PNG_CFLAGS) $(FUZZ_CFLAGS) -fsanitize=fuzzer-no-link $(DEPFLAGS) -c $< -o $@
+$(FUZZ_BUILD)/fuzz_%: $(FUZZ_BUILD)/tests/fuzz/fuzz_%.o $(FUZZ_OBJ)
+	$(say) LD $@
+	$(Q)$(FUZZ_CC) $(FUZZ_CFLAGS) -fsanitize=fuzzer $^ $(TOOL_LIBS) -o $@
+fuzz-bin: $(FUZZ_BIN)
+fuzz: fuzz-bin
+	$(Q)command -v $(FUZZ_CC) >/dev/null || { echo "make fuzz: $(FUZZ_CC) not installed (apt-get install clang)"; exit 1; }
+	$(Q)for f in $(FUZZ_BIN); do n=$$(basename $$f | sed 's/^fuzz_//'); \
+	  mkdir -p $(FUZZ_BUILD)/corpus/$$n; \
+	  echo "== $$f for $(FUZZ_SECONDS) s"; \
+	  $$f -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 -detect_leaks=1 \
+	    -artifact_prefix=$(FUZZ_BUILD)/crash-$$n- $(FUZZ_BUILD)/corpus/$$n tests/fuzz/corpus/$$n 2>&1 \
+	    | grep -E '^(#|stat::|==|SUMMARY|Done)' | tail -n 12 || exit 1; done
