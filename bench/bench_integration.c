@@ -1,0 +1,179 @@
+/* Integration error against N and against time, for every sampler and
+ * randomization of the registry: the convergence benchmark of `make bench`.
+ *
+ *   bench_integration [--full] [--tsv FILE]
+ *
+ * For d = 2, 4, 8 and N = 2^2 .. 2^12 (2^20 with --full): R independent
+ * randomizations (seeds 1..R; R = 1 for deterministic constructions) of each
+ * sampler, each integrand's estimate against its exact integral; RMSE, the
+ * median time to make one point set, and the least-squares slope of
+ * log RMSE against log N, set beside the theory where the theory is clear.
+ * Markdown on stdout; every measurement as TSV in FILE for the plots. */
+#define _POSIX_C_SOURCE 200809L
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "sampling.h"
+#include "integrands.h"
+
+#define NINT (sizeof integrands / sizeof integrands[0])
+#define MAXLOG 20
+
+static double now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* One point set; returns the seconds it took, or -1 if the sampler refused. */
+static double make_set(const char *name, unsigned d, uint64_t n, enum smp_scramble sc,
+                       uint64_t seed, double *pts)
+{
+    struct smp_params p;
+    smp_params_default(&p);
+    p.dims = d;
+    p.n = n;
+    p.seed = seed;
+    p.scramble = sc;
+    double t0 = now();
+    smp_sampler *s;
+    if (smp_sampler_create(name, &p, &s) != SMP_OK)
+        return -1;
+    int rc = smp_sampler_fill(s, 0, n, pts);
+    smp_sampler_free(s);
+    return rc == SMP_OK ? now() - t0 : -1;
+}
+
+/* The slope the theory gives for RMSE against N, or NAN where it is not clear.
+ * Random and Latin hypercube: N^-1/2.  Jittered: N^-(1/2 + 1/d) for smooth
+ * integrands (Mitchell 1996; Owen's stratification results), N^-(1/2 + 1/(2d))
+ * for discontinuous ones.  Owen-scrambled (t,s)-sequences: N^-3/2 (up to log
+ * factors) for smooth integrands (Owen 1997), N^-(1/2 + 1/(2d)) for indicators
+ * of smooth regions (He and Owen 2014 bound, for d = 2 that is 3/4). */
+static double theory_slope(const char *name, enum smp_scramble sc, unsigned d, int smooth)
+{
+    if (!strcmp(name, "random") || !strcmp(name, "nrooks"))
+        return -0.5;
+    if (!strcmp(name, "jitter"))
+        return d == 2 ? (smooth ? -1.0 : -0.75) : NAN;
+    if ((!strcmp(name, "sobol") || !strcmp(name, "zerotwo") || !strcmp(name, "pmj02")) &&
+        (sc == SMP_SCRAMBLE_OWEN || sc == SMP_SCRAMBLE_FASTOWEN) && d == 2)
+        return smooth ? -1.5 : -0.75;
+    return NAN;
+}
+
+/* Least-squares slope of log y against log x over points with x >= 16. */
+static double fit_slope(const double *logn, const double *y, int k)
+{
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    int m = 0;
+    for (int i = 0; i < k; i++) {
+        if (logn[i] < log(16.0) || !(y[i] > 0))
+            continue;
+        double ly = log(y[i]);
+        sx += logn[i]; sy += ly; sxx += logn[i] * logn[i]; sxy += logn[i] * ly;
+        m++;
+    }
+    if (m < 3)
+        return NAN;
+    return (m * sxy - sx * sy) / (m * sxx - sx * sx);
+}
+
+int main(int argc, char **argv)
+{
+    int full = 0;
+    const char *tsv_path = NULL;
+    for (int a = 1; a < argc; a++) {
+        if (!strcmp(argv[a], "--full")) full = 1;
+        else if (!strcmp(argv[a], "--tsv") && a + 1 < argc) tsv_path = argv[++a];
+        else { fprintf(stderr, "usage: bench_integration [--full] [--tsv FILE]\n"); return 2; }
+    }
+    const int maxlog = full ? MAXLOG : 12, reps = full ? 64 : 16;
+    const double set_budget = full ? 2.0 : 0.05;  /* seconds per set before stopping N */
+    static const unsigned dims[] = {2, 4, 8};
+    FILE *tsv = tsv_path ? fopen(tsv_path, "w") : NULL;
+    if (tsv_path && !tsv) { perror(tsv_path); return 1; }
+    if (tsv) fprintf(tsv, "d\tsampler\tscramble\tintegrand\tN\tR\tseconds\trmse\n");
+    double *pts = malloc(((size_t)1 << maxlog) * 8 * sizeof *pts);
+    if (!pts) return 1;
+
+    printf("RMSE slope against N (N = 16 .. 2^%d, R = %d randomizations; theory in brackets, "
+           "'ok' within 0.25)\n\n", maxlog, reps);
+    printf("| d | sampler | scramble | s/set at largest N |");
+    for (size_t f = 0; f < NINT; f++) printf(" %s |", integrands[f].name);
+    printf("\n|---|---|---|---|");
+    for (size_t f = 0; f < NINT; f++) printf("---|");
+    printf("\n");
+    for (size_t di = 0; di < sizeof dims / sizeof *dims; di++) {
+        unsigned d = dims[di];
+        for (size_t k = 0; k < smp_sampler_list_count(); k++) {
+            const struct smp_sampler_info *in = smp_sampler_list_at(k);
+            if (in->max_dims < d) continue;
+            for (int sc = 0; sc < SMP_SCRAMBLE_COUNT; sc++) {
+                if (!(in->scrambles & SMP_SCRAMBLE_BIT(sc))) continue;
+                /* Deterministic when two seeds give the same set. */
+                double a[32], b[32];
+                if (make_set(in->name, d, 4, (enum smp_scramble)sc, 1, a) < 0) continue;
+                make_set(in->name, d, 4, (enum smp_scramble)sc, 2, b);
+                int R = memcmp(a, b, 4 * d * sizeof *a) ? reps : 1;
+                double logn[MAXLOG + 1], rmse[NINT][MAXLOG + 1], last_t = 0;
+                int kmax = 0;
+                for (int lg = 2; lg <= maxlog; lg++) {
+                    uint64_t n = (uint64_t)1 << lg;
+                    double err2[NINT] = {0}, times[64];
+                    int ok = 1;
+                    for (int r = 0; r < R && ok; r++) {
+                        times[r] = make_set(in->name, d, n, (enum smp_scramble)sc, (uint64_t)r + 1, pts);
+                        if (times[r] < 0) { ok = 0; break; }
+                        for (size_t f = 0; f < NINT; f++) {
+                            double s = 0, c = 0;  /* Kahan-Babuska sum of f */
+                            for (uint64_t i = 0; i < n; i++) {
+                                double v = integrands[f].f(pts + i * d, d), t = s + v;
+                                c += fabs(s) >= fabs(v) ? (s - t) + v : (v - t) + s;
+                                s = t;
+                            }
+                            double e = (s + c) / (double)n - integrands[f].exact(d);
+                            err2[f] += e * e;
+                        }
+                    }
+                    if (!ok) break;
+                    qsort(times, (size_t)R, sizeof *times, cmp_double);
+                    last_t = times[R / 2];
+                    logn[kmax] = log((double)n);
+                    for (size_t f = 0; f < NINT; f++) {
+                        rmse[f][kmax] = sqrt(err2[f] / R);
+                        if (tsv)
+                            fprintf(tsv, "%u\t%s\t%s\t%s\t%llu\t%d\t%.6g\t%.6g\n", d, in->name,
+                                    smp_scramble_name((enum smp_scramble)sc), integrands[f].name,
+                                    (unsigned long long)n, R, last_t, rmse[f][kmax]);
+                    }
+                    kmax++;
+                    if (last_t > set_budget) break;
+                }
+                printf("| %u | %s | %s | %.3g |", d, in->name,
+                       smp_scramble_name((enum smp_scramble)sc), last_t);
+                for (size_t f = 0; f < NINT; f++) {
+                    double sl = fit_slope(logn, rmse[f], kmax);
+                    double th = theory_slope(in->name, (enum smp_scramble)sc, d, integrands[f].smooth);
+                    if (isnan(th)) printf(" %.2f |", sl);
+                    else printf(" %.2f [%.2f %s] |", sl, th, fabs(sl - th) <= 0.25 ? "ok" : "differs");
+                }
+                printf("\n");
+                fflush(stdout);
+            }
+        }
+    }
+    free(pts);
+    if (tsv) fclose(tsv);
+    return 0;
+}
