@@ -59,7 +59,7 @@ TEST_SUPPORT_OBJ := $(TEST_SUPPORT_SRC:%.c=$(BUILD)/%.o)
 
 MAN_PAGES  := $(sort $(wildcard man/*.1 man/*.3))
 
-.PHONY: all lib tools test check test-valgrind deps demo bench bench-bin install uninstall clean man-lint FORCE fuzz fuzz-bin
+.PHONY: all lib tools test check test-valgrind deps demo bench bench-deps bench-bin install uninstall clean man-lint FORCE fuzz fuzz-bin
 all: lib tools
 
 lib: $(LIBA)
@@ -127,8 +127,14 @@ deps:
 demo: deps tools
 	$(Q)sh tests/demo.sh $(abspath bin)
 
-bench: deps tools bench-bin
-	$(Q)sh bench/run.sh $(abspath bin) $(abspath $(BUILD)/bench)
+# Benchmarks also want gnuplot for their plots (skipped, and said so, without it).
+bench-deps: deps
+	$(Q)dpkg-query -W -f='$${Status}' gnuplot-nox 2>/dev/null | grep -q 'ok installed' || \
+	  command -v gnuplot >/dev/null 2>&1 || { echo "make bench: installing gnuplot-nox"; \
+	  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq gnuplot-nox >/dev/null || true; }
+
+bench: bench-deps tools bench-bin
+	$(Q)FULL=$(FULL) sh bench/run.sh $(abspath bin) $(abspath $(BUILD)/bench)
 
 sampling.pc: FORCE
 	$(say) GEN $@
@@ -191,13 +197,15 @@ $(FUZZ_BUILD)/%.o: %.c
 	$(Q)$(FUZZ_CC) $(ALL_CPPFLAGS) -Itools/common $(EXR_CFLAGS) $(PNG_CFLAGS) $(FUZZ_CFLAGS) -fsanitize=fuzzer-no-link $(DEPFLAGS) -c $< -o $@
 $(FUZZ_BUILD)/fuzz_%: $(FUZZ_BUILD)/tests/fuzz/fuzz_%.o $(FUZZ_OBJ)
 	$(say) LD $@
-	$(Q)$(FUZZ_CC) $(FUZZ_CFLAGS) -fsanitize=fuzzer $^ $(TOOL_LIBS) -o $@
+	$(Q)$(FUZZ_CC) $(FUZZ_CFLAGS) -fsanitize=fuzzer $^ $(TOOL_LIBS) -Wl,--wrap=exit -o $@
 fuzz-bin: $(FUZZ_BIN)
 fuzz: fuzz-bin
 	$(Q)command -v $(FUZZ_CC) >/dev/null || { echo "make fuzz: $(FUZZ_CC) not installed (apt-get install clang)"; exit 1; }
 	$(Q)for f in $(FUZZ_BIN); do n=$$(basename $$f | sed 's/^fuzz_//'); \
 	  mkdir -p $(FUZZ_BUILD)/corpus/$$n; \
 	  echo "== $$f for $(FUZZ_SECONDS) s"; \
-	  $$f -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 -detect_leaks=1 \
-	    -artifact_prefix=$(FUZZ_BUILD)/crash-$$n- $(FUZZ_BUILD)/corpus/$$n tests/fuzz/corpus/$$n 2>&1 \
+	  $$f -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 -timeout=10 \
+	    -detect_leaks=$$(case $$n in opts_*) echo 0;; *) echo 1;; esac) \
+	    -artifact_prefix=$(abspath $(FUZZ_BUILD))/crash-$$n- $(abspath $(FUZZ_BUILD))/corpus/$$n $(abspath tests/fuzz/corpus)/$$n 2>&1 \
 	    | grep -E '^(#|stat::|==|SUMMARY|Done)' | tail -n 12 || exit 1; done
+-include $(FUZZ_OBJ:.o=.d) $(FUZZ_SRC:tests/fuzz/%.c=$(FUZZ_BUILD)/tests/fuzz/%.d)

@@ -16,7 +16,7 @@ static const char *progname = "sampling";
 #define MAX_OUTPUTS 8
 static struct pending { FILE *fp; char *tmp; char *final; } pending[MAX_OUTPUTS];
 
-static void remove_pending(void)
+void cli_cleanup(void)
 {
     for (int k = 0; k < MAX_OUTPUTS; k++) {
         if (pending[k].tmp) {
@@ -34,7 +34,9 @@ void cli_init(const char *name)
 {
     const char *slash = strrchr(name, '/');
     progname = slash ? slash + 1 : name;
-    atexit(remove_pending);
+    static int registered;
+    if (!registered && atexit(cli_cleanup) == 0)
+        registered = 1;
 }
 
 const char *cli_progname(void) { return progname; }

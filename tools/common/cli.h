@@ -12,6 +12,8 @@ enum { EXIT_DATA = 1, EXIT_USAGE = 2 };
  * files are removed on every error exit. */
 void cli_init(const char *progname);
 const char *cli_progname(void);
+/* Removes every output file not yet committed (run at exit). */
+void cli_cleanup(void);
 
 /* One line "prog: message" on stderr, pending outputs removed, then exit 2
  * (usage) or 1 (data or I/O). */
