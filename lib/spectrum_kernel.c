@@ -62,27 +62,35 @@ void smp_phasor_run(double x, double step, unsigned u0, unsigned u1, double *c, 
  * results equal the scalar loop's.  No FMA contraction (ISO C mode). */
 typedef double v4d __attribute__((vector_size(32), aligned(8)));
 
+/* Twelve named accumulators, so that the compiler keeps all of them in
+ * registers (an array of them ends up on the stack). */
 PANEL_CLONES
 void smp_panel_product(size_t kc, const double *xp, const double *yp, double *g, size_t ld)
 {
-    v4d acc[SPX_MR][2];
-    memset(acc, 0, sizeof acc);
+    v4d a0 = {0, 0, 0, 0}, b0 = a0, a1 = a0, b1 = a0, a2 = a0, b2 = a0;
+    v4d a3 = a0, b3 = a0, a4 = a0, b4 = a0, a5 = a0, b5 = a0;
     for (size_t k = 0; k < kc; k++) {
-        /* one point: an outer product of its MR row and NR column phasors */
+        /* one point: the outer product of its 6 row and 8 column phasors */
+        const double *x = xp + k * SPX_MR;
         v4d y0, y1;
         memcpy(&y0, yp + k * SPX_NR, sizeof y0);
         memcpy(&y1, yp + k * SPX_NR + 4, sizeof y1);
-        for (int r = 0; r < SPX_MR; r++) {
-            double xv = xp[k * SPX_MR + r];
-            v4d xr = {xv, xv, xv, xv};
-            acc[r][0] += xr * y0;
-            acc[r][1] += xr * y1;
-        }
+        v4d t0 = {x[0], x[0], x[0], x[0]}, t1 = {x[1], x[1], x[1], x[1]};
+        v4d t2 = {x[2], x[2], x[2], x[2]}, t3 = {x[3], x[3], x[3], x[3]};
+        v4d t4 = {x[4], x[4], x[4], x[4]}, t5 = {x[5], x[5], x[5], x[5]};
+        a0 += t0 * y0; b0 += t0 * y1;
+        a1 += t1 * y0; b1 += t1 * y1;
+        a2 += t2 * y0; b2 += t2 * y1;
+        a3 += t3 * y0; b3 += t3 * y1;
+        a4 += t4 * y0; b4 += t4 * y1;
+        a5 += t5 * y0; b5 += t5 * y1;
     }
+    const v4d *acc[SPX_MR][2] = {{&a0, &b0}, {&a1, &b1}, {&a2, &b2},
+                                 {&a3, &b3}, {&a4, &b4}, {&a5, &b5}};
     for (int r = 0; r < SPX_MR; r++)
         for (int j = 0; j < 4; j++) {
-            g[r * ld + j] += acc[r][0][j];
-            g[r * ld + 4 + j] += acc[r][1][j];
+            g[r * ld + j] += (*acc[r][0])[j];
+            g[r * ld + 4 + j] += (*acc[r][1])[j];
         }
 }
 #else
