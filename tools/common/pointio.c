@@ -50,16 +50,6 @@ static int push_set(struct ps_list *list, struct ps_set s)
     return 0;
 }
 
-int ps_format_double(double v, char *buf)
-{
-    for (int prec = 15; prec <= 17; prec++) {
-        int len = snprintf(buf, 32, "%.*g", prec, v);
-        if (strtod(buf, NULL) == v || prec == 17)
-            return len;
-    }
-    return 0;
-}
-
 int ps_read(const char *path, const struct ps_read_opts *opts, struct ps_list *list,
             char *err, size_t errlen)
 {
