@@ -1,0 +1,89 @@
+/* Base-2 scrambles of binary fractions: bit reversal, exact nested uniform
+ * (Owen 1995) scrambling and its hash-based approximation (Laine and Karras
+ * 2011, Burley 2020, "Practical Hash-based Owen Scrambling", JCGT 9(4)). */
+#include "hash.h"
+#include "owen.h"
+#include "sampling.h"
+
+uint32_t smp_reverse_bits32(uint32_t v)
+{
+    v = ((v >> 1) & 0x55555555u) | ((v & 0x55555555u) << 1);
+    v = ((v >> 2) & 0x33333333u) | ((v & 0x33333333u) << 2);
+    v = ((v >> 4) & 0x0f0f0f0fu) | ((v & 0x0f0f0f0fu) << 4);
+    v = ((v >> 8) & 0x00ff00ffu) | ((v & 0x00ff00ffu) << 8);
+    return (v >> 16) | (v << 16);
+}
+
+uint64_t smp_reverse_bits64(uint64_t v)
+{
+    return (uint64_t)smp_reverse_bits32((uint32_t)v) << 32 | smp_reverse_bits32((uint32_t)(v >> 32));
+}
+
+uint64_t smp_owen_key64(uint64_t seed)
+{
+    return smp_mix64(seed + 0x9e3779b97f4a7c15u);
+}
+
+/*
+ * Owen's scramble flips bit k of v by a fair coin chosen by the node, the
+ * k-1 bits above it.  A node's prefix is some q ending in a set bit (or
+ * empty) followed by z zeros; its coin is bit 63-|q|-z of one hash of q.
+ * The pairs (q, z) name every node once, so all coins are independent, and a
+ * value costs one hash per run: popcount(v) + 1 hashes.
+ */
+uint64_t smp_owen_flips64(uint64_t v, uint64_t key, unsigned len)
+{
+    uint64_t flips = 0;
+    while (len < 64) {
+        /* the node q (the top len bits of v), marked by a leading 1 */
+        uint64_t q = len ? (v >> (64 - len)) | (UINT64_C(1) << len) : 1;
+        uint64_t coins = smp_mix64(q ^ key);
+        uint64_t open = ~UINT64_C(0) >> len, rest = v & open;
+        if (!rest)
+            return flips | (coins & open);
+        /* this run covers the zeros down to and including the next set bit */
+        unsigned b = smp_top_bit64(rest);
+        flips |= coins & open & ~((UINT64_C(1) << b) - 1);
+        len = 64 - b;
+    }
+    return flips;
+}
+
+uint64_t smp_owen_scramble64(uint64_t v, uint64_t seed)
+{
+    return v ^ smp_owen_flips64(v, smp_owen_key64(seed), 0);
+}
+
+uint32_t smp_owen_scramble32(uint32_t v, uint32_t seed)
+{
+    /* the 32-bit fraction is the top half of a 64-bit one with zero low bits;
+     * the zeros' coins come from the last run's hash and are dropped */
+    uint64_t w = (uint64_t)v << 32;
+    return (uint32_t)((w ^ smp_owen_flips64(w, smp_owen_key64(seed), 0)) >> 32);
+}
+
+/* Burley's Laine-Karras-style hash on reversed bits: each step (add, odd
+ * multiply, xor with an even multiple) changes a bit only as a function of
+ * the bits below it, so reversed back it is a nested scramble. */
+uint32_t smp_fastowen_scramble32(uint32_t v, uint32_t seed)
+{
+    uint32_t x = smp_reverse_bits32(v);
+    x ^= x * 0x3d20adeau;
+    x += seed;
+    x *= (seed >> 16) | 1u;
+    x ^= x * 0x05526c56u;
+    x ^= x * 0x53a22864u;
+    return smp_reverse_bits32(x);
+}
+
+/* The same on 64 bits, with even constants of our own and a mixed seed. */
+uint64_t smp_fastowen_scramble64(uint64_t v, uint64_t seed)
+{
+    uint64_t x = smp_reverse_bits64(v), k = smp_mix64(seed);
+    x ^= x * 0xbf58476d1ce4e5b8u;
+    x += seed;
+    x *= k | 1u;
+    x ^= x * 0x94d049bb133111eau;
+    x ^= x * 0xd6e8feb86659fd92u;
+    return smp_reverse_bits64(x);
+}

@@ -1,0 +1,246 @@
+/* The Sobol' sampler and the (0,2)-sequence sampler built on it.  Matrices
+ * are built at creation for the dimensions asked only; every randomization is
+ * a base-2 digital one applied to the 64-bit fraction, so the value is its top
+ * 53 bits (exact) and scrambled 2^m-point nets stay nets. */
+#include <stdlib.h>
+
+#include "hash.h"
+#include "owen.h"
+#include "sampler_impl.h"
+
+struct sobol_dim {
+    uint64_t col[SMP_SOBOL_COLUMNS];
+    uint64_t step[SMP_SOBOL_COLUMNS]; /* col[0] ^ .. ^ col[k]: from i to i+1 */
+    uint64_t key;                     /* shift, xor mask, or scramble seed */
+    uint64_t *owen_top;               /* Owen flips of the top owen_levels bits */
+};
+
+struct sobol_state {
+    unsigned dims, owen_levels;
+    enum smp_scramble scramble;
+    struct sobol_dim d[];
+};
+
+/* Owen flips of the top bits are cached per dimension: 2^L words, L <= 16,
+ * within about 8 MiB in all (a cache of smp_owen_scramble64, same bits). */
+static unsigned owen_levels_for(unsigned dims)
+{
+    unsigned levels = 16;
+    while (levels > 0 && (uint64_t)dims << (levels + 3) > (UINT64_C(8) << 20))
+        levels--;
+    return levels;
+}
+
+static int build_owen_top(struct sobol_dim *sd, unsigned levels)
+{
+    size_t n = (size_t)1 << levels;
+    sd->owen_top = malloc(n * sizeof *sd->owen_top);
+    if (!sd->owen_top)
+        return SMP_ENOMEM;
+    for (size_t t = 0; t < n; t++) {
+        uint64_t v = levels ? (uint64_t)t << (64 - levels) : 0;
+        sd->owen_top[t] = smp_owen_flips64(v, sd->key, 0);
+    }
+    return SMP_OK;
+}
+
+static int build_dim(struct sobol_state *st, unsigned j, unsigned sobol_dim, uint64_t seed)
+{
+    struct sobol_dim *sd = &st->d[j];
+    smp_sobol_matrix(sobol_dim, sd->col);
+    uint64_t acc = 0;
+    for (unsigned k = 0; k < SMP_SOBOL_COLUMNS; k++)
+        sd->step[k] = acc ^= sd->col[k];
+    sd->key = smp_hash3(seed, j, 0x736f626f6cu);
+    if (st->scramble == SMP_SCRAMBLE_OWEN) {
+        sd->key = smp_owen_key64(sd->key);
+        return build_owen_top(sd, st->owen_levels);
+    }
+    return SMP_OK;
+}
+
+static void sobol_free_state(struct sobol_state *st)
+{
+    if (!st)
+        return;
+    for (unsigned j = 0; j < st->dims; j++)
+        free(st->d[j].owen_top);
+    free(st);
+}
+
+/* dim_of(j): the Sobol' dimension behind output dimension j. */
+static int sobol_state_new(smp_sampler *s, unsigned count, unsigned (*dim_of)(unsigned))
+{
+    struct sobol_state *st = calloc(1, sizeof *st + (size_t)count * sizeof st->d[0]);
+    if (!st)
+        return SMP_ENOMEM;
+    st->dims = count;
+    st->scramble = s->params.scramble;
+    st->owen_levels = owen_levels_for(count);
+    s->state = st;
+    for (unsigned j = 0; j < count; j++) {
+        int rc = build_dim(st, j, dim_of(j), s->params.seed);
+        if (rc != SMP_OK)
+            return rc;
+    }
+    return SMP_OK;
+}
+
+static uint64_t owen_cached(const struct sobol_dim *sd, unsigned levels, uint64_t x)
+{
+    uint64_t flips = sd->owen_top[levels ? x >> (64 - levels) : 0];
+    uint64_t rest = levels ? x & (~UINT64_C(0) >> levels) : x;
+    if (rest) {
+        /* the cached run ends at rest's top bit; hash the runs below it */
+        unsigned b = smp_top_bit64(rest);
+        flips &= ~((UINT64_C(1) << b) - 1);
+        flips |= smp_owen_flips64(x, sd->key, 64 - b);
+    }
+    return x ^ flips;
+}
+
+static inline uint64_t scramble_bits(const struct sobol_state *st, const struct sobol_dim *sd,
+                                     uint64_t x)
+{
+    switch (st->scramble) {
+    case SMP_SCRAMBLE_SHIFT: return x + sd->key;   /* Cranley-Patterson mod 1 */
+    case SMP_SCRAMBLE_XOR: return x ^ sd->key;     /* random digital shift */
+    case SMP_SCRAMBLE_OWEN: return owen_cached(sd, st->owen_levels, x);
+    case SMP_SCRAMBLE_FASTOWEN: return smp_fastowen_scramble64(x, sd->key);
+    default: return x;
+    }
+}
+
+static unsigned identity_dim(unsigned j)
+{
+    return j;
+}
+
+static int sobol_init(smp_sampler *s)
+{
+    return sobol_state_new(s, s->params.dims, identity_dim);
+}
+
+static double sobol_value(const smp_sampler *s, uint64_t i, unsigned dim)
+{
+    const struct sobol_state *st = s->state;
+    if (dim >= st->dims)
+        return 0.0;
+    const struct sobol_dim *sd = &st->d[dim];
+    return smp_bits_to_unit(scramble_bits(st, sd, smp_sobol_bits(sd->col, i)));
+}
+
+/* Consecutive indices: i -> i+1 flips bits 0 .. ctz(i+1), one XOR a point. */
+static void sobol_fill(const smp_sampler *s, uint64_t start, uint64_t count, double *out)
+{
+    const struct sobol_state *st = s->state;
+    unsigned dims = st->dims;
+    for (unsigned j = 0; j < dims; j++) {
+        const struct sobol_dim *sd = &st->d[j];
+        uint64_t x = smp_sobol_bits(sd->col, start), i = start;
+        double *o = out + j;
+        for (uint64_t n = 0; n < count; n++, o += dims) {
+            *o = smp_bits_to_unit(scramble_bits(st, sd, x));
+            i++;
+            if (i)
+                x ^= sd->step[smp_low_bit64(i)];
+        }
+    }
+}
+
+static void sobol_fini(smp_sampler *s)
+{
+    sobol_free_state(s->state);
+}
+
+#define SOBOL_SCRAMBLES (SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE) | SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_SHIFT) | \
+    SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_XOR) | SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_OWEN) | \
+    SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_FASTOWEN))
+
+const struct smp_family smp_family_sobol = {
+    .info = { "sobol", NULL, "Sobol' sequence, Joe-Kuo direction numbers (21201 dimensions)",
+              SMP_KIND_SEQUENCE, SMP_SOBOL_MAX_DIMS, 0, 1, SOBOL_SCRAMBLES, UINT64_MAX },
+    .init = sobol_init,
+    .value = sobol_value,
+    .fill = sobol_fill,
+    .fini = sobol_fini,
+};
+
+/*
+ * zerotwo: Kollig and Keller, "Efficient Multidimensional Sampling" (2002),
+ * as in pbrt-v3's ZeroTwoSequenceSampler.  Dimensions go in pairs (2k, 2k+1);
+ * every pair is Sobol' dimensions 0 and 1, a (0,2)-sequence, scrambled with
+ * its own seed and with its points shuffled within each aligned block of 2^m
+ * indices (2^m >= N), so the pairs are decorrelated while each block of each
+ * pair stays a (0,m,2)-net.
+ */
+struct zerotwo_state {
+    unsigned block_bits;
+    struct sobol_state *sobol;
+};
+
+static unsigned zerotwo_dim(unsigned j)
+{
+    return j & 1u;
+}
+
+static int zerotwo_init(smp_sampler *s)
+{
+    struct zerotwo_state *zt = calloc(1, sizeof *zt);
+    if (!zt)
+        return SMP_ENOMEM;
+    s->state = zt;
+    while ((UINT64_C(1) << zt->block_bits) < s->params.n)
+        zt->block_bits++;
+    smp_sampler tmp = *s;
+    int rc = sobol_state_new(&tmp, s->params.dims, zerotwo_dim);
+    zt->sobol = tmp.state;
+    return rc;
+}
+
+/* A keyed bijection of m-bit integers: xor, odd multiply, xorshift rounds. */
+static uint64_t shuffle_index(uint64_t v, unsigned m, uint64_t key)
+{
+    if (m == 0)
+        return v;
+    uint64_t mask = m < 64 ? (UINT64_C(1) << m) - 1 : ~UINT64_C(0);
+    for (int round = 0; round < 3; round++) {
+        key = smp_mix64(key);
+        v = ((v ^ key) * ((key >> 17) | 1u)) & mask;
+        v ^= v >> ((m + 1) / 2);
+    }
+    return v;
+}
+
+static double zerotwo_value(const smp_sampler *s, uint64_t i, unsigned dim)
+{
+    const struct zerotwo_state *zt = s->state;
+    const struct sobol_state *st = zt->sobol;
+    if (dim >= st->dims)
+        return 0.0;
+    unsigned m = zt->block_bits;
+    uint64_t block = i >> m, low = i & ((UINT64_C(1) << m) - 1);
+    uint64_t key = smp_hash3(s->params.seed, dim >> 1, block);
+    uint64_t j = (block << m) | shuffle_index(low, m, key);
+    const struct sobol_dim *sd = &st->d[dim];
+    return smp_bits_to_unit(scramble_bits(st, sd, smp_sobol_bits(sd->col, j)));
+}
+
+static void zerotwo_fini(smp_sampler *s)
+{
+    struct zerotwo_state *zt = s->state;
+    if (zt)
+        sobol_free_state(zt->sobol);
+    free(zt);
+}
+
+#define ZEROTWO_SCRAMBLES (SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE) | SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_XOR) | \
+    SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_OWEN) | SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_FASTOWEN))
+
+const struct smp_family smp_family_zerotwo = {
+    .info = { "zerotwo", "02", "(0,2)-sequence in shuffled, scrambled pairs (Kollig-Keller 2002)",
+              SMP_KIND_SEQUENCE, 65536, 1, 0, ZEROTWO_SCRAMBLES, UINT64_C(1) << 62 },
+    .init = zerotwo_init,
+    .value = zerotwo_value,
+    .fini = zerotwo_fini,
+};
