@@ -1,0 +1,301 @@
+/* Sobol', its scrambles and zerotwo: first points derived by hand from the
+ * Joe-Kuo direction numbers, elementary intervals of 2^m prefixes, the
+ * nesting of the Owen scrambles, extremes, seeds. */
+#include "check.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "sampling.h"
+
+static smp_sampler *make(const char *name, unsigned dims, uint64_t n, enum smp_scramble s,
+                         uint64_t seed)
+{
+    struct smp_params p;
+    smp_params_default(&p);
+    p.dims = dims;
+    p.n = n;
+    p.scramble = s;
+    p.seed = seed;
+    smp_sampler *smp = NULL;
+    assert_int_equal(smp_sampler_create(name, &p, &smp), SMP_OK);
+    return smp;
+}
+
+/*
+ * By hand from new-joe-kuo-6.21201 (v_k = m_k / 2^k):
+ *   dim 1: van der Corput, v = 1/2, 1/4, 1/8.
+ *   dim 2: "2 1 0 1": s = 1, m_1 = 1; v_k = v_{k-1} ^ v_{k-1}/2:
+ *          v_1 = .1, v_2 = .11, v_3 = .101 (binary).
+ *   dim 3: "3 2 1 1 3": s = 2, a = 1, m = 1, 3; v_3 = v_2 ^ v_1 ^ v_1/4:
+ *          v_1 = .1, v_2 = .11, v_3 = .11 ^ .1 ^ .001 = .011.
+ * Point i XORs v_k over the set bits k-1 of i.
+ */
+static void first_points_by_hand(void **state)
+{
+    (void)state;
+    static const double want[8][3] = {
+        { 0, 0, 0 }, { 0.5, 0.5, 0.5 }, { 0.25, 0.75, 0.75 }, { 0.75, 0.25, 0.25 },
+        { 0.125, 0.625, 0.375 }, { 0.625, 0.125, 0.875 }, { 0.375, 0.375, 0.625 },
+        { 0.875, 0.875, 0.125 },
+    };
+    smp_sampler *s = make("sobol", 3, 0, SMP_SCRAMBLE_NONE, 1);
+    double buf[24];
+    assert_int_equal(smp_sampler_fill(s, 0, 8, buf), SMP_OK);
+    for (unsigned i = 0; i < 8; i++)
+        for (unsigned j = 0; j < 3; j++) {
+            assert_double_eq(buf[i * 3 + j], want[i][j]);
+            assert_double_eq(smp_sampler_value(s, i, j), want[i][j]);
+        }
+    smp_sampler_free(s);
+    uint64_t col[SMP_SOBOL_COLUMNS];
+    assert_int_equal(smp_sobol_matrix(0, col), SMP_OK);
+    for (unsigned k = 0; k < 64; k++)
+        assert_true(col[k] == UINT64_C(1) << (63 - k));
+    assert_int_equal(smp_sobol_matrix(SMP_SOBOL_MAX_DIMS, col), SMP_EINVAL);
+}
+
+/* The last line of the file: "21201 18 131059 1 1 7 11 15 7 37 239 337 ...". */
+static void last_dimension(void **state)
+{
+    (void)state;
+    static const uint64_t m[8] = { 1, 1, 7, 11, 15, 7, 37, 239 };
+    uint64_t col[SMP_SOBOL_COLUMNS];
+    assert_int_equal(smp_sobol_matrix(21200, col), SMP_OK);
+    for (unsigned k = 0; k < 8; k++)
+        assert_true(col[k] == m[k] << (63 - k));
+    /* point 4 = bit 2: v_3 = 7/8; point 12 = bits 2, 3: 7/8 ^ 11/16 = .1110 ^ .1011 */
+    assert_double_eq(smp_sobol_sample(col, 4), 0.875);
+    assert_double_eq(smp_sobol_sample(col, 12), 0.3125);
+    smp_sampler *s = make("sobol", SMP_SOBOL_MAX_DIMS, 0, SMP_SCRAMBLE_NONE, 1);
+    assert_double_eq(smp_sampler_value(s, 12, 21200), 0.3125);
+    assert_unit(smp_sampler_value(s, UINT64_MAX, 21200));
+    smp_sampler_free(s);
+}
+
+/* n = 2^m points of two coordinates (stride apart) are a (0,m,2)-net: every
+ * box of 2^-a by 2^-(m-a) holds exactly one. */
+static void assert_net(const double *x, const double *y, unsigned stride, unsigned m)
+{
+    uint64_t n = UINT64_C(1) << m;
+    char *hit = malloc(n);
+    for (unsigned a = 0; a <= m; a++) {
+        memset(hit, 0, n);
+        for (uint64_t i = 0; i < n; i++) {
+            uint64_t cx = (uint64_t)(x[i * stride] * (double)(UINT64_C(1) << a));
+            uint64_t cy = (uint64_t)(y[i * stride] * (double)(UINT64_C(1) << (m - a)));
+            uint64_t cell = cx << (m - a) | cy;
+            assert_int_equal(hit[cell], 0);
+            hit[cell] = 1;
+        }
+    }
+    free(hit);
+}
+
+/* Every 1-D interval of width 2^-m holds one of the n = 2^m values. */
+static void assert_strata(const double *x, unsigned stride, unsigned m)
+{
+    uint64_t n = UINT64_C(1) << m;
+    char *hit = calloc(n, 1);
+    for (uint64_t i = 0; i < n; i++) {
+        uint64_t cell = (uint64_t)(x[i * stride] * (double)n);
+        assert_int_equal(hit[cell], 0);
+        hit[cell] = 1;
+    }
+    free(hit);
+}
+
+static void nets_under_every_scramble(void **state)
+{
+    (void)state;
+    enum { M = 12, N = 1 << M };
+    double *buf = malloc(2 * N * sizeof *buf);
+    for (int s = 0; s < SMP_SCRAMBLE_COUNT; s++) {
+        if (s == SMP_SCRAMBLE_SHIFT)
+            continue;   /* a shift mod 1 is not a digital scramble: no net */
+        smp_sampler *smp = make("sobol", 2, 0, (enum smp_scramble)s, 11);
+        for (unsigned m = 1; m <= M; m++) {
+            /* the first 2^m points, and the aligned block after them */
+            assert_int_equal(smp_sampler_fill(smp, 0, UINT64_C(1) << m, buf), SMP_OK);
+            assert_net(buf, buf + 1, 2, m);
+            assert_int_equal(smp_sampler_fill(smp, UINT64_C(1) << m, UINT64_C(1) << m, buf), SMP_OK);
+            assert_net(buf, buf + 1, 2, m);
+        }
+        smp_sampler_free(smp);
+    }
+    free(buf);
+}
+
+/* Every dimension alone is a (0,1)-sequence; spot-check dimensions at both
+ * ends of the table, scrambled by Owen and fastowen too. */
+static void every_dimension_stratifies(void **state)
+{
+    (void)state;
+    enum { M = 10, N = 1 << M };
+    static const unsigned dims[] = { 1, 2, 3, 17, 100, 1000, 5000, 21000, 21199, 21200 };
+    uint64_t col[SMP_SOBOL_COLUMNS];
+    double *x = malloc(N * sizeof *x);
+    for (size_t t = 0; t < sizeof dims / sizeof dims[0]; t++) {
+        smp_sobol_matrix(dims[t], col);
+        for (unsigned i = 0; i < N; i++)
+            x[i] = smp_sobol_sample(col, i);
+        assert_strata(x, 1, M);
+        for (unsigned i = 0; i < N; i++)
+            x[i] = smp_bits_to_unit(smp_owen_scramble64(smp_sobol_bits(col, i), dims[t]));
+        assert_strata(x, 1, M);
+        for (unsigned i = 0; i < N; i++)
+            x[i] = smp_bits_to_unit(smp_fastowen_scramble64(smp_sobol_bits(col, i), dims[t]));
+        assert_strata(x, 1, M);
+    }
+    free(x);
+}
+
+/* Nested scrambles: outputs share as many leading bits as inputs do, and the
+ * first differing bit still differs (each node permutes its two halves). */
+static void assert_nested(uint64_t (*f)(uint64_t, uint64_t), int width)
+{
+    uint64_t r = 0x243f6a8885a308d3u;
+    for (int t = 0; t < 20000; t++) {
+        r = r * 6364136223846793005u + 1442695040888963407u;
+        uint64_t a = r, seed = r >> 17;
+        unsigned k = (unsigned)(r >> 58) % (unsigned)width;   /* shared top bits */
+        uint64_t flip = UINT64_C(1) << (63 - k);
+        r = r * 6364136223846793005u + 1442695040888963407u;
+        uint64_t below = flip - 1;
+        uint64_t b = (a & ~below & ~flip) | ((a & flip) ^ flip) | (r & below);
+        if (width == 32) {
+            a &= ~UINT64_C(0) << 32;
+            b &= ~UINT64_C(0) << 32;
+        }
+        uint64_t fa = f(a, seed), fb = f(b, seed), diff = fa ^ fb;
+        assert_true(diff >> (63 - k) == 1);
+    }
+}
+
+static uint64_t owen32_wide(uint64_t v, uint64_t seed)
+{
+    return (uint64_t)smp_owen_scramble32((uint32_t)(v >> 32), (uint32_t)seed) << 32;
+}
+
+static uint64_t fastowen32_wide(uint64_t v, uint64_t seed)
+{
+    return (uint64_t)smp_fastowen_scramble32((uint32_t)(v >> 32), (uint32_t)seed) << 32;
+}
+
+static void owen_scrambles_are_nested(void **state)
+{
+    (void)state;
+    assert_nested(smp_owen_scramble64, 64);
+    assert_nested(smp_fastowen_scramble64, 64);
+    assert_nested(owen32_wide, 32);
+    assert_nested(fastowen32_wide, 32);
+    /* bit reversal, against a bit-by-bit loop */
+    uint64_t v = 0x0123456789abcdefu, rev = 0;
+    for (int k = 0; k < 64; k++)
+        rev |= ((v >> k) & 1) << (63 - k);
+    assert_true(smp_reverse_bits64(v) == rev);
+    assert_true(smp_reverse_bits32(1u) == 0x80000000u);
+}
+
+/* Owen's coins are fair: over many seeds each of the first levels' bits of
+ * scrambled 0 is set about half the time (4000 seeds: sd 32). */
+static void owen_coins_are_fair(void **state)
+{
+    (void)state;
+    unsigned ones[8] = { 0 };
+    for (uint64_t seed = 0; seed < 4000; seed++) {
+        uint64_t v = smp_owen_scramble64(UINT64_C(5) << 61, seed);
+        for (int k = 0; k < 8; k++)
+            ones[k] += (v >> (63 - k)) & 1;
+    }
+    for (int k = 0; k < 8; k++)
+        assert_true(ones[k] > 1800 && ones[k] < 2200);
+}
+
+/* The Owen cache (16 levels for 2 dimensions, fewer for many) is only a
+ * cache: two samplers with the same seed agree in their common dimensions. */
+static void owen_cache_is_transparent(void **state)
+{
+    (void)state;
+    smp_sampler *few = make("sobol", 2, 0, SMP_SCRAMBLE_OWEN, 5);
+    smp_sampler *many = make("sobol", 600, 0, SMP_SCRAMBLE_OWEN, 5);
+    static const uint64_t idx[] = { 0, 1, 77, 65535, 65536, 123456789, UINT64_C(1) << 32,
+                                    UINT64_C(1) << 52, UINT64_MAX - 1, UINT64_MAX };
+    for (size_t t = 0; t < sizeof idx / sizeof idx[0]; t++)
+        for (unsigned j = 0; j < 2; j++)
+            assert_double_eq(smp_sampler_value(few, idx[t], j), smp_sampler_value(many, idx[t], j));
+    smp_sampler_free(few);
+    smp_sampler_free(many);
+}
+
+/* Values in [0,1) at the extremes and fill == value across carries, for
+ * every scramble; same seed same values, another seed other values. */
+static void extremes_fill_and_seeds(void **state)
+{
+    (void)state;
+    static const uint64_t starts[] = { 0, (UINT64_C(1) << 32) - 50, (UINT64_C(1) << 52) - 50,
+                                       UINT64_MAX - 101 };
+    double buf[100 * 4];
+    for (int s = 0; s < SMP_SCRAMBLE_COUNT; s++) {
+        smp_sampler *a = make("sobol", 4, 0, (enum smp_scramble)s, 3);
+        smp_sampler *b = make("sobol", 4, 0, (enum smp_scramble)s, 3);
+        smp_sampler *c = make("sobol", 4, 0, (enum smp_scramble)s, 4);
+        unsigned differ = 0;
+        for (size_t t = 0; t < 4; t++) {
+            assert_int_equal(smp_sampler_fill(a, starts[t], 100, buf), SMP_OK);
+            for (unsigned k = 0; k < 400; k++) {
+                assert_unit(buf[k]);
+                assert_double_eq(buf[k], smp_sampler_value(b, starts[t] + k / 4, k % 4));
+                differ += buf[k] != smp_sampler_value(c, starts[t] + k / 4, k % 4);
+            }
+        }
+        assert_unit(smp_sampler_value(a, UINT64_MAX, 0));
+        if (s != SMP_SCRAMBLE_NONE)
+            assert_true(differ > 1500);
+        smp_sampler_free(a);
+        smp_sampler_free(b);
+        smp_sampler_free(c);
+    }
+}
+
+/* zerotwo: each pair of dimensions, over its N = 2^m points (and, by random
+ * access, the next aligned block), is a (0,m,2)-net; pairs differ. */
+static void zerotwo_pairs_are_nets(void **state)
+{
+    (void)state;
+    enum { M = 8, N = 1 << M, D = 6 };
+    double buf[N * D];
+    for (int s = 0; s < SMP_SCRAMBLE_COUNT; s++) {
+        if (!(smp_sampler_find("zerotwo")->scrambles & SMP_SCRAMBLE_BIT(s)))
+            continue;
+        smp_sampler *z = make("zerotwo", D, N, (enum smp_scramble)s, 8);
+        for (unsigned k = 0; k < N * D; k++)
+            buf[k] = smp_sampler_value(z, N + k / D, k % D);
+        for (unsigned p = 0; p < D; p += 2)
+            assert_net(buf + p, buf + p + 1, D, M);
+        assert_int_equal(smp_sampler_fill(z, 0, N, buf), SMP_OK);
+        for (unsigned p = 0; p < D; p += 2)
+            assert_net(buf + p, buf + p + 1, D, M);
+        unsigned same = 0;
+        for (unsigned i = 0; i < N; i++)
+            same += buf[i * D] == buf[i * D + 2];
+        assert_true(same < N / 8);
+        smp_sampler_free(z);
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(first_points_by_hand),
+        cmocka_unit_test(last_dimension),
+        cmocka_unit_test(nets_under_every_scramble),
+        cmocka_unit_test(every_dimension_stratifies),
+        cmocka_unit_test(owen_scrambles_are_nested),
+        cmocka_unit_test(owen_coins_are_fair),
+        cmocka_unit_test(owen_cache_is_transparent),
+        cmocka_unit_test(extremes_fill_and_seeds),
+        cmocka_unit_test(zerotwo_pairs_are_nets),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
