@@ -16,37 +16,12 @@ uint32_t smp_reverse_bits32(uint32_t v)
 
 uint64_t smp_reverse_bits64(uint64_t v)
 {
-    return (uint64_t)smp_reverse_bits32((uint32_t)v) << 32 | smp_reverse_bits32((uint32_t)(v >> 32));
+    return smp_reverse64_inline(v);
 }
 
 uint64_t smp_owen_key64(uint64_t seed)
 {
     return smp_mix64(seed + 0x9e3779b97f4a7c15u);
-}
-
-/*
- * Owen's scramble flips bit k of v by a fair coin chosen by the node, the
- * k-1 bits above it.  A node's prefix is some q ending in a set bit (or
- * empty) followed by z zeros; its coin is bit 63-|q|-z of one hash of q.
- * The pairs (q, z) name every node once, so all coins are independent, and a
- * value costs one hash per run: popcount(v) + 1 hashes.
- */
-uint64_t smp_owen_flips64(uint64_t v, uint64_t key, unsigned len)
-{
-    uint64_t flips = 0;
-    while (len < 64) {
-        /* the node q (the top len bits of v), marked by a leading 1 */
-        uint64_t q = len ? (v >> (64 - len)) | (UINT64_C(1) << len) : 1;
-        uint64_t coins = smp_mix64(q ^ key);
-        uint64_t open = ~UINT64_C(0) >> len, rest = v & open;
-        if (!rest)
-            return flips | (coins & open);
-        /* this run covers the zeros down to and including the next set bit */
-        unsigned b = smp_top_bit64(rest);
-        flips |= coins & open & ~((UINT64_C(1) << b) - 1);
-        len = 64 - b;
-    }
-    return flips;
 }
 
 uint64_t smp_owen_scramble64(uint64_t v, uint64_t seed)
@@ -76,14 +51,9 @@ uint32_t smp_fastowen_scramble32(uint32_t v, uint32_t seed)
     return smp_reverse_bits32(x);
 }
 
-/* The same on 64 bits, with even constants of our own and a mixed seed. */
+/* The same on 64 bits, with even constants of our own (owen.h). */
 uint64_t smp_fastowen_scramble64(uint64_t v, uint64_t seed)
 {
-    uint64_t x = smp_reverse_bits64(v), k = smp_mix64(seed);
-    x ^= x * 0xbf58476d1ce4e5b8u;
-    x += seed;
-    x *= k | 1u;
-    x ^= x * 0x94d049bb133111eau;
-    x ^= x * 0xd6e8feb86659fd92u;
-    return smp_reverse_bits64(x);
+    uint64_t x = smp_fastowen_reversed64(smp_reverse64_inline(v), seed, smp_mix64(seed) | 1u);
+    return smp_reverse64_inline(x);
 }

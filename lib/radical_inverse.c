@@ -30,6 +30,9 @@ void smp_radix_init(struct smp_radix *r, unsigned base)
         r->head++;
     }
     r->head_scale = (double)bj;
+    double c = 134217729.0 * r->head_scale;
+    r->hs_hi = c - (c - r->head_scale);
+    r->hs_lo = r->head_scale - r->hs_hi;
     uint64_t w = 1;
     for (unsigned k = r->digits; k > r->head; k--) {
         r->weight[k - 1] = w;
@@ -65,7 +68,7 @@ double smp_radical_inverse(unsigned base, uint64_t i)
     if (base == 2) {
         /* the mirrored bits are the 64-bit fraction: head 53 bits, tail 11 */
         uint64_t rev = smp_reverse_bits64(i);
-        /* (what smp_radix_value computes for base 2, without the fma) */
+        /* what smp_radix_value computes for base 2: the remainder is 0 */
         double v = (double)(rev >> 11) * 0x1p-53 + (double)(rev & 0x7ff) * 0x1p-64;
         return v < SMP_ONE_MINUS_EPSILON ? v : SMP_ONE_MINUS_EPSILON;
     }

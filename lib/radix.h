@@ -7,12 +7,11 @@
  * tail = sum d_k b^(D-k) < b^(D-J) <= b^2 2^11.  The value is head / b^J,
  * one correctly rounded division, when the tail is zero (every unscrambled
  * index below b^J, i.e. below 2^53 in base 2); otherwise that quotient plus
- * (exact remainder + tail / b^(D-J)) / b^J, rounded once more: within about
- * half an ulp and a tiny fraction more of the exact D-digit sum. */
+ * (exact remainder + tail / b^(D-J)) / b^J, rounded once more: within half an
+ * ulp and a tiny fraction more of the exact D-digit sum. */
 #ifndef SMP_RADIX_H
 #define SMP_RADIX_H
 
-#include <math.h>
 #include <stdint.h>
 
 #include "sampling.h"
@@ -25,22 +24,43 @@ struct smp_radix {
     unsigned head;              /* J */
     double head_scale;          /* b^J */
     double tail_scale;          /* b^(D-J) */
+    double hs_hi, hs_lo;        /* b^J split in two 26-bit halves (Veltkamp) */
     uint64_t weight[SMP_RADIX_MAX_DIGITS]; /* weight of position k at [k-1] */
 };
 
 /* base in 2 .. 65535. */
 void smp_radix_init(struct smp_radix *r, unsigned base);
 
-static inline double smp_radix_value(const struct smp_radix *r, uint64_t head, uint64_t tail)
+/* head - q b^J exactly, for q = RN(head / b^J): the remainder of a correctly
+ * rounded division is a double; Dekker's two-product (Veltkamp splits, b^J's
+ * split once in hs_hi, hs_lo) finds it with no fma, the same on every IEEE
+ * platform (C11 mode: no contraction). */
+static inline double smp_radix_remainder(double head, double q, double hs, double hs_hi,
+                                         double hs_lo)
 {
-    double q = (double)head / r->head_scale;
+    double c = 134217729.0 * q, q_hi = c - (c - q), q_lo = q - q_hi;
+    double p = q * hs;
+    double err = ((q_hi * hs_hi - p) + q_hi * hs_lo + q_lo * hs_hi) + q_lo * hs_lo;
+    return (head - p) - err;
+}
+
+/* The value from the two sums (see above); scalars so loops keep them in
+ * registers.  ts is b^(D-J). */
+static inline double smp_radix_value_of(uint64_t head, uint64_t tail, double hs, double ts,
+                                        double hs_hi, double hs_lo)
+{
+    double h = (double)(int64_t)head;   /* exact: head < 2^53 */
+    double q = h / hs;
     if (tail) {
-        /* head - q b^J is exact (the remainder of a correctly rounded
-         * division): the tail corrects q with one more rounding */
-        double rem = fma(-q, r->head_scale, (double)head);
-        q += (rem + (double)tail / r->tail_scale) / r->head_scale;
+        double rem = smp_radix_remainder(h, q, hs, hs_hi, hs_lo);
+        q += (rem + (double)(int64_t)tail / ts) / hs;
     }
     return q < SMP_ONE_MINUS_EPSILON ? q : SMP_ONE_MINUS_EPSILON;
+}
+
+static inline double smp_radix_value(const struct smp_radix *r, uint64_t head, uint64_t tail)
+{
+    return smp_radix_value_of(head, tail, r->head_scale, r->tail_scale, r->hs_hi, r->hs_lo);
 }
 
 /* Adds digit value d at position k (1-based) to the head or tail sums. */

@@ -17,6 +17,10 @@ struct halton_dim {
     uint16_t *perm;          /* MAP_PERM: digits * base entries */
     uint64_t owen_seed;
     double shift;            /* Cranley-Patterson offset, 0 when unshifted */
+    /* The batch path's lowest digits taken together: i mod low_count, with
+     * low_count = b^low_digits <= 256, and their head sums (b <= 256 only). */
+    unsigned low_digits, low_count;
+    uint64_t *low_head;
 };
 
 struct halton_state {
@@ -33,6 +37,34 @@ struct halton_kind {
     int folded;
 };
 
+static inline uint64_t mapped_digit(const struct halton_dim *hd, enum digit_map map,
+                                    unsigned k, unsigned d);
+
+/* The head sums of every combination of the lowest digits (small bases):
+ * the batch path's inner loop then runs over b^L indices with one look-up. */
+static int build_low_digits(struct halton_dim *hd, enum digit_map map)
+{
+    unsigned b = hd->r.base;
+    hd->low_digits = 1;
+    hd->low_count = b;
+    if (b > 256)
+        return SMP_OK;
+    while (hd->low_count * b <= 256) {
+        hd->low_count *= b;
+        hd->low_digits++;
+    }
+    hd->low_head = malloc(hd->low_count * sizeof *hd->low_head);
+    if (!hd->low_head)
+        return SMP_ENOMEM;
+    for (unsigned v = 0; v < hd->low_count; v++) {
+        uint64_t head = 0, tail = 0;
+        for (unsigned k = 1, u = v; k <= hd->low_digits; k++, u /= b)
+            smp_radix_add(&hd->r, k, mapped_digit(hd, map, k, u % b), &head, &tail);
+        hd->low_head[v] = head;
+    }
+    return SMP_OK;
+}
+
 static int halton_dim_init(struct halton_dim *hd, unsigned base, enum digit_map map,
                            uint64_t seed, unsigned j, int shifted)
 {
@@ -40,15 +72,16 @@ static int halton_dim_init(struct halton_dim *hd, unsigned base, enum digit_map 
     if (shifted)
         hd->shift = smp_unit_from_bits(smp_hash3(seed, j, 0x7368696674u));
     hd->owen_seed = smp_hash3(seed, j, 0x6f77656eu);
-    if (map != MAP_PERM)
-        return SMP_OK;
-    hd->perm = malloc((size_t)hd->r.digits * base * sizeof *hd->perm);
-    if (!hd->perm)
-        return SMP_ENOMEM;
-    /* an independent random permutation per (dimension, digit position) */
-    for (unsigned k = 0; k < hd->r.digits; k++)
-        smp_digit_permutation(base, smp_hash3(seed, j, 0x7065726du), k, hd->perm + (size_t)k * base);
-    return SMP_OK;
+    if (map == MAP_PERM) {
+        hd->perm = malloc((size_t)hd->r.digits * base * sizeof *hd->perm);
+        if (!hd->perm)
+            return SMP_ENOMEM;
+        /* an independent random permutation per (dimension, digit position) */
+        for (unsigned k = 0; k < hd->r.digits; k++)
+            smp_digit_permutation(base, smp_hash3(seed, j, 0x7065726du), k,
+                                  hd->perm + (size_t)k * base);
+    }
+    return map == MAP_OWEN ? SMP_OK : build_low_digits(hd, map);
 }
 
 static int halton_init_kind(smp_sampler *s, struct halton_kind kind)
@@ -157,16 +190,47 @@ static void odometer_step(struct odometer *od, const struct halton_dim *hd, enum
     }
 }
 
+/* The low digits' head sum for their combined value v (0 .. low_count-1). */
+static inline uint64_t low_sum(const struct halton_dim *hd, const uint16_t *perm1, uint64_t w1,
+                               unsigned v)
+{
+    if (hd->low_head)
+        return hd->low_head[v];
+    return (perm1 ? perm1[v] : v) * w1;
+}
+
+/* The batch path: the lowest digits run through their values with one
+ * look-up a point; the odometer carries at the end of each run. */
 static void fill_radix_dim(const struct halton_state *st, const struct halton_dim *hd,
                            uint64_t start, uint64_t count, double *out)
 {
+    const struct smp_radix *r = &hd->r;
+    const uint16_t *perm1 = st->map == MAP_PERM ? hd->perm : NULL; /* else identity */
+    unsigned stride = st->dims, L = hd->low_digits, B = hd->low_count;
+    uint64_t w1 = r->weight[0];
+    double hs = r->head_scale, ts = r->tail_scale, hs_hi = r->hs_hi, hs_lo = r->hs_lo;
+    double shift = hd->shift;
     struct odometer od;
-    enum digit_map map = st->map;
-    odometer_start(&od, hd, map, start);
-    for (uint64_t n = 0; n < count; n++, out += st->dims) {
-        *out = shifted(smp_radix_value(&hd->r, od.head, od.tail), hd->shift);
-        if (n + 1 < count)
-            odometer_step(&od, hd, map);
+    odometer_start(&od, hd, st->map, start);
+    for (uint64_t n = 0; n < count;) {
+        unsigned v = 0;
+        for (unsigned k = L; k >= 1; k--)
+            v = v * r->base + od.digit[k - 1];
+        uint64_t others = od.head - low_sum(hd, perm1, w1, v);
+        uint64_t run = B - v < count - n ? B - v : count - n;
+        double *o = out + n * stride;
+        for (uint64_t k = 0; k < run; k++, o += stride) {
+            uint64_t head = others + low_sum(hd, perm1, w1, v + (unsigned)k);
+            *o = shifted(smp_radix_value_of(head, od.tail, hs, ts, hs_hi, hs_lo), shift);
+        }
+        n += run;
+        if (n < count) {
+            /* the low digits at b-1, then one step carries them all */
+            for (unsigned k = 1; k <= L; k++)
+                od.digit[k - 1] = r->base - 1;
+            od.head = others + low_sum(hd, perm1, w1, B - 1);
+            odometer_step(&od, hd, st->map);
+        }
     }
 }
 
@@ -189,8 +253,10 @@ static void halton_fini(smp_sampler *s)
     struct halton_state *st = s->state;
     if (!st)
         return;
-    for (unsigned j = 0; j < st->dims; j++)
+    for (unsigned j = 0; j < st->dims; j++) {
         free(st->d[j].perm);
+        free(st->d[j].low_head);
+    }
     free(st);
 }
 

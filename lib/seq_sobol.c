@@ -11,8 +11,10 @@
 struct sobol_dim {
     uint64_t col[SMP_SOBOL_COLUMNS];
     uint64_t step[SMP_SOBOL_COLUMNS]; /* col[0] ^ .. ^ col[k]: from i to i+1 */
+    uint64_t rstep[SMP_SOBOL_COLUMNS];/* the same bit-reversed, for fastowen */
     uint64_t key;                     /* shift, xor mask, or scramble seed */
-    uint64_t *owen_top;               /* Owen flips of the top owen_levels bits */
+    uint64_t mul;                     /* fastowen's odd multiplier */
+    uint64_t *owen_top;               /* Owen flips given the top owen_levels bits */
 };
 
 struct sobol_state {
@@ -21,8 +23,9 @@ struct sobol_state {
     struct sobol_dim d[];
 };
 
-/* Owen flips of the top bits are cached per dimension: 2^L words, L <= 16,
- * within about 8 MiB in all (a cache of smp_owen_scramble64, same bits). */
+/* Owen's flips of every value whose set bits lie in its top L bits are
+ * cached per dimension: 2^L words, L <= 16, within 8 MiB in all (a cache of
+ * smp_owen_scramble64: the same bits). */
 static unsigned owen_levels_for(unsigned dims)
 {
     unsigned levels = 16;
@@ -38,7 +41,7 @@ static int build_owen_top(struct sobol_dim *sd, unsigned levels)
     if (!sd->owen_top)
         return SMP_ENOMEM;
     for (size_t t = 0; t < n; t++) {
-        uint64_t v = levels ? (uint64_t)t << (64 - levels) : 0;
+        uint64_t v = (uint64_t)t << (64 - levels);
         sd->owen_top[t] = smp_owen_flips64(v, sd->key, 0);
     }
     return SMP_OK;
@@ -49,10 +52,13 @@ static int build_dim(struct sobol_state *st, unsigned j, unsigned sobol_dim, uin
     struct sobol_dim *sd = &st->d[j];
     smp_sobol_matrix(sobol_dim, sd->col);
     uint64_t acc = 0;
-    for (unsigned k = 0; k < SMP_SOBOL_COLUMNS; k++)
+    for (unsigned k = 0; k < SMP_SOBOL_COLUMNS; k++) {
         sd->step[k] = acc ^= sd->col[k];
+        sd->rstep[k] = smp_reverse_bits64(acc);
+    }
     sd->key = smp_hash3(seed, j, 0x736f626f6cu);
-    if (st->scramble == SMP_SCRAMBLE_OWEN) {
+    sd->mul = smp_mix64(sd->key) | 1u;
+    if (st->scramble == SMP_SCRAMBLE_OWEN && st->owen_levels > 0) {
         sd->key = smp_owen_key64(sd->key);
         return build_owen_top(sd, st->owen_levels);
     }
@@ -86,15 +92,17 @@ static int sobol_state_new(smp_sampler *s, unsigned count, unsigned (*dim_of)(un
     return SMP_OK;
 }
 
-static uint64_t owen_cached(const struct sobol_dim *sd, unsigned levels, uint64_t x)
+/* The cached flips; below the top L bits, the cached run ends at the first
+ * set bit and the runs after it are hashed. */
+static inline uint64_t owen_cached(const struct sobol_dim *sd, unsigned levels, uint64_t x)
 {
-    uint64_t flips = sd->owen_top[levels ? x >> (64 - levels) : 0];
-    uint64_t rest = levels ? x & (~UINT64_C(0) >> levels) : x;
+    if (levels == 0)
+        return x ^ smp_owen_flips64(x, sd->key, 0);
+    uint64_t flips = sd->owen_top[x >> (64 - levels)];
+    uint64_t rest = x & (~UINT64_C(0) >> levels);
     if (rest) {
-        /* the cached run ends at rest's top bit; hash the runs below it */
         unsigned b = smp_top_bit64(rest);
-        flips &= ~((UINT64_C(1) << b) - 1);
-        flips |= smp_owen_flips64(x, sd->key, 64 - b);
+        flips = (flips & ~((UINT64_C(1) << b) - 1)) | smp_owen_flips64(x, sd->key, 64 - b);
     }
     return x ^ flips;
 }
@@ -106,7 +114,8 @@ static inline uint64_t scramble_bits(const struct sobol_state *st, const struct 
     case SMP_SCRAMBLE_SHIFT: return x + sd->key;   /* Cranley-Patterson mod 1 */
     case SMP_SCRAMBLE_XOR: return x ^ sd->key;     /* random digital shift */
     case SMP_SCRAMBLE_OWEN: return owen_cached(sd, st->owen_levels, x);
-    case SMP_SCRAMBLE_FASTOWEN: return smp_fastowen_scramble64(x, sd->key);
+    case SMP_SCRAMBLE_FASTOWEN:
+        return smp_reverse_bits64(smp_fastowen_reversed64(smp_reverse_bits64(x), sd->key, sd->mul));
     default: return x;
     }
 }
@@ -127,24 +136,61 @@ static double sobol_value(const smp_sampler *s, uint64_t i, unsigned dim)
     if (dim >= st->dims)
         return 0.0;
     const struct sobol_dim *sd = &st->d[dim];
-    return smp_bits_to_unit(scramble_bits(st, sd, smp_sobol_bits(sd->col, i)));
+    return smp_bits_to_unit_inline(scramble_bits(st, sd, smp_sobol_bits(sd->col, i)));
 }
 
-/* Consecutive indices: i -> i+1 flips bits 0 .. ctz(i+1), one XOR a point. */
+/* Consecutive indices: i -> i+1 flips bits 0 .. ctz(i+1), one XOR a point;
+ * one loop per scramble so the branch leaves the loop. */
+static inline void fill_dim(const struct sobol_state *st, const struct sobol_dim *sd,
+                            enum smp_scramble sc, uint64_t i, uint64_t count, double *o)
+{
+    uint64_t x = smp_sobol_bits(sd->col, i);
+    for (uint64_t n = 0; n < count; n++, o += st->dims) {
+        uint64_t y = sc == SMP_SCRAMBLE_SHIFT ? x + sd->key
+                   : sc == SMP_SCRAMBLE_XOR ? x ^ sd->key
+                   : sc == SMP_SCRAMBLE_OWEN ? owen_cached(sd, st->owen_levels, x) : x;
+        *o = smp_bits_to_unit_inline(y);
+        if (++i)
+            x ^= sd->step[smp_low_bit64(i)];
+    }
+}
+
+/* fastowen hashes the bit-reversed value: keep the reversed value instead. */
+static void fill_dim_fastowen(const struct sobol_state *st, const struct sobol_dim *sd,
+                              uint64_t i, uint64_t count, double *o)
+{
+    uint64_t xr = smp_reverse_bits64(smp_sobol_bits(sd->col, i));
+    for (uint64_t n = 0; n < count; n++, o += st->dims) {
+        uint64_t y = smp_reverse64_inline(smp_fastowen_reversed64(xr, sd->key, sd->mul));
+        *o = smp_bits_to_unit_inline(y);
+        if (++i)
+            xr ^= sd->rstep[smp_low_bit64(i)];
+    }
+}
+
+/* Points in chunks, every dimension of a chunk while it is in cache. */
+enum { FILL_CHUNK = 512 };
+
+static void fill_chunk(const struct sobol_state *st, uint64_t start, uint64_t count, double *out)
+{
+    for (unsigned j = 0; j < st->dims; j++) {
+        const struct sobol_dim *sd = &st->d[j];
+        switch (st->scramble) {
+        case SMP_SCRAMBLE_SHIFT: fill_dim(st, sd, SMP_SCRAMBLE_SHIFT, start, count, out + j); break;
+        case SMP_SCRAMBLE_XOR: fill_dim(st, sd, SMP_SCRAMBLE_XOR, start, count, out + j); break;
+        case SMP_SCRAMBLE_OWEN: fill_dim(st, sd, SMP_SCRAMBLE_OWEN, start, count, out + j); break;
+        case SMP_SCRAMBLE_FASTOWEN: fill_dim_fastowen(st, sd, start, count, out + j); break;
+        default: fill_dim(st, sd, SMP_SCRAMBLE_NONE, start, count, out + j); break;
+        }
+    }
+}
+
 static void sobol_fill(const smp_sampler *s, uint64_t start, uint64_t count, double *out)
 {
     const struct sobol_state *st = s->state;
-    unsigned dims = st->dims;
-    for (unsigned j = 0; j < dims; j++) {
-        const struct sobol_dim *sd = &st->d[j];
-        uint64_t x = smp_sobol_bits(sd->col, start), i = start;
-        double *o = out + j;
-        for (uint64_t n = 0; n < count; n++, o += dims) {
-            *o = smp_bits_to_unit(scramble_bits(st, sd, x));
-            i++;
-            if (i)
-                x ^= sd->step[smp_low_bit64(i)];
-        }
+    for (uint64_t done = 0; done < count; done += FILL_CHUNK) {
+        uint64_t n = count - done < FILL_CHUNK ? count - done : FILL_CHUNK;
+        fill_chunk(st, start + done, n, out + done * st->dims);
     }
 }
 
@@ -223,7 +269,7 @@ static double zerotwo_value(const smp_sampler *s, uint64_t i, unsigned dim)
     uint64_t key = smp_hash3(s->params.seed, dim >> 1, block);
     uint64_t j = (block << m) | shuffle_index(low, m, key);
     const struct sobol_dim *sd = &st->d[dim];
-    return smp_bits_to_unit(scramble_bits(st, sd, smp_sobol_bits(sd->col, j)));
+    return smp_bits_to_unit_inline(scramble_bits(st, sd, smp_sobol_bits(sd->col, j)));
 }
 
 static void zerotwo_fini(smp_sampler *s)

@@ -41,7 +41,7 @@ uint64_t smp_sobol_bits(const uint64_t col[SMP_SOBOL_COLUMNS], uint64_t i)
 
 double smp_bits_to_unit(uint64_t bits)
 {
-    return (double)(bits >> 11) * 0x1p-53;
+    return smp_bits_to_unit_inline(bits);
 }
 
 double smp_sobol_sample(const uint64_t col[SMP_SOBOL_COLUMNS], uint64_t i)
