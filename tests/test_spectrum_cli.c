@@ -1,6 +1,7 @@
 /* spectrum end to end: usage and data errors, no partial output, radial
  * columns of known spectra, the same bytes whatever the thread count. */
 #include "check.h"
+#include "imageio.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -229,6 +230,74 @@ static void nufft_option_agrees_with_exact(void **state)
         assert_close(p[r], q[r], 1e-8 * (1 + q[r]));
 }
 
+/* -o: EXR holds the raw power, DC in the centre, y frequency up. */
+static void picture_outputs(void **state)
+{
+    (void)state;
+    char exr[600], png[600];
+    snprintf(exr, sizeof exr, "%s/grid.exr", dir);
+    snprintf(png, sizeof png, "%s/grid.png", dir);
+    assert_int_equal(run_tool(out, err, "spectrum -r 40 -o '%s' '%s'", exr, grid), 0);
+    struct image im;
+    char msg[512];
+    assert_int_equal(image_read(exr, &im, msg, sizeof msg), 0);
+    assert_int_equal(im.w, 40);
+    assert_int_equal(im.h, 40);
+    for (int row = 0; row < 40; row++)
+        for (int a = 0; a < 40; a++) {
+            long u = a - 20, v = 39 - row - 20;
+            int peak = u % 16 == 0 && v % 16 == 0;
+            assert_close(im.px[(size_t)row * 40 + a], peak ? 256.0 : 0.0, 1e-4);
+        }
+    image_free(&im);
+    assert_int_equal(run_tool(out, err, "spectrum -r 40 --nodc -o '%s' --radial - '%s'", png, grid), 0);
+    assert_int_equal(image_read(png, &im, msg, sizeof msg), 0);
+    assert_int_equal(im.w, 40);
+    assert_close(im.px[(size_t)19 * 40 * im.c + 20 * im.c], 0.0, 1e-6);   /* DC removed: black */
+    image_free(&im);
+    /* a failing run leaves neither output */
+    char ex2[600], rad2[600];
+    snprintf(ex2, sizeof ex2, "%s/never.exr", dir);
+    snprintf(rad2, sizeof rad2, "%s/never.txt", dir);
+    assert_int_equal(run_tool(out, err, "spectrum -o '%s' --radial '%s' --dims 0,7 '%s'", ex2, rad2, grid), 1);
+    assert_int_equal(access(ex2, F_OK), -1);
+    assert_int_equal(access(rad2, F_OK), -1);
+}
+
+/* --image: a cosine of (5, 3) cycles has exactly two peaks of w h / 4. */
+static void image_spectrum_of_a_cosine(void **state)
+{
+    (void)state;
+    char img[600], spec[600], msg[512];
+    snprintf(img, sizeof img, "%s/cos.exr", dir);
+    snprintf(spec, sizeof spec, "%s/cos-spec.exr", dir);
+    struct image im;
+    int w = 48, h = 30;
+    assert_int_equal(image_alloc(&im, w, h, 1), 0);
+    for (int b = 0; b < h; b++)
+        for (int a = 0; a < w; a++)
+            im.px[b * w + a] = (float)cos(2 * 3.14159265358979323846 * (5.0 * a / w + 3.0 * b / h));
+    FILE *fp = fopen(img, "wb");
+    assert_int_equal(image_write(fp, img, &im, msg, sizeof msg), 0);
+    fclose(fp);
+    image_free(&im);
+    assert_int_equal(run_tool(out, err, "spectrum --image '%s' -o '%s'", img, spec), 0);
+    assert_int_equal(image_read(spec, &im, msg, sizeof msg), 0);
+    assert_int_equal(im.w, w);
+    assert_int_equal(im.h, h);
+    for (int row = 0; row < h; row++)
+        for (int a = 0; a < w; a++) {
+            long u = a - w / 2, v = (h - 1 - row) - h / 2;
+            int peak = (u == 5 && v == 3) || (u == -5 && v == -3);
+            assert_close(im.px[row * w + a], peak ? w * h / 4.0 : 0.0, 1e-3);
+        }
+    image_free(&im);
+    assert_int_equal(run_tool(out, err, "spectrum --image '%s' --radial -", img), 1);
+    assert_one_line();
+    assert_int_equal(run_tool(out, err, "spectrum --image '%s/nosuch.exr'", dir), 1);
+    assert_one_line();
+}
+
 static void help_and_version(void **state)
 {
     (void)state;
@@ -248,6 +317,8 @@ int main(void)
         cmocka_unit_test(same_bytes_whatever_the_threads),
         cmocka_unit_test(white_noise_and_other_dimensions),
         cmocka_unit_test(nufft_option_agrees_with_exact),
+        cmocka_unit_test(picture_outputs),
+        cmocka_unit_test(image_spectrum_of_a_cosine),
         cmocka_unit_test(help_and_version),
     };
     return cmocka_run_group_tests(tests, setup, teardown);

@@ -392,36 +392,3 @@ int main(int argc, char **argv)
     free(sp.power);
     return 0;
 }
-
-/* Until tools/common/imageio.c lands: weak stand-ins, replaced at link time
- * by the real implementation. */
-__attribute__((weak)) int image_read(const char *path, struct image *im, char *err, size_t errlen)
-{
-    (void)im;
-    snprintf(err, errlen, "%s: image reading is not available in this build", path);
-    return -1;
-}
-
-__attribute__((weak)) int image_write(FILE *fp, const char *path, const struct image *im,
-                                      char *err, size_t errlen)
-{
-    (void)fp;
-    (void)im;
-    snprintf(err, errlen, "%s: image writing is not available in this build", path);
-    return -1;
-}
-
-__attribute__((weak)) int image_alloc(struct image *im, int w, int h, int c)
-{
-    im->w = w;
-    im->h = h;
-    im->c = c;
-    im->px = calloc((size_t)w * (size_t)h * (size_t)c, sizeof *im->px);
-    return im->px ? 0 : -1;
-}
-
-__attribute__((weak)) void image_free(struct image *im)
-{
-    free(im->px);
-    im->px = NULL;
-}
