@@ -168,6 +168,14 @@ static void radial_of_a_grid(void **state)
     assert_int_equal(read_columns(f, p, a, 64), 26);
     assert_double_eq(p[0], 0);
     assert_close(f[16], 1.0, 1e-15);   /* 16 / sqrt(256) */
+    /* --fmax alone: integer frequencies -F..F; with -r: step F / (res/2) */
+    assert_int_equal(run_tool(out, err, "spectrum --fmax 10 '%s'", grid), 0);
+    assert_int_equal(read_columns(f, p, NULL, 64), 11);
+    assert_double_eq(f[10], 10);
+    assert_int_equal(run_tool(out, err, "spectrum -r 80 --fmax 20 '%s'", grid), 0);
+    assert_int_equal(read_columns(f, p, NULL, 64), 41);
+    assert_double_eq(f[1], 0.5);
+    assert_true(p[32] > 1);   /* f = 16: the grid's ring */
 }
 
 static void same_bytes_whatever_the_threads(void **state)

@@ -173,6 +173,8 @@ static void choose_window(struct opts *o, const struct ps_list *list, struct spe
         res = 2 * (unsigned)floor(o->fmax) + 1;
     if (!res) /* PSA and UTK: about 10 N^(1/dims) frequencies across */
         res = 2 * (unsigned)lround(5 * pow((double)sp->n, 1.0 / sp->dim));
+    if (!o->res && !o->fmax && sp->dim == 1 && res > 16384)
+        res = 16384;   /* 1-D: N * res work, no faster path */
     if (res < 2)
         res = 2;
     double cells = pow((double)res, sp->dim);
@@ -343,9 +345,10 @@ static FILE *write_radial(const struct opts *o, const struct spectrum *sp)
     int rc = smp_spectrum_radial(sp->power, sp->res, sp->dim, nr, mean, anis, NULL);
     if (rc != SMP_OK)
         cli_data_error("radial average: %s", smp_strerror(rc));
-    double unit = o->normalize ? sp->step / sqrt((double)sp->n) : sp->step;
+    /* PSA's frequency unit: N^(1/D), the mean spacing's inverse (sqrt(N) in 2-D) */
+    double unit = o->normalize ? sp->step / pow((double)sp->n, 1.0 / sp->dim) : sp->step;
     FILE *fp = cli_output_open(o->radial);
-    fprintf(fp, "# frequency%s power%s\n", o->normalize ? "/sqrt(N)" : "",
+    fprintf(fp, "# frequency%s power%s\n", o->normalize ? "/N^(1/D)" : "",
             o->anisotropy ? " anisotropy_dB" : "");
     for (size_t r = 0; r < nr; r++) {
         char f[32], p[32], a[32];
