@@ -2,7 +2,8 @@
  * of the NUFFT, median of several runs; and the NUFFT's measured error.
  *   bench_spectrum direct N RES THREADS RUNS
  *   bench_spectrum nufft  N RES TOL RUNS
- *   bench_spectrum nufft-error N RES TOL     (relative l2 error vs exact) */
+ *   bench_spectrum nufft-error N RES TOL     (relative l2 error vs exact)
+ * Prints the median wall time and the median process CPU time. */
 #include <pthread.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -13,12 +14,15 @@
 
 #include "sampling.h"
 
-static double now(void)
+static double clock_of(clockid_t id)
 {
     struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
+    clock_gettime(id, &t);
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
+
+static double now(void) { return clock_of(CLOCK_MONOTONIC); }
+static double cpu(void) { return clock_of(CLOCK_PROCESS_CPUTIME_ID); }
 
 static double *uniform_points(size_t n)
 {
@@ -85,8 +89,9 @@ int main(int argc, char **argv)
         return 0;
     }
     int runs = argc > 5 ? atoi(argv[5]) : 5;
-    double t[32];
+    double t[32], c[32];
     for (int r = 0; r < runs && r < 32; r++) {
+        double c0 = cpu();
         if (!strcmp(argv[1], "direct")) {
             t[r] = run_direct(x, n, res, (unsigned)atoi(argv[4]), p);
         } else {
@@ -95,8 +100,10 @@ int main(int argc, char **argv)
             smp_periodogram2_nufft(x, n, 2, 0, 1, &w, atof(argv[4]), p);
             t[r] = now() - t0;
         }
+        c[r] = cpu() - c0;
     }
     qsort(t, (size_t)runs, sizeof *t, cmp);
-    printf("%.3f\n", t[runs / 2]);
+    qsort(c, (size_t)runs, sizeof *c, cmp);
+    printf("%.3f (cpu %.3f)\n", t[runs / 2], c[runs / 2]);
     return 0;
 }

@@ -5,8 +5,8 @@
 BIN=$1 BENCHBIN=$2
 B=$BENCHBIN/bench_spectrum
 RUNS=${RUNS:-5}
-printf '%-52s %10s\n' "case" "seconds"
-row() { printf '%-52s %10s\n' "$1" "$2"; }
+printf '%-52s %s\n' "case" "seconds, median wall (CPU)"
+row() { printf '%-52s %s\n' "$1" "$2"; }
 row "libsampling exact, N=4096, 640x640, 2 threads" "$($B direct 4096 640 2 $RUNS)"
 row "libsampling exact, N=4096, 640x640, 1 thread" "$($B direct 4096 640 1 $RUNS)"
 row "libsampling NUFFT, N=1e5, 3162x3162, tol 1e-6" "$($B nufft 100000 3162 1e-6 3)"
@@ -19,6 +19,7 @@ t0=$(date +%s.%N)
 "$BIN/spectrum" -q -r 640 --anisotropy --radial bench/out/spectrum_radial.txt bench/out/spectrum_pts.txt
 t1=$(date +%s.%N)
 row "spectrum tool end to end (read text, radial), N=4096" "$(echo "$t1 $t0" | awk '{ printf "%.3f", $1 - $2 }')"
+echo "UTK: not installed here; the issue's figures for this machine: exact direct sum 152 s, FFTW path 0.2 s (snaps points to a grid)"
 python3 - <<'PY'
 import time, statistics
 try:
@@ -26,10 +27,11 @@ try:
 except ImportError:
     print("numpy: not importable, peer skipped"); raise SystemExit
 def med(f, k=3):
-    ts = []
+    ts, cs = [], []
     for _ in range(k):
-        t0 = time.perf_counter(); f(); ts.append(time.perf_counter() - t0)
-    return statistics.median(ts)
+        t0, c0 = time.perf_counter(), time.process_time(); f()
+        ts.append(time.perf_counter() - t0); cs.append(time.process_time() - c0)
+    return "%.3f (cpu %.3f)" % (statistics.median(ts), statistics.median(cs))
 rng = np.random.default_rng(1)
 x = rng.random((4096, 2)); f = np.arange(-320, 320)
 def direct():
@@ -37,7 +39,7 @@ def direct():
     ey = np.exp(-2j * np.pi * np.outer(x[:, 1], f))
     s = ey.T @ ex                                        # K x K, complex BLAS
     return (s.real**2 + s.imag**2) / len(x)
-print("%-52s %10.3f" % ("numpy exact (complex BLAS), N=4096, 640x640", med(direct)))
+print("%-52s %s" % ("numpy exact (complex BLAS), N=4096, 640x640", med(direct)))
 try:
     import finufft
 except ImportError:
@@ -48,5 +50,5 @@ c = np.ones(100000, dtype=np.complex128)
 for nt in (1, 2):
     for eps in (1e-6, 1e-9):
         t = med(lambda: finufft.nufft2d1(y0, y1, c, (3162, 3162), eps=eps, nthreads=nt))
-        print("%-52s %10.3f" % ("FINUFFT nufft2d1, N=1e5, 3162^2, eps %g, %d thr" % (eps, nt), t))
+        print("%-52s %s" % ("FINUFFT nufft2d1, N=1e5, 3162^2, eps %g, %d thr" % (eps, nt), t))
 PY
