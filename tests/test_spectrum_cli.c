@@ -79,7 +79,7 @@ static void usage_errors_exit_2_with_one_line(void **state)
     const char *bad[] = {
         "-r 1", "-r abc", "-r", "--frobnicate", "-o x.txt", "--dims 1,2,3,4", "--dims a",
         "--dims 1,", "--tol 1", "--fmax -1", "-j 999", "--image a.png GRID", "--dims 0 -o x.exr GRID",
-        "--anisotropy -o x.exr GRID", "--filter box", "GRID.unknownext",
+        "--anisotropy -o x.exr GRID", "--filter box", "GRID.unknownext", "--image x.exr -r 64",
     };
     for (size_t k = 0; k < sizeof bad / sizeof *bad; k++) {
         char cmd[1200];

@@ -119,8 +119,8 @@ static void check_args(const struct opts *o, int nfiles)
         cli_usage_error("-o: '%s': the spectrum is written as .exr or .png", o->out);
     if (o->image && nfiles)
         cli_usage_error("--image takes no point-set files");
-    if (o->image && o->ndims)
-        cli_usage_error("--dims applies to point sets, not to --image");
+    if (o->image && (o->ndims || o->res || o->fmax || o->tol || o->normalize))
+        cli_usage_error("--dims, -r, --fmax, --tol and --normalize apply to point sets, not to --image");
     if (o->out && o->ndims && o->ndims != 2)
         cli_usage_error("-o: a picture needs a 2-D spectrum (--dims I,J)");
     if (o->anisotropy && !o->radial && o->out)
@@ -250,6 +250,10 @@ static void point_spectrum(struct opts *o, int nfiles, char **files, struct spec
     struct smp_spectrum_window w = {sp->res, sp->step};
     int rc = SMP_OK;
     if (sp->dim == 2 && (o->tol > 0 || work > 2e11)) {
+        /* the NUFFT keeps 2 res x (res/2) complex row transforms */
+        if (32.0 * sp->res * (sp->res / 2 + 1) > 8e9)
+            cli_usage_error("-r: %u is too large for the NUFFT (about %.0f GB)", sp->res,
+                            32.0 * sp->res * (sp->res / 2 + 1) / 1e9);
         if (!o->tol && !o->quiet)
             cli_note("%zu points at %u^2 frequencies: using the NUFFT at --tol 1e-9", sp->n, sp->res);
         for (size_t s = 0; s < list.count && rc == SMP_OK; s++)
