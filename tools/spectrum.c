@@ -197,8 +197,11 @@ static void *run_band(void *arg)
 {
     struct job *j = arg;
     struct smp_spectrum_window w = {j->sp->res, j->sp->step};
+    int progress = j->band == 0 && !j->o->quiet && j->list->count > 1 && isatty(2);
     for (size_t s = 0; s < j->list->count && j->rc == SMP_OK; s++) {
         const struct ps_set *set = &j->list->sets[s];
+        if (progress)
+            fprintf(stderr, "\rspectrum: set %zu of %zu", s + 1, j->list->count);
         if (j->sp->dim == 2)
             j->rc = smp_periodogram2(set->x, set->n, set->d, j->o->dims[0], j->o->dims[1], &w,
                                      j->band, j->nbands, j->sp->power);
@@ -206,6 +209,8 @@ static void *run_band(void *arg)
             j->rc = smp_periodogram3(set->x, set->n, set->d, j->o->dims, &w, j->band,
                                      j->nbands, j->sp->power);
     }
+    if (progress)
+        fputs("\r\033[K", stderr);
     return NULL;
 }
 
