@@ -260,6 +260,12 @@ static void periodogram1_and_3_match_direct_sum(void **state)
                     assert_close(p[((size_t)e * res + b) * res + a],
                                  direct_power(x, n, 4, dims, 3, f), 1e-12 * (double)n);
                 }
+        /* and the same bits whatever the number of bands */
+        double *q = calloc((size_t)res * res * res, sizeof *q);
+        for (unsigned b = 0; b < 3; b++)
+            assert_int_equal(smp_periodogram3(x, n, 4, dims, &w, b, 3, q), SMP_OK);
+        assert_memory_equal(p, q, (size_t)res * res * res * sizeof *q);
+        free(q);
         free(p);
     }
     free(x);
