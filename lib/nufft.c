@@ -14,7 +14,9 @@
 
 #include "spectrum_impl.h"
 
-enum { STRIP = 64 };
+/* Rows spread at a time; columns transformed at a time (four cache lines of
+ * the row transforms per row, so the transposing reads stay few). */
+enum { STRIP = 64, COLS = 16 };
 
 struct nufft2 {
     unsigned res, c;
@@ -76,7 +78,7 @@ static int nufft2_alloc(struct nufft2 *q)
     q->cursor = malloc(q->nf * sizeof *q->cursor);
     q->strip = malloc(STRIP * q->nf * sizeof *q->strip);
     q->t = malloc(2 * q->nf * q->nu * sizeof *q->t);
-    q->line = malloc(2 * q->nf * 4 * sizeof *q->line);
+    q->line = malloc(2 * q->nf * COLS * sizeof *q->line);
     int rc = smp_fft_create(q->nf, &q->plan);
     if (rc != SMP_OK)
         return rc;
@@ -220,9 +222,7 @@ static void emit(const struct nufft2 *q, double *power, long u, long v, double v
         power[(size_t)b * q->res + (size_t)a] += val;
 }
 
-/* Column transforms of modes u (COLS at a time: one cache line of the row
- * transforms), deconvolution, power at (u, v) and (-u, -v). */
-enum { COLS = 4 };
+/* Column transforms of modes u, COLS at a time, deconvolution, power at (u, v) and (-u, -v). */
 static void column_transforms(struct nufft2 *q, const double *dk, double *power)
 {
     size_t nf = q->nf;
