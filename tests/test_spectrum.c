@@ -228,6 +228,21 @@ static void phasors_stay_accurate_at_high_frequency(void **state)
         assert_close(p[a], u % 2 == 0 ? 2.0 : 0.0, 1e-11);
     }
     free(p);
+    /* 2-D, a large window: one point has P = 1 everywhere, two points half
+     * a period apart in x and y give 2 where u + v is even, else 0 */
+    res = 1601;
+    w = (struct smp_spectrum_window){res, 1.0};
+    p = calloc((size_t)res * res, sizeof *p);
+    double pt[4] = {0.7071067811865476, 0.1234567890123457, 0.2071067811865476, 0.6234567890123457};
+    assert_int_equal(smp_periodogram2(pt, 1, 2, 0, 1, &w, 0, 1, p), SMP_OK);
+    for (size_t i = 0; i < (size_t)res * res; i++)
+        assert_close(p[i], 1.0, 1e-12);
+    memset(p, 0, (size_t)res * res * sizeof *p);
+    assert_int_equal(smp_periodogram2(pt, 2, 2, 0, 1, &w, 0, 1, p), SMP_OK);
+    for (unsigned b = 0; b < res; b++)
+        for (unsigned a = 0; a < res; a++)
+            assert_close(p[(size_t)b * res + a], (a + b) % 2 == 0 ? 2.0 : 0.0, 1e-11);
+    free(p);
 }
 
 static void periodogram1_and_3_match_direct_sum(void **state)
