@@ -25,7 +25,7 @@ struct smp_spectrum_window {
  *     power[b*res + a] += |sum_k exp(-2 pi i (f(a) x_k + f(b) y_k))|^2 / n.
  * Positions are used as they are (never snapped to a grid).  Computed exactly
  * (double precision, error below 1e-12 * n in the sum) as a matrix product of
- * per-point cos/sin tables, cost n * res^2 / 2 multiply-adds.
+ * per-point cos/sin tables, cost n * res^2 real multiply-adds.
  * Only band `band` of `nbands` (a fixed partition of the columns by |f(a)|) is
  * computed; the bands are disjoint and together cover the window, and every
  * value is bit-identical whatever nbands is: run bands on threads.
@@ -38,7 +38,7 @@ int smp_periodogram2(const double *pts, size_t n, unsigned d, unsigned dx, unsig
  * twice-oversampled grid, Greengard & Lee 2004): relative l2 error of the
  * Fourier sums at most tol (1e-13 <= tol <= 1e-2).  Cost about
  * n * (2 m)^2 + (2 res)^2 log(2 res) with m = spreading half-width; memory
- * about 16 res^2 * 2 bytes.  Single-threaded. */
+ * about 16 res^2 bytes.  Single-threaded. */
 int smp_periodogram2_nufft(const double *pts, size_t n, unsigned d, unsigned dx, unsigned dy,
                            const struct smp_spectrum_window *w, double tol, double *power);
 
@@ -47,7 +47,7 @@ int smp_periodogram1(const double *pts, size_t n, unsigned d, unsigned dim,
                      const struct smp_spectrum_window *w, double *power);
 
 /* 3-D periodogram of coordinates dims[0..2], added into power[res^3]
- * (index (c*res + b)*res + a); exact, cost n * res^3 / 2 multiply-adds.
+ * (index (c*res + b)*res + a); exact, cost n * res^3 real multiply-adds.
  * Bands as for smp_periodogram2 (partition of the third axis). */
 int smp_periodogram3(const double *pts, size_t n, unsigned d, const unsigned dims[3],
                      const struct smp_spectrum_window *w, unsigned band, unsigned nbands,
