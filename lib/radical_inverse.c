@@ -44,15 +44,34 @@ void smp_radix_init(struct smp_radix *r, unsigned base)
         r->weight[k - 1] = w;
         w *= base;
     }
+    /* a < 2^31: k = 31 + ceil(log2 b), M = floor(2^k / b) + 1 < 2^32 */
+    r->chunk_digits = 0;
+    for (r->chunk = 1; r->chunk * base < (UINT64_C(1) << 31); r->chunk *= base)
+        r->chunk_digits++;
+    unsigned w2 = 0;
+    while ((UINT64_C(1) << w2) < base)
+        w2++;
+    r->recip_shift = 31 + w2;
+    r->recip = (UINT64_C(1) << r->recip_shift) / base + 1;
 }
 
-/* The digits of i, least significant first: d[k-1] is digit k of Phi_b(i). */
-static void index_digits(const struct smp_radix *r, uint64_t i, unsigned *d)
+void smp_radix_digits(const struct smp_radix *r, uint64_t i, unsigned *d)
 {
-    for (unsigned k = 0; k < r->digits; k++) {
-        d[k] = (unsigned)(i % r->base);
-        i /= r->base;
+    unsigned k = 0;
+    while (k < r->digits) {
+        /* one 64-bit division a chunk, multiplications within it */
+        uint64_t a = i < r->chunk ? i : i % r->chunk;
+        i = i < r->chunk ? 0 : i / r->chunk;
+        for (unsigned j = 0; j < r->chunk_digits && k < r->digits; j++, k++) {
+            uint64_t q = (a * r->recip) >> r->recip_shift;
+            d[k] = (unsigned)(a - q * r->base);
+            a = q;
+        }
+        if (i == 0)
+            break;
     }
+    while (k < r->digits)
+        d[k++] = 0;
 }
 
 static double radix_sum(const struct smp_radix *r, const unsigned *d)
@@ -63,22 +82,61 @@ static double radix_sum(const struct smp_radix *r, const unsigned *d)
     return smp_radix_value(r, head, tail);
 }
 
+double smp_radix_plain(const struct smp_radix *r, uint64_t i)
+{
+    unsigned d[SMP_RADIX_MAX_DIGITS];
+    smp_radix_digits(r, i, d);
+    return radix_sum(r, d);
+}
+
+double smp_radix_permuted(const struct smp_radix *r, uint64_t i, const uint16_t *perm)
+{
+    unsigned d[SMP_RADIX_MAX_DIGITS];
+    smp_radix_digits(r, i, d);
+    for (unsigned k = 0; k < r->digits; k++)
+        d[k] = perm[(size_t)k * r->base + d[k]];
+    return radix_sum(r, d);
+}
+
+double smp_radix_folded(const struct smp_radix *r, uint64_t i)
+{
+    unsigned d[SMP_RADIX_MAX_DIGITS];
+    smp_radix_digits(r, i, d);
+    /* Zaremba's folding: digit k becomes (a_k + k - 1) mod b */
+    for (unsigned k = 0; k < r->digits; k++)
+        d[k] = (unsigned)((d[k] + k) % r->base);
+    return radix_sum(r, d);
+}
+
+double smp_radix_owen(const struct smp_radix *r, uint64_t i, uint64_t seed)
+{
+    unsigned d[SMP_RADIX_MAX_DIGITS];
+    smp_radix_digits(r, i, d);
+    /* digit k's permutation is chosen by the node (k, digits 1..k-1), and
+     * digits 1..k-1 of Phi_b(i) are i mod b^(k-1) */
+    uint64_t low = 0, pw = 1;
+    for (unsigned k = 1; k <= r->digits; k++) {
+        unsigned dk = d[k - 1];
+        d[k - 1] = smp_hashed_digit_permute(dk, r->base, smp_hash3(seed, k, low));
+        low += dk * pw;
+        pw *= r->base;
+    }
+    return radix_sum(r, d);
+}
+
 double smp_radical_inverse(unsigned base, uint64_t i)
 {
     if (base == 2) {
-        /* the mirrored bits are the 64-bit fraction: head 53 bits, tail 11 */
-        uint64_t rev = smp_reverse_bits64(i);
         /* what smp_radix_value computes for base 2: the remainder is 0 */
-        double v = (double)(rev >> 11) * 0x1p-53 + (double)(rev & 0x7ff) * 0x1p-64;
+        uint64_t rev = smp_reverse_bits64(i);
+        double v = (double)(int64_t)(rev >> 11) * 0x1p-53 + (double)(int64_t)(rev & 0x7ff) * 0x1p-64;
         return v < SMP_ONE_MINUS_EPSILON ? v : SMP_ONE_MINUS_EPSILON;
     }
     if (base < 2 || base > MAX_BASE)
         return 0.0;
     struct smp_radix r;
-    unsigned d[SMP_RADIX_MAX_DIGITS];
     smp_radix_init(&r, base);
-    index_digits(&r, i, d);
-    return radix_sum(&r, d);
+    return smp_radix_plain(&r, i);
 }
 
 double smp_scrambled_radical_inverse(unsigned base, uint64_t i, const uint16_t *perm)
@@ -86,12 +144,8 @@ double smp_scrambled_radical_inverse(unsigned base, uint64_t i, const uint16_t *
     if (base < 2 || base > MAX_BASE)
         return 0.0;
     struct smp_radix r;
-    unsigned d[SMP_RADIX_MAX_DIGITS];
     smp_radix_init(&r, base);
-    index_digits(&r, i, d);
-    for (unsigned k = 0; k < r.digits; k++)
-        d[k] = perm[(size_t)k * base + d[k]];
-    return radix_sum(&r, d);
+    return smp_radix_permuted(&r, i, perm);
 }
 
 double smp_folded_radical_inverse(unsigned base, uint64_t i)
@@ -99,13 +153,8 @@ double smp_folded_radical_inverse(unsigned base, uint64_t i)
     if (base < 2 || base > MAX_BASE)
         return 0.0;
     struct smp_radix r;
-    unsigned d[SMP_RADIX_MAX_DIGITS];
     smp_radix_init(&r, base);
-    index_digits(&r, i, d);
-    /* Zaremba's folding: digit k becomes (a_k + k - 1) mod b */
-    for (unsigned k = 0; k < r.digits; k++)
-        d[k] = (unsigned)((d[k] + k) % base);
-    return radix_sum(&r, d);
+    return smp_radix_folded(&r, i);
 }
 
 static unsigned bit_width(unsigned v)
@@ -137,19 +186,8 @@ double smp_owen_radical_inverse(unsigned base, uint64_t i, uint64_t seed)
     if (base < 2 || base > MAX_BASE)
         return 0.0;
     struct smp_radix r;
-    unsigned d[SMP_RADIX_MAX_DIGITS];
     smp_radix_init(&r, base);
-    index_digits(&r, i, d);
-    /* digit k's permutation is chosen by the node (k, digits 1..k-1), and
-     * digits 1..k-1 of Phi_b(i) are i mod b^(k-1) */
-    uint64_t low = 0, pw = 1;
-    for (unsigned k = 1; k <= r.digits; k++) {
-        unsigned dk = d[k - 1];
-        d[k - 1] = smp_hashed_digit_permute(dk, base, smp_hash3(seed, k, low));
-        low += dk * pw;
-        pw *= base;
-    }
-    return radix_sum(&r, d);
+    return smp_radix_owen(&r, i, seed);
 }
 
 void smp_digit_permutation(unsigned base, uint64_t seed, uint64_t stream, uint16_t *perm)

@@ -26,6 +26,10 @@ struct smp_radix {
     double tail_scale;          /* b^(D-J) */
     double hs_hi, hs_lo;        /* b^J split in two 26-bit halves (Veltkamp) */
     uint64_t weight[SMP_RADIX_MAX_DIGITS]; /* weight of position k at [k-1] */
+    /* digits by reciprocal multiplication in chunks below 2^31 (Granlund and
+     * Montgomery 1994): chunk = b^chunk_digits, q = (a * recip) >> recip_shift */
+    unsigned chunk_digits, recip_shift;
+    uint64_t chunk, recip;
 };
 
 /* base in 2 .. 65535. */
@@ -72,6 +76,15 @@ static inline void smp_radix_add(const struct smp_radix *r, unsigned k, uint64_t
     else
         *tail += d * r->weight[k - 1];
 }
+
+/* The D digits of i, least significant first (d[k-1] is digit k of Phi). */
+void smp_radix_digits(const struct smp_radix *r, uint64_t i, unsigned *d);
+
+/* The variants of lib/radical_inverse.c on a prepared radix. */
+double smp_radix_plain(const struct smp_radix *r, uint64_t i);
+double smp_radix_permuted(const struct smp_radix *r, uint64_t i, const uint16_t *perm);
+double smp_radix_folded(const struct smp_radix *r, uint64_t i);
+double smp_radix_owen(const struct smp_radix *r, uint64_t i, uint64_t seed);
 
 /* A keyed bijection of 0 .. base-1 (Owen scrambling in base b). */
 unsigned smp_hashed_digit_permute(unsigned d, unsigned base, uint64_t key);

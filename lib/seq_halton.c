@@ -126,12 +126,11 @@ static double hammersley_first(const struct halton_state *st, uint64_t i)
 
 static double radix_value(const struct halton_state *st, const struct halton_dim *hd, uint64_t i)
 {
-    unsigned b = hd->r.base;
     switch (st->map) {
-    case MAP_PERM: return smp_scrambled_radical_inverse(b, i, hd->perm);
-    case MAP_FOLD: return smp_folded_radical_inverse(b, i);
-    case MAP_OWEN: return smp_owen_radical_inverse(b, i, hd->owen_seed);
-    default: return smp_radical_inverse(b, i);
+    case MAP_PERM: return smp_radix_permuted(&hd->r, i, hd->perm);
+    case MAP_FOLD: return smp_radix_folded(&hd->r, i);
+    case MAP_OWEN: return smp_radix_owen(&hd->r, i, hd->owen_seed);
+    default: return smp_radix_plain(&hd->r, i);
     }
 }
 
@@ -169,9 +168,8 @@ static void odometer_start(struct odometer *od, const struct halton_dim *hd, enu
                            uint64_t i)
 {
     od->head = od->tail = 0;
+    smp_radix_digits(&hd->r, i, od->digit);
     for (unsigned k = 1; k <= hd->r.digits; k++) {
-        od->digit[k - 1] = (unsigned)(i % hd->r.base);
-        i /= hd->r.base;
         smp_radix_add(&hd->r, k, mapped_digit(hd, map, k, od->digit[k - 1]), &od->head, &od->tail);
     }
 }

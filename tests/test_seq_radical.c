@@ -89,6 +89,16 @@ static void large_indices_in_range(void **state)
             if (ref < SMP_ONE_MINUS_EPSILON)
                 assert_rel(v, (double)ref, 1.2e-16);
         }
+    /* random 64-bit indices in every base up to 300 and some large ones */
+    uint64_t x = 0x9e3779b97f4a7c15u;
+    for (unsigned t = 0; t < 3000; t++) {
+        x = x * 6364136223846793005u + 1442695040888963407u;
+        unsigned b = t < 2000 ? 2 + t % 299 : smp_prime(t % 1024);
+        uint64_t i = x >> (t % 64);
+        double v = smp_radical_inverse(b, i);
+        assert_unit(v);
+        assert_rel(v, (double)ri_reference(b, i), 1.2e-16);
+    }
     /* base 2 exactly: 2^63 -> 2^-64, 2^52 -> 2^-53, all ones -> just below 1 */
     assert_double_eq(smp_radical_inverse(2, UINT64_C(1) << 63), 0x1p-64);
     assert_double_eq(smp_radical_inverse(2, UINT64_C(1) << 52), 0x1p-53);
