@@ -24,12 +24,12 @@ struct sobol_state {
 };
 
 /* Owen's flips of every value whose set bits lie in its top L bits are
- * cached per dimension: 2^L words, L <= 16, within 8 MiB in all (a cache of
+ * cached per dimension: 2^L words, L <= 16, within 2 MiB in all (a cache of
  * smp_owen_scramble64: the same bits). */
 static unsigned owen_levels_for(unsigned dims)
 {
     unsigned levels = 16;
-    while (levels > 0 && (uint64_t)dims << (levels + 3) > (UINT64_C(8) << 20))
+    while (levels > 0 && (uint64_t)dims << (levels + 3) > (UINT64_C(2) << 20))
         levels--;
     return levels;
 }

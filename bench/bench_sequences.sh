@@ -1,0 +1,45 @@
+#!/bin/sh
+# Library batch generation of the sequences (ns per coordinate), with
+# scipy.stats.qmc side by side when scipy is importable.  Not a test.
+#   sh bench/bench_sequences.sh BIN_DIR BENCH_BIN_DIR
+# The machine may be shared: figures are noisy; each is the best of 5 runs.
+BENCHBIN=${2:-build/rel/bench}
+B=$BENCHBIN/bench_sequences
+[ -x "$B" ] || { echo "bench_sequences.sh: $B not built (make bench-bin)" >&2; exit 1; }
+
+echo "## libsampling sequences: smp_sampler_fill / smp_sampler_value, ns per coordinate"
+"$B"
+
+# Side by side: Halton with random digit permutations, and Owen-scrambled
+# Sobol', libsampling against scipy, same d and n.
+echo
+echo "## Peers (scipy.stats.qmc), ns per coordinate, best of 5"
+if ! python3 -c 'import scipy.stats.qmc' 2>/dev/null; then
+    echo "scipy not importable: peer comparison skipped"
+    exit 0
+fi
+printf '%-52s %5s %8s %10s %10s %8s\n' "construction" "d" "n" "lib ns" "scipy ns" "ratio"
+# scipy's Sobol(scramble=True) is a linear matrix scramble plus a digital
+# shift (cheaper than Owen's): compared with both our xor and owen.
+for spec in "halton xor 2 65536 Halton" "halton xor 10 65536 Halton" \
+            "sobol xor 2 65536 Sobol" "sobol owen 2 65536 Sobol" \
+            "sobol fastowen 2 65536 Sobol" "sobol owen 10 65536 Sobol"; do
+    set -- $spec
+    lib=$("$B" "$1" "$2" "$3" "$4" | awk 'NR == 2 { print $6 }')
+    sp=$(python3 - "$5" "$3" "$4" <<'PY'
+import sys, time
+from scipy.stats import qmc
+kind, d, n = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
+best = 1e30
+for run in range(5):
+    eng = qmc.Halton(d, scramble=True, seed=run) if kind == "Halton" else qmc.Sobol(d, scramble=True, seed=run)
+    t0 = time.perf_counter()
+    eng.random(n)
+    best = min(best, time.perf_counter() - t0)
+print("%.2f" % (best * 1e9 / (n * d)))
+PY
+)
+    name="$1 --scramble $2 vs qmc.$5(scramble=True)"
+    ratio=$(awk -v a="$lib" -v b="$sp" 'BEGIN { printf "%.1fx", b / a }')
+    printf '%-52s %5s %8s %10s %10s %8s\n' "$name" "$3" "$4" "$lib" "$sp" "$ratio"
+done
