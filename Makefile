@@ -59,7 +59,7 @@ TEST_SUPPORT_OBJ := $(TEST_SUPPORT_SRC:%.c=$(BUILD)/%.o)
 
 MAN_PAGES  := $(sort $(wildcard man/*.1 man/*.3))
 
-.PHONY: all lib tools test check deps demo bench install uninstall clean man-lint
+.PHONY: all lib tools test check test-valgrind deps demo bench bench-deps bench-bin install uninstall clean man-lint FORCE fuzz fuzz-bin
 all: lib tools
 
 lib: $(LIBA)
@@ -99,6 +99,13 @@ $(BUILD)/tests/test_%: $(BUILD)/tests/test_%.o $(TEST_SUPPORT_OBJ) $(COMMON_OBJ)
 test check: deps $(TEST_BIN) $(TOOL_BIN)
 	$(Q)SAMPLING_BIN=$(abspath $(BINDIR_B)) sh tests/run-all.sh $(TEST_BIN)
 	$(Q)$(MAKE) --no-print-directory man-lint
+	$(Q)$(if $(filter 1,$(SANITIZE)),echo "install-check: skipped in the sanitized build",MAKE=$(MAKE) sh tests/install-check.sh)
+
+# The end-to-end tests with every tool under valgrind memcheck.
+test-valgrind: deps $(TEST_BIN) $(TOOL_BIN)
+	$(Q)command -v valgrind >/dev/null || { echo "test-valgrind: valgrind not installed"; exit 1; }
+	$(Q)SAMPLING_BIN=$$(sh tests/valgrind-wrap.sh $(abspath $(BINDIR_B)) $(abspath $(BUILD)/valgrind-bin)) \
+	  sh tests/run-all.sh $(filter %_cli,$(TEST_BIN))
 
 man-lint:
 	$(Q)if command -v mandoc >/dev/null 2>&1; then \
@@ -107,7 +114,7 @@ man-lint:
 	else echo "man-lint: mandoc not installed (make deps installs it)"; exit 1; fi
 
 # Installs only what is missing, with apt-get; does nothing when everything is there.
-DEB_PKGS := libopenexr-dev libpng-dev libcmocka-dev mandoc pkg-config
+DEB_PKGS := libopenexr-dev libpng-dev libcmocka-dev mandoc pkg-config valgrind
 deps:
 	$(Q)missing=""; for p in $(DEB_PKGS); do \
 	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q 'ok installed' || missing="$$missing $$p"; done; \
@@ -120,10 +127,16 @@ deps:
 demo: deps tools
 	$(Q)sh tests/demo.sh $(abspath bin)
 
-bench: deps tools bench-bin
-	$(Q)sh bench/run.sh $(abspath bin) $(abspath $(BUILD)/bench)
+# Benchmarks also want gnuplot for their plots (skipped, and said so, without it).
+bench-deps: deps
+	$(Q)dpkg-query -W -f='$${Status}' gnuplot-nox 2>/dev/null | grep -q 'ok installed' || \
+	  command -v gnuplot >/dev/null 2>&1 || { echo "make bench: installing gnuplot-nox"; \
+	  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq gnuplot-nox >/dev/null || true; }
 
-sampling.pc: Makefile
+bench: bench-deps tools bench-bin
+	$(Q)FULL=$(FULL) sh bench/run.sh $(abspath bin) $(abspath $(BUILD)/bench)
+
+sampling.pc: FORCE
 	$(say) GEN $@
 	$(Q)printf '%s\n' 'prefix=$(PREFIX)' 'libdir=$(LIBDIR)' 'includedir=$(INCLUDEDIR)' '' \
 	  'Name: sampling' 'Description: sample generators, discrepancy, reconstruction filters and spectra' \
@@ -166,3 +179,33 @@ $(BUILD)/bench/bench_%: $(BUILD)/bench/bench_%.o $(COMMON_OBJ) $(LIBA)
 	$(say) LD $@
 	$(Q)$(CC) $(ALL_CFLAGS) $(LDFLAGS) $^ $(TOOL_LIBS) -o $@
 bench-bin: $(BENCH_BIN)
+
+FORCE:
+
+# Fuzzing (libFuzzer, clang): make fuzz [FUZZ_SECONDS=60] runs every harness
+# tests/fuzz/fuzz_*.c for that long, from its seed corpus tests/fuzz/corpus/NAME.
+FUZZ_CC      ?= clang
+FUZZ_SECONDS ?= 60
+FUZZ_BUILD   := build/fuzz
+FUZZ_CFLAGS  := -std=c11 -g -O1 -fno-omit-frame-pointer -fsanitize=address,undefined
+FUZZ_SRC     := $(sort $(wildcard tests/fuzz/fuzz_*.c))
+FUZZ_BIN     := $(FUZZ_SRC:tests/fuzz/%.c=$(FUZZ_BUILD)/%)
+FUZZ_OBJ     := $(LIB_SRC:%.c=$(FUZZ_BUILD)/%.o) $(COMMON_SRC:%.c=$(FUZZ_BUILD)/%.o)
+$(FUZZ_BUILD)/%.o: %.c
+	$(say) FUZZCC $<
+	$(Q)mkdir -p $(dir $@)
+	$(Q)$(FUZZ_CC) $(ALL_CPPFLAGS) -Itools/common $(EXR_CFLAGS) $(PNG_CFLAGS) $(FUZZ_CFLAGS) -fsanitize=fuzzer-no-link $(DEPFLAGS) -c $< -o $@
+$(FUZZ_BUILD)/fuzz_%: $(FUZZ_BUILD)/tests/fuzz/fuzz_%.o $(FUZZ_OBJ)
+	$(say) LD $@
+	$(Q)$(FUZZ_CC) $(FUZZ_CFLAGS) -fsanitize=fuzzer $^ $(TOOL_LIBS) -Wl,--wrap=exit -o $@
+fuzz-bin: $(FUZZ_BIN)
+fuzz: fuzz-bin
+	$(Q)command -v $(FUZZ_CC) >/dev/null || { echo "make fuzz: $(FUZZ_CC) not installed (apt-get install clang)"; exit 1; }
+	$(Q)for f in $(FUZZ_BIN); do n=$$(basename $$f | sed 's/^fuzz_//'); \
+	  mkdir -p $(FUZZ_BUILD)/corpus/$$n; \
+	  echo "== $$f for $(FUZZ_SECONDS) s"; \
+	  $$f -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 -timeout=10 \
+	    -detect_leaks=$$(case $$n in opts_*) echo 0;; *) echo 1;; esac) \
+	    -artifact_prefix=$(abspath $(FUZZ_BUILD))/crash-$$n- $(abspath $(FUZZ_BUILD))/corpus/$$n $(abspath tests/fuzz/corpus)/$$n 2>&1 \
+	    | grep -E '^(#|stat::|==|SUMMARY|Done)' | tail -n 12 || exit 1; done
+-include $(FUZZ_OBJ:.o=.d) $(FUZZ_SRC:tests/fuzz/%.c=$(FUZZ_BUILD)/tests/fuzz/%.d)
