@@ -30,6 +30,7 @@ void smp_radix_init(struct smp_radix *r, unsigned base)
         r->head++;
     }
     r->head_scale = (double)bj;
+    r->inv_head_scale = 1.0 / r->head_scale;
     double c = 134217729.0 * r->head_scale;
     r->hs_hi = c - (c - r->head_scale);
     r->hs_lo = r->head_scale - r->hs_hi;
@@ -39,6 +40,7 @@ void smp_radix_init(struct smp_radix *r, unsigned base)
         w *= base;
     }
     r->tail_scale = (double)w;
+    r->inv_tail_scale = 1.0 / r->tail_scale;
     w = 1;
     for (unsigned k = r->head; k >= 1; k--) {
         r->weight[k - 1] = w;
@@ -127,7 +129,8 @@ double smp_radix_owen(const struct smp_radix *r, uint64_t i, uint64_t seed)
 double smp_radical_inverse(unsigned base, uint64_t i)
 {
     if (base == 2) {
-        /* what smp_radix_value computes for base 2: the remainder is 0 */
+        /* what smp_radix_value computes for base 2 (b^J = 2^53: products
+         * by powers of two are exact and the remainder is 0) */
         uint64_t rev = smp_reverse_bits64(i);
         double v = (double)(int64_t)(rev >> 11) * 0x1p-53 + (double)(int64_t)(rev & 0x7ff) * 0x1p-64;
         return v < SMP_ONE_MINUS_EPSILON ? v : SMP_ONE_MINUS_EPSILON;

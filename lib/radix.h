@@ -6,9 +6,10 @@
  * are summed as exact integers, head = sum d_k b^(J-k) < 2^53 and
  * tail = sum d_k b^(D-k) < b^(D-J) <= b^2 2^11.  The value is head / b^J,
  * one correctly rounded division, when the tail is zero (every unscrambled
- * index below b^J, i.e. below 2^53 in base 2); otherwise that quotient plus
- * (exact remainder + tail / b^(D-J)) / b^J, rounded once more: within half an
- * ulp and a tiny fraction more of the exact D-digit sum. */
+ * index below b^J, i.e. below 2^53 in base 2); otherwise an approximate
+ * quotient plus (remainder + tail / b^(D-J)) / b^J, the remainder found
+ * (almost always exactly) by a two-product: one final rounding, within half
+ * an ulp and a tiny fraction more of the exact D-digit sum. */
 #ifndef SMP_RADIX_H
 #define SMP_RADIX_H
 
@@ -25,6 +26,7 @@ struct smp_radix {
     double head_scale;          /* b^J */
     double tail_scale;          /* b^(D-J) */
     double hs_hi, hs_lo;        /* b^J split in two 26-bit halves (Veltkamp) */
+    double inv_head_scale, inv_tail_scale;
     uint64_t weight[SMP_RADIX_MAX_DIGITS]; /* weight of position k at [k-1] */
     /* digits by reciprocal multiplication in chunks below 2^31 (Granlund and
      * Montgomery 1994): chunk = b^chunk_digits, q = (a * recip) >> recip_shift */
@@ -35,10 +37,11 @@ struct smp_radix {
 /* base in 2 .. 65535. */
 void smp_radix_init(struct smp_radix *r, unsigned base);
 
-/* head - q b^J exactly, for q = RN(head / b^J): the remainder of a correctly
- * rounded division is a double; Dekker's two-product (Veltkamp splits, b^J's
- * split once in hs_hi, hs_lo) finds it with no fma, the same on every IEEE
- * platform (C11 mode: no contraction). */
+/* head - q b^J for q close to head / b^J: Dekker's two-product (Veltkamp
+ * splits; b^J's split once in hs_hi, hs_lo) gives q b^J = p + err exactly
+ * with no fma, and head - p is exact (Sterbenz), so only the last
+ * subtraction rounds, if at all.  The same on every IEEE platform (C11
+ * mode: no contraction). */
 static inline double smp_radix_remainder(double head, double q, double hs, double hs_hi,
                                          double hs_lo)
 {
@@ -49,22 +52,26 @@ static inline double smp_radix_remainder(double head, double q, double hs, doubl
 }
 
 /* The value from the two sums (see above); scalars so loops keep them in
- * registers.  ts is b^(D-J). */
-static inline double smp_radix_value_of(uint64_t head, uint64_t tail, double hs, double ts,
-                                        double hs_hi, double hs_lo)
+ * registers.  With a tail, q = head / b^J by the reciprocal, corrected by
+ * (remainder + tail / b^(D-J)) / b^J: the correction's own rounding is far
+ * below q's ulp. */
+static inline double smp_radix_value_of(const struct smp_radix *r, uint64_t head, uint64_t tail)
 {
     double h = (double)(int64_t)head;   /* exact: head < 2^53 */
-    double q = h / hs;
-    if (tail) {
-        double rem = smp_radix_remainder(h, q, hs, hs_hi, hs_lo);
-        q += (rem + (double)(int64_t)tail / ts) / hs;
+    double q;
+    if (!tail) {
+        q = h / r->head_scale;
+    } else {
+        q = h * r->inv_head_scale;
+        double rem = smp_radix_remainder(h, q, r->head_scale, r->hs_hi, r->hs_lo);
+        q += (rem + (double)(int64_t)tail * r->inv_tail_scale) * r->inv_head_scale;
     }
     return q < SMP_ONE_MINUS_EPSILON ? q : SMP_ONE_MINUS_EPSILON;
 }
 
 static inline double smp_radix_value(const struct smp_radix *r, uint64_t head, uint64_t tail)
 {
-    return smp_radix_value_of(head, tail, r->head_scale, r->tail_scale, r->hs_hi, r->hs_lo);
+    return smp_radix_value_of(r, head, tail);
 }
 
 /* Adds digit value d at position k (1-based) to the head or tail sums. */

@@ -206,7 +206,6 @@ static void fill_radix_dim(const struct halton_state *st, const struct halton_di
     const uint16_t *perm1 = st->map == MAP_PERM ? hd->perm : NULL; /* else identity */
     unsigned stride = st->dims, L = hd->low_digits, B = hd->low_count;
     uint64_t w1 = r->weight[0];
-    double hs = r->head_scale, ts = r->tail_scale, hs_hi = r->hs_hi, hs_lo = r->hs_lo;
     double shift = hd->shift;
     struct odometer od;
     odometer_start(&od, hd, st->map, start);
@@ -219,7 +218,7 @@ static void fill_radix_dim(const struct halton_state *st, const struct halton_di
         double *o = out + n * stride;
         for (uint64_t k = 0; k < run; k++, o += stride) {
             uint64_t head = others + low_sum(hd, perm1, w1, v + (unsigned)k);
-            *o = shifted(smp_radix_value_of(head, od.tail, hs, ts, hs_hi, hs_lo), shift);
+            *o = shifted(smp_radix_value_of(r, head, od.tail), shift);
         }
         n += run;
         if (n < count) {
@@ -232,7 +231,10 @@ static void fill_radix_dim(const struct halton_state *st, const struct halton_di
     }
 }
 
-static void halton_fill(const smp_sampler *s, uint64_t start, uint64_t count, double *out)
+/* Points in chunks, every dimension of a chunk while it is in cache. */
+enum { FILL_CHUNK = 1024 };
+
+static void fill_chunk(const smp_sampler *s, uint64_t start, uint64_t count, double *out)
 {
     const struct halton_state *st = s->state;
     for (unsigned j = 0; j < st->dims; j++) {
@@ -243,6 +245,15 @@ static void halton_fill(const smp_sampler *s, uint64_t start, uint64_t count, do
         } else {
             fill_radix_dim(st, hd, start, count, out + j);
         }
+    }
+}
+
+static void halton_fill(const smp_sampler *s, uint64_t start, uint64_t count, double *out)
+{
+    const struct halton_state *st = s->state;
+    for (uint64_t done = 0; done < count; done += FILL_CHUNK) {
+        uint64_t n = count - done < FILL_CHUNK ? count - done : FILL_CHUNK;
+        fill_chunk(s, start + done, n, out + done * st->dims);
     }
 }
 

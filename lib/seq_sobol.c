@@ -244,32 +244,68 @@ static int zerotwo_init(smp_sampler *s)
     return rc;
 }
 
-/* A keyed bijection of m-bit integers: xor, odd multiply, xorshift rounds. */
-static uint64_t shuffle_index(uint64_t v, unsigned m, uint64_t key)
+/* A keyed bijection of m-bit integers: three rounds of xor, odd multiply
+ * and xorshift, their keys drawn from the (pair, block) hash. */
+struct shuffle_key { uint64_t round[3]; };
+
+static struct shuffle_key shuffle_key_of(uint64_t seed, unsigned pair, uint64_t block)
+{
+    struct shuffle_key k;
+    uint64_t h = smp_hash3(seed, pair, block);
+    for (int r = 0; r < 3; r++)
+        k.round[r] = h = smp_mix64(h);
+    return k;
+}
+
+static inline uint64_t shuffle_index(uint64_t v, unsigned m, const struct shuffle_key *k)
 {
     if (m == 0)
         return v;
-    uint64_t mask = m < 64 ? (UINT64_C(1) << m) - 1 : ~UINT64_C(0);
-    for (int round = 0; round < 3; round++) {
-        key = smp_mix64(key);
-        v = ((v ^ key) * ((key >> 17) | 1u)) & mask;
+    uint64_t mask = (UINT64_C(1) << m) - 1;
+    for (int r = 0; r < 3; r++) {
+        v = ((v ^ k->round[r]) * ((k->round[r] >> 17) | 1u)) & mask;
         v ^= v >> ((m + 1) / 2);
     }
     return v;
 }
 
+/* Pair member dim of point i: the Sobol' point of the shuffled index. */
+static inline double zerotwo_at(const struct zerotwo_state *zt, unsigned dim, uint64_t i,
+                                const struct shuffle_key *k)
+{
+    const struct sobol_state *st = zt->sobol;
+    unsigned m = zt->block_bits;
+    uint64_t j = (i >> m << m) | shuffle_index(i & ((UINT64_C(1) << m) - 1), m, k);
+    const struct sobol_dim *sd = &st->d[dim];
+    /* Sobol' dimension 0 is the identity matrix: its bits are j reversed */
+    uint64_t x = dim & 1u ? smp_sobol_bits(sd->col, j) : smp_reverse_bits64(j);
+    return smp_bits_to_unit_inline(scramble_bits(st, sd, x));
+}
+
 static double zerotwo_value(const smp_sampler *s, uint64_t i, unsigned dim)
 {
     const struct zerotwo_state *zt = s->state;
-    const struct sobol_state *st = zt->sobol;
-    if (dim >= st->dims)
+    if (dim >= zt->sobol->dims)
         return 0.0;
-    unsigned m = zt->block_bits;
-    uint64_t block = i >> m, low = i & ((UINT64_C(1) << m) - 1);
-    uint64_t key = smp_hash3(s->params.seed, dim >> 1, block);
-    uint64_t j = (block << m) | shuffle_index(low, m, key);
-    const struct sobol_dim *sd = &st->d[dim];
-    return smp_bits_to_unit_inline(scramble_bits(st, sd, smp_sobol_bits(sd->col, j)));
+    struct shuffle_key k = shuffle_key_of(s->params.seed, dim >> 1, i >> zt->block_bits);
+    return zerotwo_at(zt, dim, i, &k);
+}
+
+/* The keys change once a block: draw them once per (pair, block). */
+static void zerotwo_fill(const smp_sampler *s, uint64_t start, uint64_t count, double *out)
+{
+    const struct zerotwo_state *zt = s->state;
+    unsigned dims = zt->sobol->dims, m = zt->block_bits;
+    for (unsigned dim = 0; dim < dims; dim++) {
+        uint64_t block = start >> m;
+        struct shuffle_key k = shuffle_key_of(s->params.seed, dim >> 1, block);
+        for (uint64_t n = 0; n < count; n++) {
+            uint64_t i = start + n;
+            if (i >> m != block)
+                k = shuffle_key_of(s->params.seed, dim >> 1, block = i >> m);
+            out[n * dims + dim] = zerotwo_at(zt, dim, i, &k);
+        }
+    }
 }
 
 static void zerotwo_fini(smp_sampler *s)
@@ -288,5 +324,6 @@ const struct smp_family smp_family_zerotwo = {
               SMP_KIND_SEQUENCE, 65536, 1, 0, ZEROTWO_SCRAMBLES, UINT64_C(1) << 62 },
     .init = zerotwo_init,
     .value = zerotwo_value,
+    .fill = zerotwo_fill,
     .fini = zerotwo_fini,
 };
