@@ -118,10 +118,13 @@ static double shifted(double v, double shift)
     return w < SMP_ONE_MINUS_EPSILON ? w : SMP_ONE_MINUS_EPSILON;
 }
 
-/* Hammersley's first coordinate: one correctly rounded division (N <= 2^52). */
+/* Hammersley's first coordinate: one correctly rounded division (N <= 2^52;
+ * 2i + 1 is exact below 2^53).  Indices past the set, which only random
+ * access can ask for, are held below 1. */
 static double hammersley_first(const struct halton_state *st, uint64_t i)
 {
-    return (2.0 * (double)i + 1.0) / st->two_n;
+    double v = (2.0 * (double)i + 1.0) / st->two_n;
+    return v < SMP_ONE_MINUS_EPSILON ? v : SMP_ONE_MINUS_EPSILON;
 }
 
 static double radix_value(const struct halton_state *st, const struct halton_dim *hd, uint64_t i)

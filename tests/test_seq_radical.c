@@ -226,6 +226,7 @@ static void halton_and_hammersley_first_points(void **state)
     for (unsigned k = 0; k < 12; k++)
         assert_double_eq(buf[k], want[k]);
     assert_int_equal(smp_sampler_fill(m, 0, 5, buf), SMP_ERANGE);
+    assert_unit(smp_sampler_value(m, UINT64_MAX, 0));   /* past the set: still below 1 */
     smp_sampler_free(m);
     /* the folded forms: Hammersley-Zaremba's second coordinate is Phi_2 folded */
     smp_sampler *z = make("hammersley-zaremba", 2, 4, SMP_SCRAMBLE_NONE, 1);
