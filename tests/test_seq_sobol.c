@@ -126,6 +126,46 @@ static void nets_under_every_scramble(void **state)
     free(buf);
 }
 
+/* n = 2^m points of two coordinates form a (t,m,2)-net: every box of
+ * 2^-a by 2^-(m-t-a) holds exactly 2^t. */
+static void assert_tnet(const double *x, const double *y, unsigned stride, unsigned m, unsigned t)
+{
+    uint64_t n = UINT64_C(1) << m, cells = n >> t;
+    unsigned *count = malloc(cells * sizeof *count);
+    for (unsigned a = 0; a <= m - t; a++) {
+        memset(count, 0, cells * sizeof *count);
+        for (uint64_t i = 0; i < n; i++) {
+            uint64_t cx = (uint64_t)(x[i * stride] * (double)(UINT64_C(1) << a));
+            uint64_t cy = (uint64_t)(y[i * stride] * (double)(UINT64_C(1) << (m - t - a)));
+            count[cx << (m - t - a) | cy]++;
+        }
+        for (uint64_t c = 0; c < cells; c++)
+            assert_int_equal(count[c], 1u << t);
+    }
+    free(count);
+}
+
+/* Sobol' (1967): dimensions of primitive polynomials of degrees s_j, s_k
+ * project to a (t,2)-sequence with t = (s_j - 1) + (s_k - 1); the degrees
+ * of dimensions 0..7 are 1 (x, van der Corput) and, from the file's lines
+ * d = 2..8, 1 2 3 3 4 4 5.  Owen scrambling keeps every such net. */
+static void pairs_are_nets(void **state)
+{
+    (void)state;
+    enum { M = 12, N = 1 << M, D = 8 };
+    static const unsigned degree[D] = { 1, 1, 2, 3, 3, 4, 4, 5 };
+    double *buf = malloc(N * D * sizeof *buf);
+    for (int s = SMP_SCRAMBLE_NONE; s <= SMP_SCRAMBLE_OWEN; s += SMP_SCRAMBLE_OWEN) {
+        smp_sampler *smp = make("sobol", D, 0, (enum smp_scramble)s, 21);
+        assert_int_equal(smp_sampler_fill(smp, 0, N, buf), SMP_OK);
+        for (unsigned j = 0; j < D; j++)
+            for (unsigned k = j + 1; k < D; k++)
+                assert_tnet(buf + j, buf + k, D, M, degree[j] - 1 + degree[k] - 1);
+        smp_sampler_free(smp);
+    }
+    free(buf);
+}
+
 /* Every dimension alone is a (0,1)-sequence; spot-check dimensions at both
  * ends of the table, scrambled by Owen and fastowen too. */
 static void every_dimension_stratifies(void **state)
@@ -290,6 +330,7 @@ int main(void)
         cmocka_unit_test(first_points_by_hand),
         cmocka_unit_test(last_dimension),
         cmocka_unit_test(nets_under_every_scramble),
+        cmocka_unit_test(pairs_are_nets),
         cmocka_unit_test(every_dimension_stratifies),
         cmocka_unit_test(owen_scrambles_are_nested),
         cmocka_unit_test(owen_coins_are_fair),
