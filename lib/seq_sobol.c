@@ -26,9 +26,13 @@ struct sobol_state {
 /* Owen's flips of every value whose set bits lie in its top L bits are
  * cached per dimension: 2^L words, L <= 16, within 2 MiB in all (a cache of
  * smp_owen_scramble64: the same bits). */
-static unsigned owen_levels_for(unsigned dims)
+static unsigned owen_levels_for(unsigned dims, uint64_t n)
 {
+    /* p.n, when given, says how many points to expect: 2^L >= n suffices
+     * (a smaller table stays in a nearer cache) */
     unsigned levels = 16;
+    while (n && levels > 1 && (UINT64_C(1) << (levels - 1)) >= n)
+        levels--;
     while (levels > 0 && (uint64_t)dims << (levels + 3) > (UINT64_C(2) << 20))
         levels--;
     return levels;
@@ -82,7 +86,7 @@ static int sobol_state_new(smp_sampler *s, unsigned count, unsigned (*dim_of)(un
         return SMP_ENOMEM;
     st->dims = count;
     st->scramble = s->params.scramble;
-    st->owen_levels = owen_levels_for(count);
+    st->owen_levels = owen_levels_for(count, s->params.n);
     s->state = st;
     for (unsigned j = 0; j < count; j++) {
         int rc = build_dim(st, j, dim_of(j), s->params.seed);
