@@ -74,20 +74,24 @@ int main(int argc, char **argv)
     }
     static const char *const sobol_scr[] = { "none", "xor", "shift", "owen", "fastowen" };
     for (int k = 0; k < 5; k++)
-        row("sobol", sobol_scr[k], 2, 1 << 20, 0);
-    row("sobol", "owen", 2, 1 << 16, 0);
+        row("sobol", sobol_scr[k], 2, 1 << 16, 0);
+    row("sobol", "owen", 2, 1 << 12, 0);
+    row("sobol", "owen", 2, 1 << 20, 0);
+    row("sobol", "fastowen", 2, 1 << 20, 0);
     row("sobol", "owen", 16, 1 << 16, 0);
     row("sobol", "fastowen", 16, 1 << 16, 0);
     row("sobol", "owen", 2, 1 << 16, 1);
     row("zerotwo", "fastowen", 4, 1 << 16, 0);
     static const char *const halton_scr[] = { "none", "xor", "shift" };
     for (int k = 0; k < 3; k++)
-        row("halton", halton_scr[k], 2, 1 << 20, 0);
-    row("halton", "xor", 10, 1 << 18, 0);
+        row("halton", halton_scr[k], 2, 1 << 16, 0);
+    row("halton", "xor", 2, 1 << 20, 0);
+    row("halton", "xor", 10, 1 << 16, 0);
     row("halton", "xor", 100, 1 << 14, 0);
+    row("halton", "xor", 1000, 1 << 10, 0);
     row("halton", "xor", 2, 1 << 16, 1);
-    row("halton", "owen", 2, 1 << 14, 0);
-    row("halton-zaremba", "none", 2, 1 << 20, 0);
-    row("hammersley", "xor", 2, 1 << 20, 0);
+    row("halton", "owen", 2, 1 << 12, 0);
+    row("halton-zaremba", "none", 2, 1 << 16, 0);
+    row("hammersley", "xor", 2, 1 << 16, 0);
     return 0;
 }
