@@ -115,12 +115,17 @@ double smp_radix_owen(const struct smp_radix *r, uint64_t i, uint64_t seed)
     unsigned d[SMP_RADIX_MAX_DIGITS];
     smp_radix_digits(r, i, d);
     /* digit k's permutation is chosen by the node (k, digits 1..k-1), and
-     * digits 1..k-1 of Phi_b(i) are i mod b^(k-1) */
-    uint64_t low = 0, pw = 1;
+     * digits 1..k-1 of Phi_b(i) are i mod b^(k-1): a hash of that prefix
+     * (kept while zero digits leave it unchanged), then one of k */
+    uint64_t low = 0, pw = 1, prefix_key = smp_mix64(seed ^ smp_mix64(0));
     for (unsigned k = 1; k <= r->digits; k++) {
         unsigned dk = d[k - 1];
-        d[k - 1] = smp_hashed_digit_permute(dk, r->base, smp_hash3(seed, k, low));
-        low += dk * pw;
+        uint64_t key = smp_mix64(prefix_key + k * 0x9e3779b97f4a7c15u);
+        d[k - 1] = smp_hashed_digit_permute(dk, r->base, key);
+        if (dk) {
+            low += dk * pw;
+            prefix_key = smp_mix64(seed ^ smp_mix64(low));
+        }
         pw *= r->base;
     }
     return radix_sum(r, d);

@@ -1,9 +1,9 @@
 /* The radical-inverse samplers: van der Corput, Halton, Hammersley and their
  * Zaremba-folded forms (PBRT 7.4).  Dimension j of Halton is Phi in the j-th
  * prime; Hammersley's first coordinate is (i + 1/2) / N and its others are
- * Halton's.  Random access sums the digits of i found by division; the batch
- * path keeps the digits in an odometer and updates only the digits that
- * change, with the same integer sums, so it gives the same bits. */
+ * Halton's.  Random access sums the digits of i (radix.h); the batch path
+ * keeps the digits in an odometer and updates only the digits that change,
+ * with the same integer sums, so it gives the same bits. */
 #include <stdlib.h>
 
 #include "hash.h"
@@ -103,8 +103,6 @@ static int halton_init_kind(smp_sampler *s, struct halton_kind kind)
         if (rc != SMP_OK)
             return rc;
     }
-    if (kind.hammersley && shifted)
-        st->d[0].shift = smp_unit_from_bits(smp_hash3(p->seed, 0, 0x7368696674u));
     return SMP_OK;
 }
 
@@ -280,7 +278,7 @@ static int init_hammersley_zaremba(smp_sampler *s) { return halton_init_kind(s, 
 #define RI_SCRAMBLES (SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE) | SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_SHIFT) | \
     SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_XOR) | SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_OWEN))
 #define FOLDED_SCRAMBLES (SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE) | SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_SHIFT))
-#define SMP_PRIME_COUNT_DIMS 1024u
+#define HALTON_MAX_DIMS 1024u
 #define HAMMERSLEY_MAX_N (UINT64_C(1) << 52)
 
 const struct smp_family smp_family_vdc = {
@@ -291,24 +289,24 @@ const struct smp_family smp_family_vdc = {
 
 const struct smp_family smp_family_halton = {
     .info = { "halton", NULL, "Halton sequence, radical inverses in the first 1024 primes",
-              SMP_KIND_SEQUENCE, SMP_PRIME_COUNT_DIMS, 0, 1, RI_SCRAMBLES, UINT64_MAX },
+              SMP_KIND_SEQUENCE, HALTON_MAX_DIMS, 0, 1, RI_SCRAMBLES, UINT64_MAX },
     .init = init_halton, .value = halton_value, .fill = halton_fill, .fini = halton_fini,
 };
 
 const struct smp_family smp_family_hammersley = {
     .info = { "hammersley", NULL, "Hammersley set: (i + 1/2) / N, then Halton's radical inverses",
-              SMP_KIND_SEQUENCE, SMP_PRIME_COUNT_DIMS + 1, 1, 0, RI_SCRAMBLES, HAMMERSLEY_MAX_N },
+              SMP_KIND_SEQUENCE, HALTON_MAX_DIMS + 1, 1, 0, RI_SCRAMBLES, HAMMERSLEY_MAX_N },
     .init = init_hammersley, .value = halton_value, .fill = halton_fill, .fini = halton_fini,
 };
 
 const struct smp_family smp_family_halton_zaremba = {
     .info = { "halton-zaremba", NULL, "Halton sequence with Zaremba's folded radical inverse",
-              SMP_KIND_SEQUENCE, SMP_PRIME_COUNT_DIMS, 0, 1, FOLDED_SCRAMBLES, UINT64_MAX },
+              SMP_KIND_SEQUENCE, HALTON_MAX_DIMS, 0, 1, FOLDED_SCRAMBLES, UINT64_MAX },
     .init = init_halton_zaremba, .value = halton_value, .fill = halton_fill, .fini = halton_fini,
 };
 
 const struct smp_family smp_family_hammersley_zaremba = {
     .info = { "hammersley-zaremba", NULL, "Hammersley set with Zaremba's folded radical inverse",
-              SMP_KIND_SEQUENCE, SMP_PRIME_COUNT_DIMS + 1, 1, 0, FOLDED_SCRAMBLES, HAMMERSLEY_MAX_N },
+              SMP_KIND_SEQUENCE, HALTON_MAX_DIMS + 1, 1, 0, FOLDED_SCRAMBLES, HAMMERSLEY_MAX_N },
     .init = init_hammersley_zaremba, .value = halton_value, .fill = halton_fill, .fini = halton_fini,
 };

@@ -62,11 +62,10 @@ static int build_dim(struct sobol_state *st, unsigned j, unsigned sobol_dim, uin
     }
     sd->key = smp_hash3(seed, j, 0x736f626f6cu);
     sd->mul = smp_mix64(sd->key) | 1u;
-    if (st->scramble == SMP_SCRAMBLE_OWEN && st->owen_levels > 0) {
-        sd->key = smp_owen_key64(sd->key);
-        return build_owen_top(sd, st->owen_levels);
-    }
-    return SMP_OK;
+    if (st->scramble != SMP_SCRAMBLE_OWEN)
+        return SMP_OK;
+    sd->key = smp_owen_key64(sd->key);   /* as smp_owen_scramble64(x, key) */
+    return st->owen_levels > 0 ? build_owen_top(sd, st->owen_levels) : SMP_OK;
 }
 
 static void sobol_free_state(struct sobol_state *st)
