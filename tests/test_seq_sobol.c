@@ -237,6 +237,49 @@ static void owen_scrambles_are_nested(void **state)
     assert_true(smp_reverse_bits32(1u) == 0x80000000u);
 }
 
+/* SplitMix64's finalizer (Steele, Lea, Flood 2014), the documented coin hash. */
+static uint64_t splitmix_final(uint64_t x)
+{
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9u;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebu;
+    return x ^ (x >> 31);
+}
+
+/* smp_owen_scramble64 from its definition, one bit at a time: the node of
+ * bit k (from the top, k = 0 .. 63) is the prefix of k bits; strip its
+ * trailing zeros to q (|q| bits) and z zeros; the coin is bit 63 - |q| - z of
+ * the hash of (q marked by a leading 1) ^ key, key = hash(seed + golden). */
+static uint64_t owen_reference(uint64_t v, uint64_t seed)
+{
+    uint64_t key = splitmix_final(seed + 0x9e3779b97f4a7c15u), out = v;
+    for (unsigned k = 0; k < 64; k++) {
+        uint64_t prefix = k ? v >> (64 - k) : 0;
+        unsigned len = k;
+        while (len > 0 && !(prefix & 1)) {
+            prefix >>= 1;
+            len--;
+        }
+        unsigned z = k - len;
+        uint64_t node = prefix | (UINT64_C(1) << len);
+        uint64_t coin = (splitmix_final(node ^ key) >> (63 - len - z)) & 1;
+        out ^= coin << (63 - k);
+    }
+    return out;
+}
+
+static void owen_matches_its_definition(void **state)
+{
+    (void)state;
+    uint64_t r = 12345;
+    for (int t = 0; t < 3000; t++) {
+        r = r * 6364136223846793005u + 1442695040888963407u;
+        uint64_t v = t < 1000 ? r : t < 2000 ? r & (~UINT64_C(0) << (t % 64)) : r >> (t % 64);
+        assert_true(smp_owen_scramble64(v, (uint64_t)t) == owen_reference(v, (uint64_t)t));
+    }
+    assert_true(smp_owen_scramble64(0, 3) == owen_reference(0, 3));
+    assert_true(smp_owen_scramble64(UINT64_MAX, 3) == owen_reference(UINT64_MAX, 3));
+}
+
 /* Owen's coins are fair: over many seeds each of the first levels' bits of
  * scrambled 0 is set about half the time (4000 seeds: sd 32). */
 static void owen_coins_are_fair(void **state)
@@ -340,6 +383,7 @@ int main(void)
         cmocka_unit_test(pairs_are_nets),
         cmocka_unit_test(every_dimension_stratifies),
         cmocka_unit_test(owen_scrambles_are_nested),
+        cmocka_unit_test(owen_matches_its_definition),
         cmocka_unit_test(owen_coins_are_fair),
         cmocka_unit_test(owen_cache_is_transparent),
         cmocka_unit_test(extremes_fill_and_seeds),
