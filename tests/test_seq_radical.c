@@ -75,7 +75,7 @@ static long double ri_reference(unsigned b, uint64_t i)
 static void large_indices_in_range(void **state)
 {
     (void)state;
-    static const unsigned bases[] = { 2, 3, 5, 7, 251, 7919, 8161 };
+    static const unsigned bases[] = { 2, 3, 5, 7, 251, 7919, 8161, 65521, 65535 };
     static const uint64_t idx[] = {
         UINT64_C(1) << 32, (UINT64_C(1) << 32) - 1, (UINT64_C(1) << 32) + 1,
         UINT64_C(1) << 52, (UINT64_C(1) << 53) + 12345, UINT64_C(0x123456789abcdef0),
