@@ -173,20 +173,56 @@ static unsigned bit_width(unsigned v)
     return w;
 }
 
-unsigned smp_hashed_digit_permute(unsigned d, unsigned base, uint64_t key)
+/* Bases up to 64: the first d+1 steps of a forward Fisher-Yates shuffle
+ * (position d is final after step d).  Step i draws i + floor(x (b-i) / 2^64)
+ * and keeps x (b-i) mod 2^64, so successive draws are the mixed-radix digits
+ * of one word; the word is re-hashed before its draws' product passes 2^32:
+ * each choice is uniform within 2^-32 relative. */
+static unsigned shuffled_small_permute(unsigned d, unsigned base, uint64_t key)
 {
-    /* a bijection of w-bit integers (xor, odd multiply, xorshift) iterated
-     * until it lands below base: cycle walking keeps it a bijection of 0..b-1 */
-    unsigned w = bit_width(base - 1), mask = (1u << w) - 1;
-    unsigned mul = (unsigned)(key >> 32) | 1u, half = (w + 1) / 2;
+    unsigned char a[64];
+    for (unsigned k = 0; k < base; k++)
+        a[k] = (unsigned char)k;
+    uint64_t used = 1;
+    for (unsigned i = 0; i <= d && i + 1 < base; i++) {
+        uint64_t r = base - i;
+        if (used > (UINT64_C(1) << 32) / r) {
+            key = smp_mix64(key);
+            used = 1;
+        }
+        unsigned j = i + (unsigned)smp_bounded(key, r);
+        key *= r;
+        used *= r;
+        unsigned char t = a[i];
+        a[i] = a[j];
+        a[j] = t;
+    }
+    return a[d];
+}
+
+/* Larger bases: a 4-round balanced Feistel network (Luby-Rackoff) on the
+ * digit's bit width rounded up to even, round functions hashed from key,
+ * iterated until below base (cycle walking keeps it a bijection of 0..b-1).
+ * Pseudo-random: not uniform over all b! orders. */
+static unsigned feistel_permute(unsigned d, unsigned base, uint64_t key)
+{
+    unsigned w = bit_width(base - 1), half = (w + 1) / 2, mask = (1u << half) - 1;
     do {
-        d = (d ^ (unsigned)key) & mask;
-        d = (d * mul) & mask;
-        d ^= d >> half;
-        d = (d * 0x2c1b3c6du) & mask;
-        d = (d ^ (unsigned)(key >> 16)) & mask;
+        unsigned left = d >> half, right = d & mask;
+        for (unsigned round = 0; round < 4; round++) {
+            unsigned f = (unsigned)smp_mix64(key + round * 0x9e3779b97f4a7c15u + right) & mask;
+            unsigned t = right;
+            right = left ^ f;
+            left = t;
+        }
+        d = left << half | right;
     } while (d >= base);
     return d;
+}
+
+unsigned smp_hashed_digit_permute(unsigned d, unsigned base, uint64_t key)
+{
+    return base <= 64 ? shuffled_small_permute(d, base, key) : feistel_permute(d, base, key);
 }
 
 double smp_owen_radical_inverse(unsigned base, uint64_t i, uint64_t seed)

@@ -194,6 +194,24 @@ static void folded_radical_inverse(void **state)
         }
 }
 
+/* Owen in base 5: the root permutation maps digit 1 of Phi(0) and Phi(1)
+ * (0 and 1) to an ordered pair of distinct digits, each of the 20 equally
+ * likely over seeds (20000 seeds: 1000 each, sd 31). */
+static void owen_base_b_is_uniform(void **state)
+{
+    (void)state;
+    unsigned count[25] = { 0 };
+    for (uint64_t seed = 0; seed < 20000; seed++) {
+        unsigned a = (unsigned)(smp_owen_radical_inverse(5, 0, seed) * 5);
+        unsigned b = (unsigned)(smp_owen_radical_inverse(5, 1, seed) * 5);
+        assert_true(a != b);
+        count[a * 5 + b]++;
+    }
+    for (unsigned c = 0; c < 25; c++)
+        if (c / 5 != c % 5)
+            assert_true(count[c] > 850 && count[c] < 1150);
+}
+
 static smp_sampler *make(const char *name, unsigned dims, uint64_t n, enum smp_scramble s,
                          uint64_t seed)
 {
@@ -363,6 +381,7 @@ int main(void)
         cmocka_unit_test(primes_are_the_first_primes),
         cmocka_unit_test(digit_permutations),
         cmocka_unit_test(folded_radical_inverse),
+        cmocka_unit_test(owen_base_b_is_uniform),
         cmocka_unit_test(halton_and_hammersley_first_points),
         cmocka_unit_test(halton_at_1000_dims),
         cmocka_unit_test(scrambles_keep_stratification),

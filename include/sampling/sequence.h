@@ -40,8 +40,8 @@ double smp_scrambled_radical_inverse(unsigned base, uint64_t i, const uint16_t *
 double smp_folded_radical_inverse(unsigned base, uint64_t i);
 
 /* Nested uniform (Owen) scrambling of Phi_b(i): digit k goes through a
- * permutation chosen by (seed, k, digits 1 .. k-1), a keyed bijection of
- * 0 .. b-1 (hashed, cycle-walking); exactly uniform flips in base 2. */
+ * permutation chosen by a hash of (seed, k, digits 1 .. k-1): a hashed
+ * Fisher-Yates shuffle for b <= 64, a Feistel bijection above. */
 double smp_owen_radical_inverse(unsigned base, uint64_t i, uint64_t seed);
 
 /* A uniform random permutation of 0 .. base-1 (Fisher-Yates driven by a
