@@ -17,10 +17,16 @@ struct halton_dim {
     uint16_t *perm;          /* MAP_PERM: digits * base entries */
     uint64_t owen_seed;
     double shift;            /* Cranley-Patterson offset, 0 when unshifted */
-    /* The batch path's lowest digits taken together: i mod low_count, with
-     * low_count = b^low_digits <= 256, and their head sums (b <= 256 only). */
-    unsigned low_digits, low_count;
-    uint64_t *low_head;
+    /* Digits in groups of low_digits, a group's value below low_count =
+     * b^low_digits <= 256 (b <= 256 only): group[(g * low_count + v) * 2]
+     * and [.. + 1] are the head and tail sums of group g holding v, and
+     * zeros[2g], zeros[2g + 1] those of groups g.. all zero.  The batch
+     * path runs through group 0; random access adds one entry a group. */
+    unsigned low_digits, low_count, groups;
+    uint64_t *group, *zeros;
+    /* groups by reciprocal multiplication within chunks below 2^31 */
+    unsigned chunk_groups, recip_shift;
+    uint64_t chunk, recip;
 };
 
 struct halton_state {
@@ -40,29 +46,69 @@ struct halton_kind {
 static inline uint64_t mapped_digit(const struct halton_dim *hd, enum digit_map map,
                                     unsigned k, unsigned d);
 
-/* The head sums of every combination of the lowest digits (small bases):
- * the batch path's inner loop then runs over b^L indices with one look-up. */
-static int build_low_digits(struct halton_dim *hd, enum digit_map map)
+/* The head and tail sums of every value of every group of digits (small
+ * bases), and of the all-zero tails. */
+static int build_groups(struct halton_dim *hd, enum digit_map map)
 {
-    unsigned b = hd->r.base;
+    const struct smp_radix *r = &hd->r;
+    unsigned b = r->base, L = 1, B = b;
     hd->low_digits = 1;
     hd->low_count = b;
     if (b > 256)
         return SMP_OK;
-    while (hd->low_count * b <= 256) {
-        hd->low_count *= b;
-        hd->low_digits++;
-    }
-    hd->low_head = malloc(hd->low_count * sizeof *hd->low_head);
-    if (!hd->low_head)
+    for (; B * b <= 256; B *= b)
+        L++;
+    hd->low_digits = L;
+    hd->low_count = B;
+    hd->groups = (r->digits + L - 1) / L;
+    hd->group = malloc((size_t)hd->groups * B * 2 * sizeof *hd->group);
+    hd->zeros = malloc(((size_t)hd->groups + 1) * 2 * sizeof *hd->zeros);
+    if (!hd->group || !hd->zeros)
         return SMP_ENOMEM;
-    for (unsigned v = 0; v < hd->low_count; v++) {
-        uint64_t head = 0, tail = 0;
-        for (unsigned k = 1, u = v; k <= hd->low_digits; k++, u /= b)
-            smp_radix_add(&hd->r, k, mapped_digit(hd, map, k, u % b), &head, &tail);
-        hd->low_head[v] = head;
+    for (unsigned g = 0; g < hd->groups; g++)
+        for (unsigned v = 0; v < B; v++) {
+            uint64_t head = 0, tail = 0;
+            for (unsigned k = g * L + 1, u = v; k <= g * L + L && k <= r->digits; k++, u /= b)
+                smp_radix_add(r, k, mapped_digit(hd, map, k, u % b), &head, &tail);
+            hd->group[((size_t)g * B + v) * 2] = head;
+            hd->group[((size_t)g * B + v) * 2 + 1] = tail;
+        }
+    hd->zeros[2 * hd->groups] = hd->zeros[2 * hd->groups + 1] = 0;
+    for (unsigned g = hd->groups; g-- > 0;) {
+        hd->zeros[2 * g] = hd->zeros[2 * g + 2] + hd->group[(size_t)g * B * 2];
+        hd->zeros[2 * g + 1] = hd->zeros[2 * g + 3] + hd->group[(size_t)g * B * 2 + 1];
     }
+    /* a < 2^31: q = (a * M) >> k, k = 31 + ceil(log2 B), M = 2^k / B + 1 */
+    hd->chunk_groups = 0;
+    for (hd->chunk = 1; hd->chunk * B < (UINT64_C(1) << 31); hd->chunk *= B)
+        hd->chunk_groups++;
+    unsigned w = 0;
+    while ((1u << w) < B)
+        w++;
+    hd->recip_shift = 31 + w;
+    hd->recip = (UINT64_C(1) << hd->recip_shift) / B + 1;
     return SMP_OK;
+}
+
+/* Random access by groups: one table entry a group of digits. */
+static double grouped_value(const struct halton_dim *hd, uint64_t i)
+{
+    uint64_t head = 0, tail = 0, B = hd->low_count;
+    unsigned g = 0;
+    while (g < hd->groups && i) {
+        uint64_t a = i < hd->chunk ? i : i % hd->chunk;
+        i = i < hd->chunk ? 0 : i / hd->chunk;
+        for (unsigned c = 0; c < hd->chunk_groups && g < hd->groups; c++, g++) {
+            uint64_t q = (a * hd->recip) >> hd->recip_shift;
+            const uint64_t *e = hd->group + ((size_t)g * B + (a - q * B)) * 2;
+            head += e[0];
+            tail += e[1];
+            a = q;
+        }
+    }
+    head += hd->zeros[2 * g];
+    tail += hd->zeros[2 * g + 1];
+    return smp_radix_value(&hd->r, head, tail);
 }
 
 static int halton_dim_init(struct halton_dim *hd, unsigned base, enum digit_map map,
@@ -81,7 +127,7 @@ static int halton_dim_init(struct halton_dim *hd, unsigned base, enum digit_map 
             smp_digit_permutation(base, smp_hash3(seed, j, 0x7065726du), k,
                                   hd->perm + (size_t)k * base);
     }
-    return map == MAP_OWEN ? SMP_OK : build_low_digits(hd, map);
+    return map == MAP_OWEN ? SMP_OK : build_groups(hd, map);
 }
 
 static int halton_init_kind(smp_sampler *s, struct halton_kind kind)
@@ -127,6 +173,8 @@ static double hammersley_first(const struct halton_state *st, uint64_t i)
 
 static double radix_value(const struct halton_state *st, const struct halton_dim *hd, uint64_t i)
 {
+    if (hd->group)
+        return grouped_value(hd, i);
     switch (st->map) {
     case MAP_PERM: return smp_radix_permuted(&hd->r, i, hd->perm);
     case MAP_FOLD: return smp_radix_folded(&hd->r, i);
@@ -193,8 +241,8 @@ static void odometer_step(struct odometer *od, const struct halton_dim *hd, enum
 static inline uint64_t low_sum(const struct halton_dim *hd, const uint16_t *perm1, uint64_t w1,
                                unsigned v)
 {
-    if (hd->low_head)
-        return hd->low_head[v];
+    if (hd->group)
+        return hd->group[(size_t)v * 2];   /* group 0 lies in the head */
     return (perm1 ? perm1[v] : v) * w1;
 }
 
@@ -265,7 +313,8 @@ static void halton_fini(smp_sampler *s)
         return;
     for (unsigned j = 0; j < st->dims; j++) {
         free(st->d[j].perm);
-        free(st->d[j].low_head);
+        free(st->d[j].group);
+        free(st->d[j].zeros);
     }
     free(st);
 }

@@ -60,7 +60,10 @@ static void small_indices_round_once(void **state)
     }
 }
 
-/* Independent long-double reference: digits summed from the deepest. */
+/* Independent long-double reference: digits summed from the deepest.  Its
+ * own error (~1e-19) can exceed a near-midpoint value's distance to the
+ * midpoint, so comparisons with it allow one ulp (2.3e-16 relative); the
+ * exact cases below are correctly rounded rationals. */
 static long double ri_reference(unsigned b, uint64_t i)
 {
     unsigned d[70], n = 0;
@@ -87,7 +90,7 @@ static void large_indices_in_range(void **state)
             assert_unit(v);
             long double ref = ri_reference(bases[t], idx[j]);
             if (ref < SMP_ONE_MINUS_EPSILON)
-                assert_rel(v, (double)ref, 1.2e-16);
+                assert_rel(v, (double)ref, 2.3e-16);
         }
     /* random 64-bit indices in every base up to 300 and some large ones */
     uint64_t x = 0x9e3779b97f4a7c15u;
@@ -97,7 +100,7 @@ static void large_indices_in_range(void **state)
         uint64_t i = x >> (t % 64);
         double v = smp_radical_inverse(b, i);
         assert_unit(v);
-        assert_rel(v, (double)ri_reference(b, i), 1.2e-16);
+        assert_rel(v, (double)ri_reference(b, i), 2.3e-16);
     }
     /* base 2 exactly: 2^63 -> 2^-64, 2^52 -> 2^-53, all ones -> just below 1 */
     assert_double_eq(smp_radical_inverse(2, UINT64_C(1) << 63), 0x1p-64);
@@ -107,6 +110,39 @@ static void large_indices_in_range(void **state)
     assert_int_equal(smp_radical_inverse_digits(3), 41);   /* 3^40 < 2^64 <= 3^41 */
     assert_int_equal(smp_radical_inverse_digits(65535), 5);
     assert_int_equal(smp_radical_inverse_digits(1), 0);
+}
+
+/* Correctly rounded by exact rational arithmetic (Python fractions,
+ * float(Fraction)): the library must give these bits, also where the tail
+ * is nonzero (indices beyond b^J). */
+static void exact_rounding(void **state)
+{
+    (void)state;
+    static const struct { unsigned b; uint64_t i; double v; } cases[] = {
+        { 31, UINT64_C(1079769902724594), 0x1.61dde957910c1p-2 },
+        { 2963, UINT64_C(111675257), 0x1.db51862f86fb5p-1 },
+        { 47, UINT64_C(746110511412122), 0x1.a73d5a0cdbf61p-1 },
+        { 3, UINT64_C(18446744073709551615), 0x1.4357cd4b25591p-2 },
+        { 3, UINT64_C(9223372036854788153), 0x1.9e648cf1592cap-1 },
+        { 7919, UINT64_C(18446744073709551614), 0x1.01d699dbafac2p-1 },
+        { 8161, UINT64_C(18446744073709551615), 0x1.0b54eccd10011p-1 },
+        { 5, UINT64_C(4503599627370499), 0x1.fecb6c582b28cp-1 },
+        { 2, UINT64_C(18446744073709551614), 0x1p-1 },
+        { 13, UINT64_C(10000000000000000000), 0x1.a2b799e769bf4p-1 },
+    };
+    smp_sampler *h = NULL;
+    struct smp_params p;
+    smp_params_default(&p);
+    p.dims = 1024;
+    assert_int_equal(smp_sampler_create("halton", &p, &h), SMP_OK);
+    for (size_t t = 0; t < sizeof cases / sizeof cases[0]; t++) {
+        assert_double_eq(smp_radical_inverse(cases[t].b, cases[t].i), cases[t].v);
+        unsigned j = 0;
+        while (smp_prime(j) != cases[t].b)
+            j++;
+        assert_double_eq(smp_sampler_value(h, cases[t].i, j), cases[t].v);
+    }
+    smp_sampler_free(h);
 }
 
 static int is_prime(unsigned n)
@@ -269,6 +305,26 @@ static void halton_at_1000_dims(void **state)
     smp_sampler_free(h);
 }
 
+/* Random access at large indices (digit groups and 31-bit chunks) against
+ * the long-double reference, in bases 2 .. 8161. */
+static void halton_random_access(void **state)
+{
+    (void)state;
+    smp_sampler *h = make("halton", 1024, 0, SMP_SCRAMBLE_NONE, 1);
+    uint64_t x = 0x243f6a8885a308d3u;
+    for (unsigned t = 0; t < 20000; t++) {
+        x = x * 6364136223846793005u + 1442695040888963407u;
+        unsigned j = t % 60 < 50 ? t % 60 : (unsigned)(x >> 54);
+        uint64_t i = x >> (t % 64);
+        double v = smp_sampler_value(h, i, j);
+        assert_unit(v);
+        long double ref = ri_reference(smp_prime(j), i);
+        if (ref < SMP_ONE_MINUS_EPSILON)
+            assert_rel(v, (double)ref, 2.3e-16);
+    }
+    smp_sampler_free(h);
+}
+
 /* Every interval [m/b^k, (m+1)/b^k) holds exactly one of the first b^k points. */
 static void assert_stratified(const double *v, unsigned stride, unsigned b, unsigned k)
 {
@@ -378,12 +434,14 @@ int main(void)
         cmocka_unit_test(base2_table),
         cmocka_unit_test(small_indices_round_once),
         cmocka_unit_test(large_indices_in_range),
+        cmocka_unit_test(exact_rounding),
         cmocka_unit_test(primes_are_the_first_primes),
         cmocka_unit_test(digit_permutations),
         cmocka_unit_test(folded_radical_inverse),
         cmocka_unit_test(owen_base_b_is_uniform),
         cmocka_unit_test(halton_and_hammersley_first_points),
         cmocka_unit_test(halton_at_1000_dims),
+        cmocka_unit_test(halton_random_access),
         cmocka_unit_test(scrambles_keep_stratification),
         cmocka_unit_test(shift_is_a_rotation),
         cmocka_unit_test(extremes_fill_and_seeds),
