@@ -32,7 +32,7 @@ double smp_radical_inverse(unsigned base, uint64_t i);
 /* Phi_b with digit k (k = 1 is the most significant after the point, the
  * least significant of i) replaced by perm[(k - 1) * base + digit]; perm holds
  * smp_radical_inverse_digits(base) permutations of 0 .. base-1 (random digit
- * permutations, Faure-Tezuka / Owen's "random linear scrambling" family). */
+ * scrambling, one permutation per digit position: Matousek 1998). */
 double smp_scrambled_radical_inverse(unsigned base, uint64_t i, const uint16_t *perm);
 
 /* The folded radical inverse (Zaremba; Halton-Zaremba):
@@ -44,8 +44,8 @@ double smp_folded_radical_inverse(unsigned base, uint64_t i);
  * Fisher-Yates shuffle for b <= 64, a Feistel bijection above. */
 double smp_owen_radical_inverse(unsigned base, uint64_t i, uint64_t seed);
 
-/* A uniform random permutation of 0 .. base-1 (Fisher-Yates driven by a
- * counter-based generator on (seed, stream)) into perm[0 .. base-1]. */
+/* A uniform random permutation of 0 .. base-1 (Fisher-Yates driven by PCG32
+ * seeded with (seed, stream)) into perm[0 .. base-1]. */
 void smp_digit_permutation(unsigned base, uint64_t seed, uint64_t stream, uint16_t *perm);
 
 /* ---- Base-2 scrambles of fixed-point fractions --------------------------
