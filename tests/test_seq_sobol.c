@@ -277,6 +277,9 @@ static void owen_matches_its_definition(void **state)
         assert_true(smp_owen_scramble64(v, (uint64_t)t) == owen_reference(v, (uint64_t)t));
     }
     assert_true(smp_owen_scramble64(0, 3) == owen_reference(0, 3));
+    /* the 32-bit form is the top half of the 64-bit one (documented) */
+    for (uint32_t v = 0; v < 4000000000u; v += 999983u)
+        assert_true(smp_owen_scramble32(v, 77) == (uint32_t)(owen_reference((uint64_t)v << 32, 77) >> 32));
     assert_true(smp_owen_scramble64(UINT64_MAX, 3) == owen_reference(UINT64_MAX, 3));
 }
 
