@@ -397,5 +397,7 @@ int ps_read(const char *path, const struct ps_read_opts *opts, struct ps_list *l
         rc = check_values(list, had, path, opts, err, errlen);
     while (rc && list->count > had)   /* the list keeps what it had */
         free(list->sets[--list->count].x);
+    if (rc && had == 0)
+        ps_list_free(list);
     return rc;
 }
