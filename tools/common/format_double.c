@@ -100,69 +100,95 @@ static const char two_digits[201] =
     "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
     "8081828384858687888990919293949596979899";
 
+static const uint64_t pow10_u64[20] = {
+    1ull, 10ull, 100ull, 1000ull, 10000ull, 100000ull, 1000000ull, 10000000ull,
+    100000000ull, 1000000000ull, 10000000000ull, 100000000000ull, 1000000000000ull,
+    10000000000000ull, 100000000000000ull, 1000000000000000ull, 10000000000000000ull,
+    100000000000000000ull, 1000000000000000000ull, 10000000000000000000ull,
+};
+
+/* Decimal digits of f > 0: t = floor(bits log10 2) (1233 / 4096 ~ log10 2)
+ * digits or t + 1, since 10^(t-1) < 2^(bits-1) <= f < 2^bits < 10^(t+1). */
 static int digit_count(uint64_t f)
 {
-    int n = 1;
-    for (uint64_t t = 10; n < 20 && f >= t; t *= 10)
-        n++;
-    return n;
+    int bits = 64 - __builtin_clzll(f);
+    int n = (bits * 1233) >> 12;
+    return n + (f >= pow10_u64[n]);
 }
 
-/* The n digits of f into out[0..n-1], two at a time from the end. */
+/* The m digits of a 32-bit value into out[0..m-1], two at a time. */
+static void put_digits32(char *out, uint32_t v, int m)
+{
+    char *p = out + m;
+    while (m >= 2) {
+        p -= 2;
+        memcpy(p, two_digits + 2 * (v % 100), 2);
+        v /= 100;
+        m -= 2;
+    }
+    if (m)
+        *--p = (char)('0' + v);
+}
+
+/* The n digits of f into out[0..n-1]: the last 8 and the rest apart, in
+ * 32-bit arithmetic (f < 10^17). */
 static void put_digits(char *out, uint64_t f, int n)
 {
-    char *p = out + n;
-    while (f >= 100) {
-        unsigned r = (unsigned)(f % 100);
-        f /= 100;
-        p -= 2;
-        memcpy(p, two_digits + 2 * r, 2);
+    if (n <= 8) {
+        put_digits32(out, (uint32_t)f, n);
+        return;
     }
-    if (f >= 10) {
-        p -= 2;
-        memcpy(p, two_digits + 2 * f, 2);
-    } else {
-        *--p = (char)('0' + f);
-    }
+    put_digits32(out, (uint32_t)(f / 100000000), n - 8);
+    put_digits32(out + n - 8, (uint32_t)(f % 100000000), 8);
 }
 
-/* d[.ddd]e+XX */
-static int put_scientific(char *p, const char *dig, int n, int x)
+/* Exponent "e+XX" / "e-XXX" at p; returns its length. */
+static int put_exponent(char *p, int x)
 {
-    char *s = p;
-    *p++ = dig[0];
-    if (n > 1) {
-        *p++ = '.';
-        memcpy(p, dig + 1, (size_t)n - 1);
-        p += n - 1;
-    }
-    *p++ = 'e';
-    *p++ = x < 0 ? '-' : '+';
     unsigned a = (unsigned)(x < 0 ? -x : x);
-    if (a >= 100)
-        *p++ = (char)('0' + a / 100);
-    memcpy(p, two_digits + 2 * (a % 100), 2);
-    return (int)(p + 2 - s);
+    p[0] = 'e';
+    p[1] = x < 0 ? '-' : '+';
+    if (a >= 100) {
+        p[2] = (char)('0' + a / 100);
+        memcpy(p + 3, two_digits + 2 * (a % 100), 2);
+        return 5;
+    }
+    memcpy(p + 2, two_digits + 2 * a, 2);
+    return 4;
+}
+
+/* d[.ddd]e+XX: the digits written one place to the right, the first moved
+ * back in front of the point. */
+static int put_scientific(char *p, uint64_t f, int n, int x)
+{
+    put_digits(p + 1, f, n);
+    p[0] = p[1];
+    int len = 1;
+    if (n > 1) {
+        p[1] = '.';
+        len = n + 1;
+    }
+    return len + put_exponent(p + len, x);
 }
 
 /* Plain notation for a decimal exponent x in [-4, 16]. */
-static int put_plain(char *p, const char *dig, int n, int x)
+static int put_plain(char *p, uint64_t f, int n, int x)
 {
-    char *s = p;
     if (x < 0) {
-        memcpy(p, "0.0000", (size_t)(1 - x));
-        p += 1 - x;
-        memcpy(p, dig, (size_t)n);
-        return (int)(p + n - s);
+        memcpy(p, "0.00000", 8);   /* "0." and -x - 1 zeros */
+        put_digits(p + 1 - x, f, n);
+        return 1 - x + n;
     }
     if (n <= x + 1) {
-        memcpy(p, dig, (size_t)n);
+        put_digits(p, f, n);
         memset(p + n, '0', (size_t)(x + 1 - n));
         return x + 1;
     }
-    memcpy(p, dig, (size_t)x + 1);
+    /* the integer part and the fraction apart, the point between */
+    uint64_t scale = pow10_u64[n - x - 1];
+    put_digits(p, f / scale, x + 1);
     p[x + 1] = '.';
-    memcpy(p + x + 2, dig + x + 1, (size_t)(n - x - 1));
+    put_digits(p + x + 2, f % scale, n - x - 1);
     return n + 1;
 }
 
@@ -182,10 +208,8 @@ int ps_format_double(double v, char *buf)
         return (int)(p - buf) + 1;
     }
     struct decimal d = to_decimal(bits & ~(UINT64_C(1) << 63));
-    char dig[20];
     int n = digit_count(d.f), x = d.e + n - 1;
-    put_digits(dig, d.f, n);
-    p += (x < -4 || x > 16) ? put_scientific(p, dig, n, x) : put_plain(p, dig, n, x);
+    p += (x < -4 || x > 16) ? put_scientific(p, d.f, n, x) : put_plain(p, d.f, n, x);
     *p = '\0';
     return (int)(p - buf);
 }
