@@ -187,6 +187,57 @@ static void text_reader_reads_printf_output_exactly(void **state)
     free(x);
 }
 
+/* A random decimal token: sign, 1..22 digits, a point somewhere (or none),
+ * an exponent sometimes. */
+static void random_token(char *t)
+{
+    uint64_t u = next64();
+    int n = 1 + (int)(u % 22), dot = (int)((u >> 8) % (n + 2)) - 1, k = 0;
+    if (u >> 20 & 1)
+        t[k++] = (u >> 21 & 1) ? '-' : '+';
+    for (int i = 0; i < n; i++) {
+        if (i == dot)
+            t[k++] = '.';
+        t[k++] = (char)('0' + (next64() >> 33) % 10);
+    }
+    if (u >> 22 & 1)
+        k += sprintf(t + k, "e%d", (int)((u >> 24) % 61) - 30);
+    t[k] = '\0';
+}
+
+/* The reader's own decimal conversion agrees with strtod, bit for bit. */
+static void text_reader_agrees_with_strtod(void **state)
+{
+    (void)state;
+    size_t n = 200000;
+    double *want = malloc(n * sizeof *want);
+    FILE *fp = fopen(tmp("tok.txt"), "w");
+    for (size_t i = 0; i < n; i++) {
+        char t[64];
+        random_token(t);
+        want[i] = strtod(t, NULL);
+        fprintf(fp, "%s\n", t);
+    }
+    /* ties and near-ties at 2^-54, 2^53, and the smallest/largest kinds */
+    static const char *hard[] = {"9007199254740993", "9007199254740992", "9007199254740995",
+        "0.50000000000000005551115123125783", "0.5000000000000000555", "0.5000000000000000556",
+        "1e-21", "9.999999999999999999e-22", "1234567890123456789", "0.000000000000000000001",
+        "4.9e-324", "1.7976931348623157e308", "0.0", "-0.0", "000.000125", "1.e3", ".5e+1"};
+    for (size_t i = 0; i < sizeof hard / sizeof *hard; i++)
+        fprintf(fp, "%s\n", hard[i]);
+    fclose(fp);
+    struct ps_list list;
+    read_ok(path, NULL, &list);
+    assert_int_equal(list.sets[0].n, n + sizeof hard / sizeof *hard);
+    for (size_t i = 0; i < n + sizeof hard / sizeof *hard; i++) {
+        double w = i < n ? want[i] : strtod(hard[i - n], NULL);
+        if (memcmp(&w, &list.sets[0].x[i], sizeof w))
+            fail_msg("line %zu: %.17g, strtod says %.17g", i + 1, list.sets[0].x[i], w);
+    }
+    ps_list_free(&list);
+    free(want);
+}
+
 static void text_reader_tolerance(void **state)
 {
     (void)state;
@@ -467,6 +518,7 @@ int main(void)
         cmocka_unit_test(exact_round_trips),
         cmocka_unit_test(exr_round_trip_rounds_down_to_float),
         cmocka_unit_test(text_reader_reads_printf_output_exactly),
+        cmocka_unit_test(text_reader_agrees_with_strtod),
         cmocka_unit_test(text_reader_tolerance),
         cmocka_unit_test(text_reader_errors_name_file_and_line),
         cmocka_unit_test(range_checks),

@@ -42,6 +42,101 @@ static const char *token_problem(const char *t, size_t n)
     return "is not a number";
 }
 
+__extension__ typedef unsigned __int128 u128;
+
+static const uint64_t pow10_u64[20] = {
+    1ull, 10ull, 100ull, 1000ull, 10000ull, 100000ull, 1000000ull, 10000000ull,
+    100000000ull, 1000000000ull, 10000000000ull, 100000000000ull, 1000000000000ull,
+    10000000000000ull, 100000000000000ull, 1000000000000000ull, 10000000000000000ull,
+    100000000000000000ull, 1000000000000000000ull, 10000000000000000000ull,
+};
+
+static int bit_length(u128 v)
+{
+    uint64_t hi = (uint64_t)(v >> 64);
+    return hi ? 128 - __builtin_clzll(hi) : v ? 64 - __builtin_clzll((uint64_t)v) : 0;
+}
+
+/* m / 10^k, correctly rounded (to nearest, ties to even), for 1 <= m < 2^64
+ * and 1 <= k <= 21, in exact integer arithmetic: Q = floor(m 2^s / 10^k) is
+ * made 55 to 61 bits long (m 2^s < 2^127 since 10^21 < 2^70), and its extra
+ * low bits with the remainder decide the rounding. */
+static double divide_pow10(uint64_t m, int k)
+{
+    u128 p = (u128)pow10_u64[k > 19 ? 19 : k] * (k > 19 ? pow10_u64[k - 19] : 1);
+    int s = 56 + bit_length(p) - bit_length(m);
+    if (s < 0)
+        s = 0;   /* m alone is long enough: Q = m / 10^k has 55..61 bits */
+    u128 num = (u128)m << s;
+    u128 q = num / p;
+    int sticky = num % p != 0, r = bit_length(q) - 53;
+    uint64_t mant = (uint64_t)(q >> r), dropped = (uint64_t)q & ((UINT64_C(1) << r) - 1);
+    uint64_t half = UINT64_C(1) << (r - 1);
+    if (dropped > half || (dropped == half && (sticky || (mant & 1))))
+        mant++;
+    return ldexp((double)mant, r - s);
+}
+
+/* The decimal exponent after 'e' (a sign, 1 to 4 digits); 0 when malformed. */
+static int parse_exponent(const char *t, size_t n, size_t *i, int *e)
+{
+    int neg = 0, digits = 0, v = 0;
+    if (*i < n && (t[*i] == '+' || t[*i] == '-'))
+        neg = t[(*i)++] == '-';
+    while (*i < n && t[*i] >= '0' && t[*i] <= '9' && digits < 5) {
+        v = v * 10 + (t[(*i)++] - '0');
+        digits++;
+    }
+    *e = neg ? -v : v;
+    return digits > 0 && digits < 5;
+}
+
+/* The exact fast path for the common token, "[-]ddd.ddd[e[-]dd]" with at
+ * most 19 significant digits and a value m 10^-k with k <= 21 (or an exact
+ * integer below 2^53).  0 when it does not apply: strtod decides then. */
+static int parse_fast(const char *t, size_t n, double *out)
+{
+    size_t i = 0;
+    int neg = 0, digits = 0, frac = 0, dot = 0, any = 0, e = 0;
+    uint64_t m = 0;
+    if (t[0] == '+' || t[0] == '-')
+        neg = t[i++] == '-';
+    for (; i < n; i++) {
+        char c = t[i];
+        if (c == '.' && !dot) {
+            dot = 1;
+            continue;
+        }
+        if (c < '0' || c > '9')
+            break;
+        any = 1;
+        frac += dot;
+        if (m == 0 && c == '0')
+            continue;
+        if (++digits > 19)
+            return 0;
+        m = m * 10 + (uint64_t)(c - '0');
+    }
+    if (!any || (i < n && (t[i] != 'e' && t[i] != 'E')))
+        return 0;
+    if (i < n && (++i, !parse_exponent(t, n, &i, &e)))
+        return 0;
+    if (i != n)
+        return 0;
+    int k = frac - e;
+    double v;
+    if (m == 0)
+        v = 0;
+    else if (k <= 0 && k >= -19 && m <= (UINT64_C(1) << 53) / pow10_u64[-k])
+        v = (double)(m * pow10_u64[-k]);
+    else if (k >= 1 && k <= 21)
+        v = divide_pow10(m, k);
+    else
+        return 0;
+    *out = neg ? -v : v;
+    return 1;
+}
+
 static int fail_at(struct text_reader *r, const char *what, const char *tok, size_t n)
 {
     if (tok)
@@ -72,12 +167,15 @@ static int parse_token(struct text_reader *r, char *t, size_t n)
     const char *why = token_problem(t, n);
     if (why)
         return fail_at(r, why, t, n);
-    char save = t[n], *end;
-    t[n] = '\0';
-    double v = strtod(t, &end);
-    t[n] = save;
-    if (end != t + n)
-        return fail_at(r, "is not a number", t, n);
+    double v;
+    if (!parse_fast(t, n, &v)) {
+        char save = t[n], *end;
+        t[n] = '\0';
+        v = strtod(t, &end);
+        t[n] = save;
+        if (end != t + n)
+            return fail_at(r, "is not a number", t, n);
+    }
     if (isinf(v))
         return fail_at(r, "is out of the range of doubles", t, n);
     if (!ps_in_range(r->opts, v)) {
