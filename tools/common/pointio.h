@@ -1,6 +1,27 @@
 /* Point sets in files: text (UTK-compatible), .f64, .bin (UTK binary), .exr.
  * The format follows the file name's extension; "-" is standard input/output
- * as text. */
+ * as text.
+ *
+ * Conventions (details in pointio.c, pointio_text.c, pointio_write.c):
+ *  text  one point a line, coordinates separated by spaces or tabs, CRLF
+ *        accepted, blank lines ignored, '#' lines before a set are comments
+ *        and a '#' line after points ends the set.  Numbers: decimal (strtod
+ *        syntax); hex floats, nan and inf are refused.  A file without
+ *        points is an error ("no points").  Written: the shortest decimal
+ *        that reads back exactly (ps_format_double), "#" between sets.
+ *  .f64  raw little-endian doubles, point-major, no header; one set unless
+ *        a sidecar says otherwise.  Dimension: "NAME.dD.f64" names it, else
+ *        the sidecar "NAME.f64.dims" holding "D" or "D N" (N points per set),
+ *        else opts->dims, else 2.  The writer writes neither: name the file
+ *        or write the sidecar.
+ *  .bin  UTK: uint32 magic 0x214B5455 "UTK!", uint8 type (0 int32, 1 int64,
+ *        2 uint32, 3 uint64, 4 float32, 5 float64), 3 zero bytes, uint32
+ *        sets, points per set, dimensions; values set after set, point-major,
+ *        little-endian.  Any type read, float64 written.
+ *  .exr  one scanline part, FLOAT channels x0 .. x(D-1), one pixel per point,
+ *        one row per set (width = points per set, height = sets); written
+ *        uncompressed, each value rounded down to a float (so [0,1) stays
+ *        [0,1)); any compression and half channels read. */
 #ifndef POINTIO_H
 #define POINTIO_H
 

@@ -120,12 +120,14 @@ static int flush_text(struct ps_writer *w)
 
 static int put_text(struct ps_writer *w, const double *x, size_t n)
 {
-    for (size_t i = 0; i < n * w->dims; i++) {
-        if (TEXT_BUF - w->len < 40 && flush_text(w))
-            return -1;
-        w->len += (size_t)ps_format_double(x[i], w->buf + w->len);
-        w->buf[w->len++] = (i + 1) % w->dims ? ' ' : '\n';
-    }
+    unsigned d = w->dims;
+    for (size_t i = 0; i < n; i++, x += d)
+        for (unsigned j = 0; j < d; j++) {
+            if (TEXT_BUF - w->len < 40 && flush_text(w))
+                return -1;
+            w->len += (size_t)ps_format_double(x[j], w->buf + w->len);
+            w->buf[w->len++] = j + 1 < d ? ' ' : '\n';
+        }
     return 0;
 }
 
