@@ -495,6 +495,32 @@ static void writer_checks_declared_counts(void **state)
 }
 
 /* The text writer's output, exactly: one point a line, '#' between sets. */
+/* The sidecar the writer side leaves is what the reader understands. */
+static void f64_sidecar_round_trip(void **state)
+{
+    (void)state;
+    size_t per = 300;
+    double *x = random_points(per * 4 * 5);
+    char f64[700];
+    write_sets(tmp("s.f64"), PS_F64, x, 5, per, 4);
+    snprintf(f64, sizeof f64, "%s", path);
+    assert_int_equal(ps_f64_write_sidecar(f64, 5, per, 4, err, sizeof err), 0);
+    struct ps_list list;
+    read_ok(f64, NULL, &list);
+    assert_sets(&list, x, 5, per, 4);
+    ps_list_free(&list);
+    char *side = slurp(tmp("s.f64.dims"), NULL);
+    assert_string_equal(side, "5 300\n");
+    free(side);
+    assert_int_equal(ps_f64_write_sidecar(f64, 3, per * 4 * 5 / 3, 1, err, sizeof err), 0);
+    read_ok(f64, NULL, &list);
+    assert_sets(&list, x, 3, per * 4 * 5 / 3, 1);
+    ps_list_free(&list);
+    free(x);
+    assert_int_equal(ps_f64_write_sidecar("/nonexistent/dir/a.f64", 2, 1, 1, err, sizeof err), -1);
+    assert_non_null(strstr(err, "a.f64.dims"));
+}
+
 static void text_writer_layout(void **state)
 {
     (void)state;
@@ -528,6 +554,7 @@ int main(void)
         cmocka_unit_test(bin_damage_is_refused),
         cmocka_unit_test(exr_damage_is_refused),
         cmocka_unit_test(writer_checks_declared_counts),
+        cmocka_unit_test(f64_sidecar_round_trip),
         cmocka_unit_test(text_writer_layout),
     };
     return cmocka_run_group_tests(tests, NULL, teardown);

@@ -77,6 +77,13 @@ int ps_writer_end_set(struct ps_writer *w);
  * then commits fp.  0 on success, -1 with err on failure. */
 int ps_writer_close(struct ps_writer *w, char *err, size_t errlen);
 
+/* Writes the .f64 sidecar PATH.dims ("D" for one set, "D N" for sets of N
+ * points) that lets ps_read know a .f64 file's layout; written to a
+ * temporary and renamed, so it appears whole.  Call it after committing the
+ * .f64 itself.  0, or -1 with one line in err. */
+int ps_f64_write_sidecar(const char *path, unsigned dims, uint64_t points_per_set,
+                         unsigned sets, char *err, size_t errlen);
+
 /* The shortest decimal that reads back to the same double, NUL-terminated in
  * buf (at least 32 bytes); returns its length. */
 int ps_format_double(double v, char *buf);

@@ -10,9 +10,11 @@
 #include "pointio_impl.h"
 #include "exrio.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 enum { TEXT_BUF = 1 << 20, EXR_MAX_BYTES_LOG2 = 34 };
 
@@ -225,4 +227,31 @@ int ps_writer_close(struct ps_writer *w, char *err, size_t errlen)
     free(w->px);
     free(w);
     return rc;
+}
+
+int ps_f64_write_sidecar(const char *path, unsigned dims, uint64_t points_per_set,
+                         unsigned sets, char *err, size_t errlen)
+{
+    char side[4096], tmpname[4200];
+    snprintf(side, sizeof side, "%s.dims", path);
+    snprintf(tmpname, sizeof tmpname, "%s.XXXXXX", side);
+    int fd = mkstemp(tmpname);
+    FILE *fp = fd < 0 ? NULL : fdopen(fd, "w");
+    if (!fp) {
+        ps_seterr(err, errlen, "%s: %s", side, strerror(errno));
+        if (fd >= 0)
+            close(fd), remove(tmpname);
+        return -1;
+    }
+    if (sets > 1)
+        fprintf(fp, "%u %llu\n", dims, (unsigned long long)points_per_set);
+    else
+        fprintf(fp, "%u\n", dims);
+    int bad = ferror(fp) | fclose(fp);
+    if (bad || rename(tmpname, side)) {
+        ps_seterr(err, errlen, "%s: %s", side, bad ? "write error" : strerror(errno));
+        remove(tmpname);
+        return -1;
+    }
+    return 0;
 }
