@@ -215,6 +215,8 @@ static void edge_cases(void **state)
     }
     for (long i = 0; i < 20000; i++)
         check_full((double)(next64() >> (11 + i % 50)));   /* integers below 2^53 */
+    for (long i = 0; i < 5000; i++)   /* subnormals, from the tiniest up */
+        check_full(from_bits(next64() >> (12 + i % 52)));
     /* the lopsided-interval exception is rare: a few dozen of 2098 powers */
     print_message("powers of 2 shorter than printf's precision: %ld\n", shorter_than_printf);
     assert_true(shorter_than_printf < 100);

@@ -316,21 +316,43 @@ static int read_bin(const char *path, struct ps_list *list, char *err, size_t er
 
 /* ---- .exr ---- */
 
+/* D: the channels x0, x1, ... present without a gap. */
+static unsigned exr_point_dims(const struct exrio_file *f)
+{
+    unsigned d = 0;
+    char name[16];
+    for (;; d++) {
+        snprintf(name, sizeof name, "x%u", d);
+        if (d >= 1u << 16 || !exrio_has(f, name))
+            return d;
+    }
+}
+
+/* Every row a set: the decoded floats, rows of w points, into the list. */
+static int exr_rows_to_sets(const struct exrio_file *f, const float *px, unsigned d,
+                            struct ps_list *list, char *err, size_t errlen)
+{
+    size_t per = (size_t)f->w * d;
+    for (int s = 0; s < f->h; s++) {
+        double *x = malloc(per * sizeof *x);
+        if (!x || ps_push_set(list, (struct ps_set){(size_t)f->w, d, x})) {
+            ps_seterr(err, errlen, "%s: out of memory", f->name);
+            return -1;
+        }
+        for (size_t i = 0; i < per; i++)
+            x[i] = px[(size_t)s * per + i];
+    }
+    return 0;
+}
+
 static int read_exr(const char *path, struct ps_list *list, char *err, size_t errlen)
 {
     struct exrio_file f;
     if (exrio_open(&f, path, err, errlen))
         return -1;
-    unsigned d = 0;
-    char name[16];
-    for (;; d++) {
-        snprintf(name, sizeof name, "x%u", d);
-        if (d >= 1u << 16 || !exrio_has(&f, name))
-            break;
-    }
-    size_t per = (size_t)f.w * d, total = per * (size_t)f.h;
-    float *px = d && total / d / f.h == (size_t)f.w && total < ((size_t)1 << 32)
-              ? malloc(total * sizeof *px) : NULL;
+    unsigned d = exr_point_dims(&f);
+    double total = (double)f.w * f.h * (d ? d : 1);
+    float *px = d && total < 0x1p32 ? malloc((size_t)total * sizeof *px) : NULL;
     char (*names)[16] = malloc(sizeof *names * (d ? d : 1));
     const char **np = malloc(sizeof *np * (d ? d : 1));
     int rc = -1;
@@ -345,16 +367,8 @@ static int read_exr(const char *path, struct ps_list *list, char *err, size_t er
         }
         rc = exrio_read(&f, (int)d, np, px, err, errlen);
     }
-    for (int s = 0; rc == 0 && s < f.h; s++) {
-        double *x = malloc(per * sizeof *x);
-        if (!x || ps_push_set(list, (struct ps_set){(size_t)f.w, d, x})) {
-            ps_seterr(err, errlen, "%s: out of memory", f.name);
-            rc = -1;
-            break;
-        }
-        for (size_t i = 0; i < per; i++)
-            x[i] = px[(size_t)s * per + i];
-    }
+    if (rc == 0)
+        rc = exr_rows_to_sets(&f, px, d, list, err, errlen);
     free(px);
     free(names);
     free(np);
