@@ -333,6 +333,51 @@ static void tiled_exr_is_refused(void **state)
     assert_non_null(strstr(err, "tiled"));
 }
 
+/* Two scanline parts of 8 x 8 Y pixels, written here with OpenEXRCore. */
+static void write_two_part_exr(const char *file)
+{
+    exr_context_t ctx;
+    exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
+    float px[64] = {0};
+    assert_int_equal(exr_start_write(&ctx, file, EXR_WRITE_FILE_DIRECTLY, &init), 0);
+    for (int k = 0; k < 2; k++) {
+        int part;
+        assert_int_equal(exr_add_part(ctx, k ? "b" : "a", EXR_STORAGE_SCANLINE, &part), 0);
+        assert_int_equal(exr_initialize_required_attr_simple(ctx, part, 8, 8, EXR_COMPRESSION_NONE), 0);
+        assert_int_equal(exr_add_channel(ctx, part, "Y", EXR_PIXEL_FLOAT, EXR_PERCEPTUALLY_LINEAR, 1, 1), 0);
+    }
+    assert_int_equal(exr_write_header(ctx), 0);
+    for (int part = 0; part < 2; part++) {
+        exr_encode_pipeline_t enc = EXR_ENCODE_PIPELINE_INITIALIZER;
+        for (int y = 0; y < 8; y++) {
+            exr_chunk_info_t ci;
+            assert_int_equal(exr_write_scanline_chunk_info(ctx, part, y, &ci), 0);
+            assert_int_equal(y ? exr_encoding_update(ctx, part, &ci, &enc)
+                               : exr_encoding_initialize(ctx, part, &ci, &enc), 0);
+            enc.channels[0].encode_from_ptr = (const uint8_t *)(px + 8 * y);
+            enc.channels[0].user_pixel_stride = 4;
+            enc.channels[0].user_line_stride = 32;
+            enc.channels[0].user_data_type = EXR_PIXEL_FLOAT;
+            enc.channels[0].user_bytes_per_element = 4;
+            if (y == 0)
+                assert_int_equal(exr_encoding_choose_default_routines(ctx, part, &enc), 0);
+            assert_int_equal(exr_encoding_run(ctx, part, &enc), 0);
+        }
+        exr_encoding_destroy(ctx, &enc);
+    }
+    assert_int_equal(exr_finish(&ctx), 0);
+}
+
+static void multipart_exr_is_refused(void **state)
+{
+    (void)state;
+    write_two_part_exr(tmp("multi.exr"));
+    struct image im;
+    assert_int_equal(image_read(path, &im, err, sizeof err), -1);
+    assert_err_names("multi.exr");
+    assert_non_null(strstr(err, "multi-part"));
+}
+
 /* Half and float channels, every lossless compression: values k / 8 (exact
  * in half) come back exactly. */
 static void scanline_exr_any_compression_reads(void **state)
@@ -388,6 +433,7 @@ int main(void)
         cmocka_unit_test(png_that_lies_about_its_size_is_refused),
         cmocka_unit_test(truncated_and_garbage_files_are_refused),
         cmocka_unit_test(tiled_exr_is_refused),
+        cmocka_unit_test(multipart_exr_is_refused),
         cmocka_unit_test(scanline_exr_any_compression_reads),
         cmocka_unit_test(absurd_sizes_are_refused),
     };
