@@ -12,6 +12,8 @@
 #include <string.h>
 #include <unistd.h>
 
+void *memmem(const void *, size_t, const void *, size_t);   /* GNU, not POSIX */
+
 static char path[600];
 static char err[512];
 
@@ -323,6 +325,31 @@ static void write_test_exr(const char *file, exr_storage_t storage, exr_compress
     free(px);
 }
 
+/* OpenEXRCore's messages quote the file (a channel named "\n" with x
+ * subsampling 3, found by fuzzing): the error must still be one line. */
+static void exr_message_quoting_the_file_stays_one_line(void **state)
+{
+    (void)state;
+    struct image im;
+    fill(&im, 40, 30, 1, 1u, 0, 1);
+    write_to(tmp("nl.exr"), &im);
+    image_free(&im);
+    size_t len;
+    unsigned char *d = (unsigned char *)slurp(path, &len);
+    unsigned char *at = memmem(d, len, "chlist", 7);
+    assert_non_null(at);
+    unsigned char *name = at + 7 + 4;   /* after the type and the size */
+    assert_int_equal(name[0], 'Y');
+    name[0] = '\n';
+    name[2 + 4 + 4] = 3;                 /* x sampling, little-endian int32 */
+    FILE *fp = fopen(path, "wb");
+    fwrite(d, 1, len, fp);
+    fclose(fp);
+    free(d);
+    assert_int_equal(image_read(path, &im, err, sizeof err), -1);
+    assert_err_names("nl.exr");
+}
+
 static void tiled_exr_is_refused(void **state)
 {
     (void)state;
@@ -432,6 +459,7 @@ int main(void)
         cmocka_unit_test(png_palette_expands_to_rgb),
         cmocka_unit_test(png_that_lies_about_its_size_is_refused),
         cmocka_unit_test(truncated_and_garbage_files_are_refused),
+        cmocka_unit_test(exr_message_quoting_the_file_stays_one_line),
         cmocka_unit_test(tiled_exr_is_refused),
         cmocka_unit_test(multipart_exr_is_refused),
         cmocka_unit_test(scanline_exr_any_compression_reads),

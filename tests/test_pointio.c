@@ -300,6 +300,10 @@ static void text_reader_errors_name_file_and_line(void **state)
         put_text(tmp("e.txt"), cases[k].text);
         read_fails(path, NULL, cases[k].want);
     }
+    put_file(tmp("e.txt"), "0.5\n0.25\0 0.5\n", 15);
+    read_fails(path, NULL, "e.txt:2: a NUL byte in the line");
+    put_text(tmp("e.txt"), "0.5\n0.\001\002x\n");
+    read_fails(path, NULL, "e.txt:2: '0.??x' is not a number");
     read_fails(tmp("missing.txt"), NULL, "missing.txt: No such file");
 }
 

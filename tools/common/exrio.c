@@ -23,13 +23,18 @@ struct stream {
     char msg[256];
 };
 
-/* OpenEXRCore reports through this rather than printing on stderr. */
+/* OpenEXRCore reports through this rather than printing on stderr.  Its
+ * messages quote the file's own bytes (channel names): control characters
+ * become '?', so that the error stays one line. */
 static void on_error(exr_const_context_t ctxt, exr_result_t code, const char *msg)
 {
     void *ud = NULL;
     if (exr_get_user_data(ctxt, &ud) == EXR_ERR_SUCCESS && ud) {
         struct stream *s = ud;
         snprintf(s->msg, sizeof s->msg, "%s", msg ? msg : exr_get_default_error_message(code));
+        for (char *p = s->msg; *p; p++)
+            if ((unsigned char)*p < 0x20 || *p == 0x7f)
+                *p = '?';
     }
 }
 

@@ -136,6 +136,9 @@ static void png_fail(png_structp png, png_const_charp msg)
 {
     struct png_job *job = png_get_error_ptr(png);
     snprintf(job->msg, sizeof job->msg, "%s", msg);
+    for (char *p = job->msg; *p; p++)   /* one line, whatever the file held */
+        if ((unsigned char)*p < 0x20 || *p == 0x7f)
+            *p = '?';
     png_longjmp(png, 1);
 }
 

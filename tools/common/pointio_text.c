@@ -139,11 +139,16 @@ static int parse_fast(const char *t, size_t n, double *out)
 
 static int fail_at(struct text_reader *r, const char *what, const char *tok, size_t n)
 {
-    if (tok)
-        ps_seterr(r->err, r->errlen, "%s:%zu: '%.*s' %s", r->name, r->line,
-                  (int)(n < 24 ? n : 24), tok, what);
-    else
+    if (tok) {
+        char shown[25];
+        size_t k = n < 24 ? n : 24;
+        for (size_t i = 0; i < k; i++)   /* control bytes quoted as '?' */
+            shown[i] = (unsigned char)tok[i] < 0x20 || tok[i] == 0x7f ? '?' : tok[i];
+        shown[k] = '\0';
+        ps_seterr(r->err, r->errlen, "%s:%zu: '%s' %s", r->name, r->line, shown, what);
+    } else {
         ps_seterr(r->err, r->errlen, "%s:%zu: %s", r->name, r->line, what);
+    }
     return -1;
 }
 
@@ -236,9 +241,14 @@ int ps_read_text(FILE *fp, const char *name, const struct ps_read_opts *opts,
     size_t had = list->count, cap = 0;
     char *line = NULL;
     int rc = 0;
-    while (rc == 0 && getline(&line, &cap, fp) >= 0) {
+    ssize_t got;
+    while (rc == 0 && (got = getline(&line, &cap, fp)) >= 0) {
         r.line++;
         char *p = line;
+        if (strlen(line) != (size_t)got) {
+            rc = fail_at(&r, "a NUL byte in the line", NULL, 0);
+            break;
+        }
         while (is_blank(*p))
             p++;
         if (*p == '#')
