@@ -182,6 +182,7 @@ bench-bin: $(BENCH_BIN)
 
 FORCE:
 
+comma := ,
 # Fuzzing (libFuzzer, clang): make fuzz [FUZZ_SECONDS=60] runs every harness
 # tests/fuzz/fuzz_*.c for that long, from its seed corpus tests/fuzz/corpus/NAME.
 FUZZ_CC      ?= clang
@@ -197,7 +198,7 @@ $(FUZZ_BUILD)/%.o: %.c
 	$(Q)$(FUZZ_CC) $(ALL_CPPFLAGS) -Itools/common $(EXR_CFLAGS) $(PNG_CFLAGS) $(FUZZ_CFLAGS) -fsanitize=fuzzer-no-link $(DEPFLAGS) -c $< -o $@
 $(FUZZ_BUILD)/fuzz_%: $(FUZZ_BUILD)/tests/fuzz/fuzz_%.o $(FUZZ_OBJ)
 	$(say) LD $@
-	$(Q)$(FUZZ_CC) $(FUZZ_CFLAGS) -fsanitize=fuzzer $^ $(TOOL_LIBS) -Wl,--wrap=exit -o $@
+	$(Q)$(FUZZ_CC) $(FUZZ_CFLAGS) -fsanitize=fuzzer $^ $(TOOL_LIBS) $(if $(findstring opts_,$*),-Wl$(comma)--wrap=exit) -o $@
 fuzz-bin: $(FUZZ_BIN)
 fuzz: fuzz-bin
 	$(Q)command -v $(FUZZ_CC) >/dev/null || { echo "make fuzz: $(FUZZ_CC) not installed (apt-get install clang)"; exit 1; }

@@ -1,4 +1,5 @@
 /* sampgen: make point sets with any sampler of libsampling. */
+#include <errno.h>
 #include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -141,15 +142,22 @@ int main(int argc, char **argv)
             if (rc != SMP_OK)
                 cli_data_error("%s: %s", info->name, smp_strerror(rc));
             if (ps_writer_points(w, buf, cnt))
-                cli_data_error("%s: write error", out ? out : "<stdout>");
+                cli_data_error("%s: write error: %s", out ? out : "<stdout>", strerror(errno));
         }
         smp_sampler_free(s);
         if (m + 1 < sets && ps_writer_end_set(w))
-            cli_data_error("%s: write error", out ? out : "<stdout>");
+            cli_data_error("%s: write error: %s", out ? out : "<stdout>", strerror(errno));
     }
     free(buf);
     if (ps_writer_close(w, err, sizeof err))
         cli_data_error("%s: %s", out ? out : "<stdout>", err);
     cli_output_commit(fp);
+    /* A .f64 file has no header: its layout goes beside it, in NAME.f64.dims,
+     * so that every reader knows the dimension and the set size. */
+    if (fmt == PS_F64 && out && strcmp(out, "-") != 0 &&
+        ps_f64_write_sidecar(out, p.dims, p.n, (unsigned)sets, err, sizeof err)) {
+        remove(out);
+        cli_data_error("%s", err);
+    }
     return 0;
 }

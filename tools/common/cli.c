@@ -14,19 +14,21 @@ static const char *progname = "sampling";
 
 /* Output files not yet committed: removed on every error exit. */
 #define MAX_OUTPUTS 8
+/* tmp is NULL for a device or pipe written in place. */
 static struct pending { FILE *fp; char *tmp; char *final; } pending[MAX_OUTPUTS];
 
 void cli_cleanup(void)
 {
     for (int k = 0; k < MAX_OUTPUTS; k++) {
-        if (pending[k].tmp) {
-            if (pending[k].fp)
-                fclose(pending[k].fp);
+        if (!pending[k].final)
+            continue;
+        if (pending[k].fp)
+            fclose(pending[k].fp);
+        if (pending[k].tmp)
             unlink(pending[k].tmp);
-            free(pending[k].tmp);
-            free(pending[k].final);
-            pending[k] = (struct pending){0};
-        }
+        free(pending[k].tmp);
+        free(pending[k].final);
+        pending[k] = (struct pending){0};
     }
 }
 
@@ -141,10 +143,21 @@ FILE *cli_output_open(const char *path)
         return stdout;
     int slot = -1;
     for (int k = 0; k < MAX_OUTPUTS && slot < 0; k++)
-        if (!pending[k].tmp)
+        if (!pending[k].final)
             slot = k;
     if (slot < 0)
         cli_usage_error("too many output files");
+    struct stat st;
+    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+        /* A device or a pipe (/dev/null, /dev/full, a FIFO) is written in
+         * place: renaming a file over it would replace the device. */
+        FILE *fp = fopen(path, "wb");
+        char *final = strdup(path);
+        if (!fp || !final)
+            cli_data_error("%s: cannot open: %s", path, strerror(errno));
+        pending[slot] = (struct pending){fp, NULL, final};
+        return fp;
+    }
     size_t len = strlen(path);
     char *tmp = malloc(len + 16), *final = strdup(path);
     if (!tmp || !final)
@@ -191,7 +204,7 @@ void cli_output_commit(FILE *fp)
         }
         if (bad)
             cli_data_error("%s: write error: %s", pending[k].final, strerror(e));
-        if (rename(pending[k].tmp, pending[k].final) != 0)
+        if (pending[k].tmp && rename(pending[k].tmp, pending[k].final) != 0)
             cli_data_error("%s: cannot rename into place: %s", pending[k].final, strerror(errno));
         free(pending[k].tmp);
         free(pending[k].final);
