@@ -30,6 +30,7 @@ void smp_radix_init(struct smp_radix *r, unsigned base)
         r->head++;
     }
     r->head_scale = (double)bj;
+    r->inv_head_scale = 1.0 / r->head_scale;
     double c = 134217729.0 * r->head_scale;
     r->hs_hi = c - (c - r->head_scale);
     r->hs_lo = r->head_scale - r->hs_hi;
@@ -39,20 +40,40 @@ void smp_radix_init(struct smp_radix *r, unsigned base)
         w *= base;
     }
     r->tail_scale = (double)w;
+    r->inv_tail_scale = 1.0 / r->tail_scale;
     w = 1;
     for (unsigned k = r->head; k >= 1; k--) {
         r->weight[k - 1] = w;
         w *= base;
     }
+    /* a < 2^31: k = 31 + ceil(log2 b), M = floor(2^k / b) + 1 < 2^32 */
+    r->chunk_digits = 0;
+    for (r->chunk = 1; r->chunk * base < (UINT64_C(1) << 31); r->chunk *= base)
+        r->chunk_digits++;
+    unsigned w2 = 0;
+    while ((UINT64_C(1) << w2) < base)
+        w2++;
+    r->recip_shift = 31 + w2;
+    r->recip = (UINT64_C(1) << r->recip_shift) / base + 1;
 }
 
-/* The digits of i, least significant first: d[k-1] is digit k of Phi_b(i). */
-static void index_digits(const struct smp_radix *r, uint64_t i, unsigned *d)
+void smp_radix_digits(const struct smp_radix *r, uint64_t i, unsigned *d)
 {
-    for (unsigned k = 0; k < r->digits; k++) {
-        d[k] = (unsigned)(i % r->base);
-        i /= r->base;
+    unsigned k = 0;
+    while (k < r->digits) {
+        /* one 64-bit division a chunk, multiplications within it */
+        uint64_t a = i < r->chunk ? i : i % r->chunk;
+        i = i < r->chunk ? 0 : i / r->chunk;
+        for (unsigned j = 0; j < r->chunk_digits && k < r->digits; j++, k++) {
+            uint64_t q = (a * r->recip) >> r->recip_shift;
+            d[k] = (unsigned)(a - q * r->base);
+            a = q;
+        }
+        if (i == 0)
+            break;
     }
+    while (k < r->digits)
+        d[k++] = 0;
 }
 
 static double radix_sum(const struct smp_radix *r, const unsigned *d)
@@ -63,22 +84,67 @@ static double radix_sum(const struct smp_radix *r, const unsigned *d)
     return smp_radix_value(r, head, tail);
 }
 
+double smp_radix_plain(const struct smp_radix *r, uint64_t i)
+{
+    unsigned d[SMP_RADIX_MAX_DIGITS];
+    smp_radix_digits(r, i, d);
+    return radix_sum(r, d);
+}
+
+double smp_radix_permuted(const struct smp_radix *r, uint64_t i, const uint16_t *perm)
+{
+    unsigned d[SMP_RADIX_MAX_DIGITS];
+    smp_radix_digits(r, i, d);
+    for (unsigned k = 0; k < r->digits; k++)
+        d[k] = perm[(size_t)k * r->base + d[k]];
+    return radix_sum(r, d);
+}
+
+double smp_radix_folded(const struct smp_radix *r, uint64_t i)
+{
+    unsigned d[SMP_RADIX_MAX_DIGITS];
+    smp_radix_digits(r, i, d);
+    /* Zaremba's folding: digit k becomes (a_k + k - 1) mod b */
+    for (unsigned k = 0; k < r->digits; k++)
+        d[k] = (unsigned)((d[k] + k) % r->base);
+    return radix_sum(r, d);
+}
+
+double smp_radix_owen(const struct smp_radix *r, uint64_t i, uint64_t seed)
+{
+    unsigned d[SMP_RADIX_MAX_DIGITS];
+    smp_radix_digits(r, i, d);
+    /* digit k's permutation is chosen by the node (k, digits 1..k-1), and
+     * digits 1..k-1 of Phi_b(i) are i mod b^(k-1): a hash of that prefix
+     * (kept while zero digits leave it unchanged), then one of k */
+    uint64_t low = 0, pw = 1, prefix_key = smp_mix64(seed ^ smp_mix64(0));
+    for (unsigned k = 1; k <= r->digits; k++) {
+        unsigned dk = d[k - 1];
+        uint64_t key = smp_mix64(prefix_key + k * 0x9e3779b97f4a7c15u);
+        d[k - 1] = smp_hashed_digit_permute(dk, r->base, key);
+        if (dk) {
+            low += dk * pw;
+            prefix_key = smp_mix64(seed ^ smp_mix64(low));
+        }
+        pw *= r->base;
+    }
+    return radix_sum(r, d);
+}
+
 double smp_radical_inverse(unsigned base, uint64_t i)
 {
     if (base == 2) {
-        /* the mirrored bits are the 64-bit fraction: head 53 bits, tail 11 */
+        /* what smp_radix_value computes for base 2 (b^J = 2^53: products
+         * by powers of two are exact and the remainder is 0) */
         uint64_t rev = smp_reverse_bits64(i);
-        /* what smp_radix_value computes for base 2: the remainder is 0 */
-        double v = (double)(rev >> 11) * 0x1p-53 + (double)(rev & 0x7ff) * 0x1p-64;
+        double v = (double)(int64_t)(rev >> 11) * 0x1p-53 + (double)(int64_t)(rev & 0x7ff) * 0x1p-64;
         return v < SMP_ONE_MINUS_EPSILON ? v : SMP_ONE_MINUS_EPSILON;
     }
     if (base < 2 || base > MAX_BASE)
         return 0.0;
     struct smp_radix r;
-    unsigned d[SMP_RADIX_MAX_DIGITS];
     smp_radix_init(&r, base);
-    index_digits(&r, i, d);
-    return radix_sum(&r, d);
+    return smp_radix_plain(&r, i);
 }
 
 double smp_scrambled_radical_inverse(unsigned base, uint64_t i, const uint16_t *perm)
@@ -86,12 +152,8 @@ double smp_scrambled_radical_inverse(unsigned base, uint64_t i, const uint16_t *
     if (base < 2 || base > MAX_BASE)
         return 0.0;
     struct smp_radix r;
-    unsigned d[SMP_RADIX_MAX_DIGITS];
     smp_radix_init(&r, base);
-    index_digits(&r, i, d);
-    for (unsigned k = 0; k < r.digits; k++)
-        d[k] = perm[(size_t)k * base + d[k]];
-    return radix_sum(&r, d);
+    return smp_radix_permuted(&r, i, perm);
 }
 
 double smp_folded_radical_inverse(unsigned base, uint64_t i)
@@ -99,13 +161,8 @@ double smp_folded_radical_inverse(unsigned base, uint64_t i)
     if (base < 2 || base > MAX_BASE)
         return 0.0;
     struct smp_radix r;
-    unsigned d[SMP_RADIX_MAX_DIGITS];
     smp_radix_init(&r, base);
-    index_digits(&r, i, d);
-    /* Zaremba's folding: digit k becomes (a_k + k - 1) mod b */
-    for (unsigned k = 0; k < r.digits; k++)
-        d[k] = (unsigned)((d[k] + k) % base);
-    return radix_sum(&r, d);
+    return smp_radix_folded(&r, i);
 }
 
 static unsigned bit_width(unsigned v)
@@ -116,20 +173,56 @@ static unsigned bit_width(unsigned v)
     return w;
 }
 
-unsigned smp_hashed_digit_permute(unsigned d, unsigned base, uint64_t key)
+/* Bases up to 64: the first d+1 steps of a forward Fisher-Yates shuffle
+ * (position d is final after step d).  Step i draws i + floor(x (b-i) / 2^64)
+ * and keeps x (b-i) mod 2^64, so successive draws are the mixed-radix digits
+ * of one word; the word is re-hashed before its draws' product passes 2^32:
+ * each choice is uniform within 2^-32 relative. */
+static unsigned shuffled_small_permute(unsigned d, unsigned base, uint64_t key)
 {
-    /* a bijection of w-bit integers (xor, odd multiply, xorshift) iterated
-     * until it lands below base: cycle walking keeps it a bijection of 0..b-1 */
-    unsigned w = bit_width(base - 1), mask = (1u << w) - 1;
-    unsigned mul = (unsigned)(key >> 32) | 1u, half = (w + 1) / 2;
+    unsigned char a[64];
+    for (unsigned k = 0; k < base; k++)
+        a[k] = (unsigned char)k;
+    uint64_t used = 1;
+    for (unsigned i = 0; i <= d && i + 1 < base; i++) {
+        uint64_t r = base - i;
+        if (used > (UINT64_C(1) << 32) / r) {
+            key = smp_mix64(key);
+            used = 1;
+        }
+        unsigned j = i + (unsigned)smp_bounded(key, r);
+        key *= r;
+        used *= r;
+        unsigned char t = a[i];
+        a[i] = a[j];
+        a[j] = t;
+    }
+    return a[d];
+}
+
+/* Larger bases: a 4-round balanced Feistel network (Luby-Rackoff) on the
+ * digit's bit width rounded up to even, round functions hashed from key,
+ * iterated until below base (cycle walking keeps it a bijection of 0..b-1).
+ * Pseudo-random: not uniform over all b! orders. */
+static unsigned feistel_permute(unsigned d, unsigned base, uint64_t key)
+{
+    unsigned w = bit_width(base - 1), half = (w + 1) / 2, mask = (1u << half) - 1;
     do {
-        d = (d ^ (unsigned)key) & mask;
-        d = (d * mul) & mask;
-        d ^= d >> half;
-        d = (d * 0x2c1b3c6du) & mask;
-        d = (d ^ (unsigned)(key >> 16)) & mask;
+        unsigned left = d >> half, right = d & mask;
+        for (unsigned round = 0; round < 4; round++) {
+            unsigned f = (unsigned)smp_mix64(key + round * 0x9e3779b97f4a7c15u + right) & mask;
+            unsigned t = right;
+            right = left ^ f;
+            left = t;
+        }
+        d = left << half | right;
     } while (d >= base);
     return d;
+}
+
+unsigned smp_hashed_digit_permute(unsigned d, unsigned base, uint64_t key)
+{
+    return base <= 64 ? shuffled_small_permute(d, base, key) : feistel_permute(d, base, key);
 }
 
 double smp_owen_radical_inverse(unsigned base, uint64_t i, uint64_t seed)
@@ -137,19 +230,8 @@ double smp_owen_radical_inverse(unsigned base, uint64_t i, uint64_t seed)
     if (base < 2 || base > MAX_BASE)
         return 0.0;
     struct smp_radix r;
-    unsigned d[SMP_RADIX_MAX_DIGITS];
     smp_radix_init(&r, base);
-    index_digits(&r, i, d);
-    /* digit k's permutation is chosen by the node (k, digits 1..k-1), and
-     * digits 1..k-1 of Phi_b(i) are i mod b^(k-1) */
-    uint64_t low = 0, pw = 1;
-    for (unsigned k = 1; k <= r.digits; k++) {
-        unsigned dk = d[k - 1];
-        d[k - 1] = smp_hashed_digit_permute(dk, base, smp_hash3(seed, k, low));
-        low += dk * pw;
-        pw *= base;
-    }
-    return radix_sum(&r, d);
+    return smp_radix_owen(&r, i, seed);
 }
 
 void smp_digit_permutation(unsigned base, uint64_t seed, uint64_t stream, uint16_t *perm)

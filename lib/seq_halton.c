@@ -1,9 +1,9 @@
 /* The radical-inverse samplers: van der Corput, Halton, Hammersley and their
  * Zaremba-folded forms (PBRT 7.4).  Dimension j of Halton is Phi in the j-th
  * prime; Hammersley's first coordinate is (i + 1/2) / N and its others are
- * Halton's.  Random access sums the digits of i found by division; the batch
- * path keeps the digits in an odometer and updates only the digits that
- * change, with the same integer sums, so it gives the same bits. */
+ * Halton's.  Random access sums the digits of i (radix.h); the batch path
+ * keeps the digits in an odometer and updates only the digits that change,
+ * with the same integer sums, so it gives the same bits. */
 #include <stdlib.h>
 
 #include "hash.h"
@@ -17,10 +17,16 @@ struct halton_dim {
     uint16_t *perm;          /* MAP_PERM: digits * base entries */
     uint64_t owen_seed;
     double shift;            /* Cranley-Patterson offset, 0 when unshifted */
-    /* The batch path's lowest digits taken together: i mod low_count, with
-     * low_count = b^low_digits <= 256, and their head sums (b <= 256 only). */
-    unsigned low_digits, low_count;
-    uint64_t *low_head;
+    /* Digits in groups of low_digits, a group's value below low_count =
+     * b^low_digits <= 256 (b <= 256 only): group[(g * low_count + v) * 2]
+     * and [.. + 1] are the head and tail sums of group g holding v, and
+     * zeros[2g], zeros[2g + 1] those of groups g.. all zero.  The batch
+     * path runs through group 0; random access adds one entry a group. */
+    unsigned low_digits, low_count, groups;
+    uint64_t *group, *zeros;
+    /* groups by reciprocal multiplication within chunks below 2^31 */
+    unsigned chunk_groups, recip_shift;
+    uint64_t chunk, recip;
 };
 
 struct halton_state {
@@ -40,29 +46,69 @@ struct halton_kind {
 static inline uint64_t mapped_digit(const struct halton_dim *hd, enum digit_map map,
                                     unsigned k, unsigned d);
 
-/* The head sums of every combination of the lowest digits (small bases):
- * the batch path's inner loop then runs over b^L indices with one look-up. */
-static int build_low_digits(struct halton_dim *hd, enum digit_map map)
+/* The head and tail sums of every value of every group of digits (small
+ * bases), and of the all-zero tails. */
+static int build_groups(struct halton_dim *hd, enum digit_map map)
 {
-    unsigned b = hd->r.base;
+    const struct smp_radix *r = &hd->r;
+    unsigned b = r->base, L = 1, B = b;
     hd->low_digits = 1;
     hd->low_count = b;
     if (b > 256)
         return SMP_OK;
-    while (hd->low_count * b <= 256) {
-        hd->low_count *= b;
-        hd->low_digits++;
-    }
-    hd->low_head = malloc(hd->low_count * sizeof *hd->low_head);
-    if (!hd->low_head)
+    for (; B * b <= 256; B *= b)
+        L++;
+    hd->low_digits = L;
+    hd->low_count = B;
+    hd->groups = (r->digits + L - 1) / L;
+    hd->group = malloc((size_t)hd->groups * B * 2 * sizeof *hd->group);
+    hd->zeros = malloc(((size_t)hd->groups + 1) * 2 * sizeof *hd->zeros);
+    if (!hd->group || !hd->zeros)
         return SMP_ENOMEM;
-    for (unsigned v = 0; v < hd->low_count; v++) {
-        uint64_t head = 0, tail = 0;
-        for (unsigned k = 1, u = v; k <= hd->low_digits; k++, u /= b)
-            smp_radix_add(&hd->r, k, mapped_digit(hd, map, k, u % b), &head, &tail);
-        hd->low_head[v] = head;
+    for (unsigned g = 0; g < hd->groups; g++)
+        for (unsigned v = 0; v < B; v++) {
+            uint64_t head = 0, tail = 0;
+            for (unsigned k = g * L + 1, u = v; k <= g * L + L && k <= r->digits; k++, u /= b)
+                smp_radix_add(r, k, mapped_digit(hd, map, k, u % b), &head, &tail);
+            hd->group[((size_t)g * B + v) * 2] = head;
+            hd->group[((size_t)g * B + v) * 2 + 1] = tail;
+        }
+    hd->zeros[2 * hd->groups] = hd->zeros[2 * hd->groups + 1] = 0;
+    for (unsigned g = hd->groups; g-- > 0;) {
+        hd->zeros[2 * g] = hd->zeros[2 * g + 2] + hd->group[(size_t)g * B * 2];
+        hd->zeros[2 * g + 1] = hd->zeros[2 * g + 3] + hd->group[(size_t)g * B * 2 + 1];
     }
+    /* a < 2^31: q = (a * M) >> k, k = 31 + ceil(log2 B), M = 2^k / B + 1 */
+    hd->chunk_groups = 0;
+    for (hd->chunk = 1; hd->chunk * B < (UINT64_C(1) << 31); hd->chunk *= B)
+        hd->chunk_groups++;
+    unsigned w = 0;
+    while ((1u << w) < B)
+        w++;
+    hd->recip_shift = 31 + w;
+    hd->recip = (UINT64_C(1) << hd->recip_shift) / B + 1;
     return SMP_OK;
+}
+
+/* Random access by groups: one table entry a group of digits. */
+static double grouped_value(const struct halton_dim *hd, uint64_t i)
+{
+    uint64_t head = 0, tail = 0, B = hd->low_count;
+    unsigned g = 0;
+    while (g < hd->groups && i) {
+        uint64_t a = i < hd->chunk ? i : i % hd->chunk;
+        i = i < hd->chunk ? 0 : i / hd->chunk;
+        for (unsigned c = 0; c < hd->chunk_groups && g < hd->groups; c++, g++) {
+            uint64_t q = (a * hd->recip) >> hd->recip_shift;
+            const uint64_t *e = hd->group + ((size_t)g * B + (a - q * B)) * 2;
+            head += e[0];
+            tail += e[1];
+            a = q;
+        }
+    }
+    head += hd->zeros[2 * g];
+    tail += hd->zeros[2 * g + 1];
+    return smp_radix_value(&hd->r, head, tail);
 }
 
 static int halton_dim_init(struct halton_dim *hd, unsigned base, enum digit_map map,
@@ -81,7 +127,7 @@ static int halton_dim_init(struct halton_dim *hd, unsigned base, enum digit_map 
             smp_digit_permutation(base, smp_hash3(seed, j, 0x7065726du), k,
                                   hd->perm + (size_t)k * base);
     }
-    return map == MAP_OWEN ? SMP_OK : build_low_digits(hd, map);
+    return map == MAP_OWEN ? SMP_OK : build_groups(hd, map);
 }
 
 static int halton_init_kind(smp_sampler *s, struct halton_kind kind)
@@ -103,8 +149,6 @@ static int halton_init_kind(smp_sampler *s, struct halton_kind kind)
         if (rc != SMP_OK)
             return rc;
     }
-    if (kind.hammersley && shifted)
-        st->d[0].shift = smp_unit_from_bits(smp_hash3(p->seed, 0, 0x7368696674u));
     return SMP_OK;
 }
 
@@ -118,20 +162,24 @@ static double shifted(double v, double shift)
     return w < SMP_ONE_MINUS_EPSILON ? w : SMP_ONE_MINUS_EPSILON;
 }
 
-/* Hammersley's first coordinate: one correctly rounded division (N <= 2^52). */
+/* Hammersley's first coordinate: one correctly rounded division (N <= 2^52;
+ * 2i + 1 is exact below 2^53).  Indices past the set, which only random
+ * access can ask for, are held below 1. */
 static double hammersley_first(const struct halton_state *st, uint64_t i)
 {
-    return (2.0 * (double)i + 1.0) / st->two_n;
+    double v = (2.0 * (double)i + 1.0) / st->two_n;
+    return v < SMP_ONE_MINUS_EPSILON ? v : SMP_ONE_MINUS_EPSILON;
 }
 
 static double radix_value(const struct halton_state *st, const struct halton_dim *hd, uint64_t i)
 {
-    unsigned b = hd->r.base;
+    if (hd->group)
+        return grouped_value(hd, i);
     switch (st->map) {
-    case MAP_PERM: return smp_scrambled_radical_inverse(b, i, hd->perm);
-    case MAP_FOLD: return smp_folded_radical_inverse(b, i);
-    case MAP_OWEN: return smp_owen_radical_inverse(b, i, hd->owen_seed);
-    default: return smp_radical_inverse(b, i);
+    case MAP_PERM: return smp_radix_permuted(&hd->r, i, hd->perm);
+    case MAP_FOLD: return smp_radix_folded(&hd->r, i);
+    case MAP_OWEN: return smp_radix_owen(&hd->r, i, hd->owen_seed);
+    default: return smp_radix_plain(&hd->r, i);
     }
 }
 
@@ -169,9 +217,8 @@ static void odometer_start(struct odometer *od, const struct halton_dim *hd, enu
                            uint64_t i)
 {
     od->head = od->tail = 0;
+    smp_radix_digits(&hd->r, i, od->digit);
     for (unsigned k = 1; k <= hd->r.digits; k++) {
-        od->digit[k - 1] = (unsigned)(i % hd->r.base);
-        i /= hd->r.base;
         smp_radix_add(&hd->r, k, mapped_digit(hd, map, k, od->digit[k - 1]), &od->head, &od->tail);
     }
 }
@@ -194,8 +241,8 @@ static void odometer_step(struct odometer *od, const struct halton_dim *hd, enum
 static inline uint64_t low_sum(const struct halton_dim *hd, const uint16_t *perm1, uint64_t w1,
                                unsigned v)
 {
-    if (hd->low_head)
-        return hd->low_head[v];
+    if (hd->group)
+        return hd->group[(size_t)v * 2];   /* group 0 lies in the head */
     return (perm1 ? perm1[v] : v) * w1;
 }
 
@@ -208,7 +255,6 @@ static void fill_radix_dim(const struct halton_state *st, const struct halton_di
     const uint16_t *perm1 = st->map == MAP_PERM ? hd->perm : NULL; /* else identity */
     unsigned stride = st->dims, L = hd->low_digits, B = hd->low_count;
     uint64_t w1 = r->weight[0];
-    double hs = r->head_scale, ts = r->tail_scale, hs_hi = r->hs_hi, hs_lo = r->hs_lo;
     double shift = hd->shift;
     struct odometer od;
     odometer_start(&od, hd, st->map, start);
@@ -221,7 +267,7 @@ static void fill_radix_dim(const struct halton_state *st, const struct halton_di
         double *o = out + n * stride;
         for (uint64_t k = 0; k < run; k++, o += stride) {
             uint64_t head = others + low_sum(hd, perm1, w1, v + (unsigned)k);
-            *o = shifted(smp_radix_value_of(head, od.tail, hs, ts, hs_hi, hs_lo), shift);
+            *o = shifted(smp_radix_value_of(r, head, od.tail), shift);
         }
         n += run;
         if (n < count) {
@@ -234,7 +280,10 @@ static void fill_radix_dim(const struct halton_state *st, const struct halton_di
     }
 }
 
-static void halton_fill(const smp_sampler *s, uint64_t start, uint64_t count, double *out)
+/* Points in chunks, every dimension of a chunk while it is in cache. */
+enum { FILL_CHUNK = 1024 };
+
+static void fill_chunk(const smp_sampler *s, uint64_t start, uint64_t count, double *out)
 {
     const struct halton_state *st = s->state;
     for (unsigned j = 0; j < st->dims; j++) {
@@ -248,6 +297,15 @@ static void halton_fill(const smp_sampler *s, uint64_t start, uint64_t count, do
     }
 }
 
+static void halton_fill(const smp_sampler *s, uint64_t start, uint64_t count, double *out)
+{
+    const struct halton_state *st = s->state;
+    for (uint64_t done = 0; done < count; done += FILL_CHUNK) {
+        uint64_t n = count - done < FILL_CHUNK ? count - done : FILL_CHUNK;
+        fill_chunk(s, start + done, n, out + done * st->dims);
+    }
+}
+
 static void halton_fini(smp_sampler *s)
 {
     struct halton_state *st = s->state;
@@ -255,7 +313,8 @@ static void halton_fini(smp_sampler *s)
         return;
     for (unsigned j = 0; j < st->dims; j++) {
         free(st->d[j].perm);
-        free(st->d[j].low_head);
+        free(st->d[j].group);
+        free(st->d[j].zeros);
     }
     free(st);
 }
@@ -268,7 +327,7 @@ static int init_hammersley_zaremba(smp_sampler *s) { return halton_init_kind(s, 
 #define RI_SCRAMBLES (SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE) | SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_SHIFT) | \
     SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_XOR) | SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_OWEN))
 #define FOLDED_SCRAMBLES (SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE) | SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_SHIFT))
-#define SMP_PRIME_COUNT_DIMS 1024u
+#define HALTON_MAX_DIMS 1024u
 #define HAMMERSLEY_MAX_N (UINT64_C(1) << 52)
 
 const struct smp_family smp_family_vdc = {
@@ -279,24 +338,24 @@ const struct smp_family smp_family_vdc = {
 
 const struct smp_family smp_family_halton = {
     .info = { "halton", NULL, "Halton sequence, radical inverses in the first 1024 primes",
-              SMP_KIND_SEQUENCE, SMP_PRIME_COUNT_DIMS, 0, 1, RI_SCRAMBLES, UINT64_MAX },
+              SMP_KIND_SEQUENCE, HALTON_MAX_DIMS, 0, 1, RI_SCRAMBLES, UINT64_MAX },
     .init = init_halton, .value = halton_value, .fill = halton_fill, .fini = halton_fini,
 };
 
 const struct smp_family smp_family_hammersley = {
     .info = { "hammersley", NULL, "Hammersley set: (i + 1/2) / N, then Halton's radical inverses",
-              SMP_KIND_SEQUENCE, SMP_PRIME_COUNT_DIMS + 1, 1, 0, RI_SCRAMBLES, HAMMERSLEY_MAX_N },
+              SMP_KIND_SEQUENCE, HALTON_MAX_DIMS + 1, 1, 0, RI_SCRAMBLES, HAMMERSLEY_MAX_N },
     .init = init_hammersley, .value = halton_value, .fill = halton_fill, .fini = halton_fini,
 };
 
 const struct smp_family smp_family_halton_zaremba = {
     .info = { "halton-zaremba", NULL, "Halton sequence with Zaremba's folded radical inverse",
-              SMP_KIND_SEQUENCE, SMP_PRIME_COUNT_DIMS, 0, 1, FOLDED_SCRAMBLES, UINT64_MAX },
+              SMP_KIND_SEQUENCE, HALTON_MAX_DIMS, 0, 1, FOLDED_SCRAMBLES, UINT64_MAX },
     .init = init_halton_zaremba, .value = halton_value, .fill = halton_fill, .fini = halton_fini,
 };
 
 const struct smp_family smp_family_hammersley_zaremba = {
     .info = { "hammersley-zaremba", NULL, "Hammersley set with Zaremba's folded radical inverse",
-              SMP_KIND_SEQUENCE, SMP_PRIME_COUNT_DIMS + 1, 1, 0, FOLDED_SCRAMBLES, HAMMERSLEY_MAX_N },
+              SMP_KIND_SEQUENCE, HALTON_MAX_DIMS + 1, 1, 0, FOLDED_SCRAMBLES, HAMMERSLEY_MAX_N },
     .init = init_hammersley_zaremba, .value = halton_value, .fill = halton_fill, .fini = halton_fini,
 };
