@@ -306,6 +306,31 @@ static void image_spectrum_of_a_cosine(void **state)
     assert_one_line();
 }
 
+/* Every format sampgen writes gives the same spectrum, byte for byte. */
+static void every_point_format_reads_alike(void **state)
+{
+    (void)state;
+    const char *ext[] = {"txt", "f64", "bin", "exr"};
+    char *first = NULL;
+    size_t flen = 0;
+    for (int k = 0; k < 4; k++) {
+        assert_int_equal(run_tool(NULL, err, "sampgen -s sobol -n 300 -m 2 -o '%s/p.%s'", dir, ext[k]), 0);
+        assert_int_equal(run_tool(out, err, "spectrum -r 30 --anisotropy '%s/p.%s'", dir, ext[k]), 0);
+        size_t len;
+        char *o = slurp(out, &len);
+        assert_non_null(o);
+        if (!first) {
+            first = o;
+            flen = len;
+            continue;
+        }
+        assert_int_equal(len, flen);
+        assert_memory_equal(o, first, len);
+        free(o);
+    }
+    free(first);
+}
+
 static void help_and_version(void **state)
 {
     (void)state;
@@ -327,6 +352,7 @@ int main(void)
         cmocka_unit_test(nufft_option_agrees_with_exact),
         cmocka_unit_test(picture_outputs),
         cmocka_unit_test(image_spectrum_of_a_cosine),
+        cmocka_unit_test(every_point_format_reads_alike),
         cmocka_unit_test(help_and_version),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
