@@ -1,0 +1,136 @@
+/* bridson: Poisson-disk sampling in O(N) (Bridson 2007, "Fast Poisson disk
+ * sampling in arbitrary dimensions").  From a random first point, keep an
+ * active list; take a random active point, try K candidates uniform in the
+ * annulus [2r, 4r) around it (K = --max-attempts, default 30); accept the
+ * first with no point closer than 2r (background grid, O(1)), else retire
+ * the active point.  The annulus is sampled by rejection from its bounding
+ * square: no sin or cos.  Bridson's K tries can leave small holes; a final
+ * maximal fill (disk_grid.c) closes them, so the set is maximal.  Since the
+ * front grows from one point, stopping at N would leave part of the square
+ * empty: the whole square is filled and, when more than N fit, N of them
+ * are kept at random.  With -r 0 the radius is derived from N so that a
+ * filled square holds just over N points (N pi r^2 = 0.56, measured density
+ * of this construction about 0.58), shrunk by 3% and retried if short. */
+#include <stdlib.h>
+
+#include "disk_grid.h"
+#include "whole_set.h"
+
+static double wrap01(double t)
+{
+    if (t < 0)
+        t += 1;
+    if (t >= 1)
+        t -= 1;
+    return t;
+}
+
+/* One candidate uniform in the annulus [2r, 4r) around (px, py); 0 when it
+ * falls outside the square (no torus). */
+static int annulus_candidate(const struct disk_grid *dg, struct smp_pcg32 *rng, double px,
+                             double py, double *x, double *y)
+{
+    double r4 = 4 * dg->r, dx, dy, d2;
+    do {
+        dx = r4 * (2 * smp_pcg32_unit(rng) - 1);
+        dy = r4 * (2 * smp_pcg32_unit(rng) - 1);
+        d2 = dx * dx + dy * dy;
+    } while (d2 < dg->min_d2 || d2 >= 4 * dg->min_d2);
+    *x = px + dx;
+    *y = py + dy;
+    if (dg->torus) {
+        *x = wrap01(*x);
+        *y = wrap01(*y);
+        return 1;
+    }
+    return *x >= 0 && *x < 1 && *y >= 0 && *y < 1;
+}
+
+/* Bridson's active-list growth, from one uniform point. */
+static int bridson_grow(struct disk_grid *dg, struct smp_pcg32 *rng, unsigned k)
+{
+    uint32_t *active = malloc((size_t)dg->g * dg->g * sizeof *active);
+    if (!active)
+        return -1;
+    size_t live = 1;
+    dg_insert(dg, smp_pcg32_unit(rng), smp_pcg32_unit(rng));
+    active[0] = 0;
+    while (live) {
+        size_t a = smp_bounded(((uint64_t)smp_pcg32_next(rng) << 32) | smp_pcg32_next(rng), live);
+        const double *p = dg->pts + 2 * (size_t)active[a];
+        double px = p[0], py = p[1], x, y;
+        unsigned t;
+        for (t = 0; t < k; t++)
+            if (annulus_candidate(dg, rng, px, py, &x, &y) && !dg_conflict(dg, x, y))
+                break;
+        if (t < k) {
+            active[live++] = (uint32_t)dg->count;
+            dg_insert(dg, x, y);
+        } else {
+            active[a] = active[--live];
+        }
+    }
+    free(active);
+    return 0;
+}
+
+/* Keeps n of the count points, chosen uniformly (partial Fisher-Yates). */
+static void keep_random_subset(double *xy, uint64_t count, uint64_t n, struct smp_pcg32 *rng)
+{
+    for (uint64_t k = 0; k < n; k++) {
+        uint64_t bits = ((uint64_t)smp_pcg32_next(rng) << 32) | smp_pcg32_next(rng);
+        uint64_t j = k + smp_bounded(bits, count - k);
+        double tx = xy[2 * k], ty = xy[2 * k + 1];
+        xy[2 * k] = xy[2 * j];
+        xy[2 * k + 1] = xy[2 * j + 1];
+        xy[2 * j] = tx;
+        xy[2 * j + 1] = ty;
+    }
+}
+
+static int bridson_run(smp_sampler *s, double r, double **pts)
+{
+    const struct smp_params *p = &s->params;
+    struct disk_grid dg;
+    if (dg_init(&dg, r, p->torus))
+        return SMP_ERANGE;
+    struct smp_pcg32 rng;
+    smp_pcg32_seed(&rng, p->seed, 0x62726964u);
+    if (bridson_grow(&dg, &rng, p->max_attempts ? p->max_attempts : 30) ||
+        dg_fill_maximal(&dg, &rng, UINT64_MAX, 2)) {
+        dg_free(&dg);
+        return SMP_ENOMEM;
+    }
+    if (dg.count > p->n)
+        keep_random_subset(dg.pts, dg.count, p->n, &rng);
+    s->count = dg.count < p->n ? dg.count : p->n;
+    *pts = dg.pts;
+    dg.pts = NULL;
+    dg_free(&dg);
+    return s->count == p->n ? SMP_OK : SMP_EFULL;
+}
+
+static int bridson_init(smp_sampler *s)
+{
+    if (s->params.dims != 2 || !(s->params.radius >= 0 && s->params.radius < 0.5))
+        return SMP_EINVAL;
+    int derived = s->params.radius == 0;
+    double r = derived ? radius_for_density(s->params.n, 0.56) : s->params.radius;
+    for (int tries = 0;; tries++) {
+        double *pts = NULL;
+        int rc = bridson_run(s, r, &pts);
+        free(s->state);
+        s->state = pts;
+        if (rc != SMP_EFULL || !derived || tries == 40)
+            return rc;
+        r *= 0.97;
+    }
+}
+
+const struct smp_family smp_family_bridson = {
+    .info = { "bridson", NULL, "Poisson disk, Bridson's O(N) algorithm, maximal",
+              SMP_KIND_WHOLE_SET, 2, 1, 0, SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE),
+              (uint64_t)1 << 26 },
+    .init = bridson_init,
+    .value = whole_set_value,
+};
