@@ -13,6 +13,7 @@
 
 #include "whole_set.h"
 #include "hash.h"
+#include "strata.h"
 
 struct bc_grid {
     uint32_t g;
@@ -90,7 +91,7 @@ static void bc_add_point(struct bc_grid *bg, double *xy, uint64_t i, uint64_t ca
 {
     double bx = 0, by = 0, bd = -1;
     for (uint64_t c = 0; c < cands; c++) {
-        double x = smp_pcg32_unit(rng), y = smp_pcg32_unit(rng);
+        double x = smp_pcg32_unit_fast(rng), y = smp_pcg32_unit_fast(rng);
         double d2 = i ? bc_nearest(bg, x, y, bd) : 0;
         if (d2 > bd) {
             bd = d2;

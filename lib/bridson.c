@@ -1,19 +1,20 @@
 /* bridson: Poisson-disk sampling in O(N) (Bridson 2007, "Fast Poisson disk
  * sampling in arbitrary dimensions").  From a random first point, keep an
- * active list; take a random active point, try K candidates uniform in the
+ * active list; take an active point, try K candidates uniform in the
  * annulus [2r, 4r) around it (K = --max-attempts, default 30); accept the
  * first with no point closer than 2r (background grid, O(1)), else retire
- * the active point.  The annulus is sampled by rejection from its bounding
+ * the active point (picked among the most recent, see bridson_grow).  The annulus is sampled by rejection from its bounding
  * square: no sin or cos.  Bridson's K tries can leave small holes; a final
  * maximal fill (disk_grid.c) closes them, so the set is maximal.  Since the
  * front grows from one point, stopping at N would leave part of the square
  * empty: the whole square is filled and, when more than N fit, N of them
  * are kept at random.  With -r 0 the radius is derived from N so that a
- * filled square holds just over N points (N pi r^2 = 0.56, measured density
- * of this construction about 0.58), shrunk by 3% and retried if short. */
+ * filled square holds just over N points (N pi r^2 = 0.53; a filled square
+ * measures about 0.543), shrunk by 3% and retried if short. */
 #include <stdlib.h>
 
 #include "disk_grid.h"
+#include "strata.h"
 #include "whole_set.h"
 
 static double wrap01(double t)
@@ -30,10 +31,11 @@ static double wrap01(double t)
 static int annulus_candidate(const struct disk_grid *dg, struct smp_pcg32 *rng, double px,
                              double py, double *x, double *y)
 {
-    double r4 = 4 * dg->r, dx, dy, d2;
+    /* 32 random bits per coordinate, as a signed fraction of 4r: [-4r, 4r) */
+    double s = 4 * dg->r * 0x1p-31, dx, dy, d2;
     do {
-        dx = r4 * (2 * smp_pcg32_unit(rng) - 1);
-        dy = r4 * (2 * smp_pcg32_unit(rng) - 1);
+        dx = s * ((double)smp_pcg32_next(rng) - 0x1p31);
+        dy = s * ((double)smp_pcg32_next(rng) - 0x1p31);
         d2 = dx * dx + dy * dy;
     } while (d2 < dg->min_d2 || d2 >= 4 * dg->min_d2);
     *x = px + dx;
@@ -46,17 +48,23 @@ static int annulus_candidate(const struct disk_grid *dg, struct smp_pcg32 *rng, 
     return *x >= 0 && *x < 1 && *y >= 0 && *y < 1;
 }
 
-/* Bridson's active-list growth, from one uniform point. */
+/* Bridson's active-list growth, from one uniform point.  The active point
+ * is drawn at random among the 64 most recent rather than among all: the
+ * same kind of pattern, but the grid is then read where it was just
+ * written, so it stays in cache (a uniform pick, or the oldest first, costs
+ * a cache miss per test on a 10^6-point grid and runs about 4x slower). */
 static int bridson_grow(struct disk_grid *dg, struct smp_pcg32 *rng, unsigned k)
 {
+    enum { WINDOW = 64 };
     uint32_t *active = malloc((size_t)dg->g * dg->g * sizeof *active);
     if (!active)
         return -1;
     size_t live = 1;
-    dg_insert(dg, smp_pcg32_unit(rng), smp_pcg32_unit(rng));
+    dg_insert(dg, smp_pcg32_unit_fast(rng), smp_pcg32_unit_fast(rng));
     active[0] = 0;
     while (live) {
-        size_t a = smp_bounded(((uint64_t)smp_pcg32_next(rng) << 32) | smp_pcg32_next(rng), live);
+        size_t a = live - 1 - (size_t)smp_bounded((uint64_t)smp_pcg32_next(rng) << 32,
+                                                    live < WINDOW ? live : WINDOW);
         const double *p = dg->pts + 2 * (size_t)active[a];
         double px = p[0], py = p[1], x, y;
         unsigned t;
@@ -97,7 +105,7 @@ static int bridson_run(smp_sampler *s, double r, double **pts)
     struct smp_pcg32 rng;
     smp_pcg32_seed(&rng, p->seed, 0x62726964u);
     if (bridson_grow(&dg, &rng, p->max_attempts ? p->max_attempts : 30) ||
-        dg_fill_maximal(&dg, &rng, UINT64_MAX, 2)) {
+        dg_fill_maximal(&dg, &rng, UINT64_MAX, 2, 1)) {
         dg_free(&dg);
         return SMP_ENOMEM;
     }
@@ -115,7 +123,7 @@ static int bridson_init(smp_sampler *s)
     if (s->params.dims != 2 || !(s->params.radius >= 0 && s->params.radius < 0.5))
         return SMP_EINVAL;
     int derived = s->params.radius == 0;
-    double r = derived ? radius_for_density(s->params.n, 0.56) : s->params.radius;
+    double r = derived ? radius_for_density(s->params.n, 0.53) : s->params.radius;
     for (int tries = 0;; tries++) {
         double *pts = NULL;
         int rc = bridson_run(s, r, &pts);

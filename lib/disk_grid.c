@@ -3,6 +3,34 @@
 #include <stdlib.h>
 
 #include "disk_grid.h"
+#include "strata.h"
+
+/* The cell offsets (dx, dy) of the cells that can hold a point within
+ * `reach2` (squared) of a point of the centre cell, sorted by that lower
+ * bound, so a search usually stops in the first few cells. */
+static int sorted_offsets(const struct disk_grid *dg, double reach2, int8_t off[128][2])
+{
+    double lb[128];
+    int R = (int)ceil(sqrt(reach2) * dg->g), m = 0;
+    for (int dy = -R; dy <= R && R <= 5; dy++)
+        for (int dx = -R; dx <= R; dx++) {
+            double ax = abs(dx) > 1 ? (abs(dx) - 1) * dg->cell : 0;
+            double ay = abs(dy) > 1 ? (abs(dy) - 1) * dg->cell : 0;
+            double b = ax * ax + ay * ay + (abs(dx) + abs(dy)) * 1e-9 * dg->cell;
+            if (ax * ax + ay * ay >= reach2 || m == 128)
+                continue;
+            int k = m++;
+            for (; k > 0 && lb[k - 1] > b; k--) {
+                lb[k] = lb[k - 1];
+                off[k][0] = off[k - 1][0];
+                off[k][1] = off[k - 1][1];
+            }
+            lb[k] = b;
+            off[k][0] = (int8_t)dx;
+            off[k][1] = (int8_t)dy;
+        }
+    return m;
+}
 
 int dg_init(struct disk_grid *dg, double r, int torus)
 {
@@ -11,29 +39,34 @@ int dg_init(struct disk_grid *dg, double r, int torus)
     if (!(gd >= 1 && gd <= 46000))
         return -1;
     dg->g = (uint32_t)gd;
+    dg->tiles = (dg->g + 7) / 8;
     dg->r = r;
     dg->min_d2 = 4 * r * r;
     dg->cell = 1.0 / dg->g;
     dg->reach = (int)ceil(2 * r * dg->g);
+    dg->noff = sorted_offsets(dg, dg->min_d2, dg->off);
+    /* a point covering a cell lies within 2r + cell/sqrt2 of its centre */
+    double rc = 2 * r + 0.70710678118654757 * dg->cell;
+    dg->ncov = sorted_offsets(dg, rc * rc, dg->cov);
     dg->torus = torus;
     dg->count = 0;
-    size_t cells = (size_t)dg->g * dg->g;
-    dg->cells = malloc(cells * sizeof *dg->cells);
-    dg->pts = malloc(cells * 2 * sizeof *dg->pts);
-    if (!dg->cells || !dg->pts) {
+    size_t cells = (size_t)dg->tiles * dg->tiles * 64;
+    dg->pts = malloc((size_t)dg->g * dg->g * 2 * sizeof *dg->pts);
+    dg->cellxy = malloc(cells * 2 * sizeof *dg->cellxy);
+    if (!dg->pts || !dg->cellxy) {
         dg_free(dg);
         return -1;
     }
     for (size_t k = 0; k < cells; k++)
-        dg->cells[k] = -1;
+        dg->cellxy[2 * k] = -1;
     return 0;
 }
 
 void dg_free(struct disk_grid *dg)
 {
-    free(dg->cells);
     free(dg->pts);
-    dg->cells = NULL;
+    free(dg->cellxy);
+    dg->cellxy = NULL;
     dg->pts = NULL;
 }
 
@@ -43,42 +76,51 @@ static uint32_t cell_of(const struct disk_grid *dg, double t)
     return c < dg->g ? c : dg->g - 1;
 }
 
-/* The shorter way round the unit torus, or the plain difference. */
-static double axis_delta(const struct disk_grid *dg, double a, double b)
+/* Cells are stored by 8 x 8 tiles: the 5 x 5 neighbourhood of a test then
+ * spans a few nearby cache lines and pages instead of five rows a whole
+ * grid width apart (which made a 10^6-point grid miss the TLB each test). */
+static size_t cell_index(const struct disk_grid *dg, uint32_t col, uint32_t row)
 {
-    double d = fabs(a - b);
-    return dg->torus && d > 0.5 ? 1 - d : d;
+    return (((size_t)(row >> 3) * dg->tiles + (col >> 3)) << 6) | ((row & 7u) << 3) | (col & 7u);
 }
 
-static double dist2(const struct disk_grid *dg, const double *p, double x, double y)
-{
-    double dx = axis_delta(dg, p[0], x), dy = axis_delta(dg, p[1], y);
-    return dx * dx + dy * dy;
-}
-
-/* The point in cell (cx, cy), wrapped on the torus; -1 outside or empty. */
-static int32_t point_at(const struct disk_grid *dg, int64_t cx, int64_t cy)
+/* The point of cell (col, row) of the unbounded plane: on the torus, the
+ * image of the stored point in that period (so small grids, where a cell
+ * is met several times, see each image); 0 when none. */
+static int neighbour(const struct disk_grid *dg, int64_t col, int64_t row, double *px,
+                     double *py)
 {
     int64_t g = dg->g;
-    if (dg->torus) {
-        cx = (cx % g + g) % g;
-        cy = (cy % g + g) % g;
-    } else if (cx < 0 || cy < 0 || cx >= g || cy >= g) {
-        return -1;
+    double wx = 0, wy = 0;
+    if (col < 0 || col >= g || row < 0 || row >= g) {
+        if (!dg->torus)
+            return 0;
+        int64_t qx = col >= 0 ? col / g : -((-col + g - 1) / g);
+        int64_t qy = row >= 0 ? row / g : -((-row + g - 1) / g);
+        col -= qx * g;
+        row -= qy * g;
+        wx = (double)qx;
+        wy = (double)qy;
     }
-    return dg->cells[cy * g + cx];
+    const double *c = dg->cellxy + 2 * cell_index(dg, (uint32_t)col, (uint32_t)row);
+    if (c[0] < 0)
+        return 0;
+    *px = c[0] + wx;
+    *py = c[1] + wy;
+    return 1;
 }
 
 int dg_conflict(const struct disk_grid *dg, double x, double y)
 {
     int64_t cx = cell_of(dg, x), cy = cell_of(dg, y);
-    /* with a small g on a torus, cells repeat, which is harmless */
-    for (int64_t dy = -dg->reach; dy <= dg->reach; dy++)
-        for (int64_t dx = -dg->reach; dx <= dg->reach; dx++) {
-            int32_t k = point_at(dg, cx + dx, cy + dy);
-            if (k >= 0 && dist2(dg, dg->pts + 2 * k, x, y) < dg->min_d2)
-                return 1;
-        }
+    for (int k = 0; k < dg->noff; k++) {
+        double px, py;
+        if (!neighbour(dg, cx + dg->off[k][0], cy + dg->off[k][1], &px, &py))
+            continue;
+        double dx = px - x, dy = py - y;
+        if (dx * dx + dy * dy < dg->min_d2)
+            return 1;
+    }
     return 0;
 }
 
@@ -87,46 +129,74 @@ void dg_insert(struct disk_grid *dg, double x, double y)
     uint64_t k = dg->count++;
     dg->pts[2 * k] = x;
     dg->pts[2 * k + 1] = y;
-    dg->cells[(size_t)cell_of(dg, y) * dg->g + cell_of(dg, x)] = (int32_t)k;
+    double *c = dg->cellxy + 2 * cell_index(dg, cell_of(dg, x), cell_of(dg, y));
+    c[0] = x;
+    c[1] = y;
 }
 
 /* A live square of the fill: corner (x, y), side dg->cell / 2^level. */
 struct square { double x, y; };
 
-/* 1 when one disk of radius 2r holds all four corners (disks are convex). */
+static int within(const struct disk_grid *dg, double px, double py, double x, double y)
+{
+    double dx = px - x, dy = py - y;
+    return dx * dx + dy * dy <= dg->min_d2;
+}
+
+/* 1 when one disk of radius 2r holds all four corners (disks are convex).
+ * The square (side at most a cell) has its centre in cell (cx, cy); the
+ * covering point is looked for nearest first. */
 static int square_covered(const struct disk_grid *dg, double x, double y, double side)
 {
-    double cxm = x + side / 2, cym = y + side / 2;
-    int64_t cx = cell_of(dg, cxm < 1 ? cxm : cxm - 1), cy = cell_of(dg, cym < 1 ? cym : cym - 1);
-    for (int64_t dy = -dg->reach - 1; dy <= dg->reach + 1; dy++)
-        for (int64_t dx = -dg->reach - 1; dx <= dg->reach + 1; dx++) {
-            int32_t k = point_at(dg, cx + dx, cy + dy);
-            if (k < 0)
-                continue;
-            const double *p = dg->pts + 2 * k;
-            if (dist2(dg, p, x, y) <= dg->min_d2 && dist2(dg, p, x + side, y) <= dg->min_d2 &&
-                dist2(dg, p, x, y + side) <= dg->min_d2 &&
-                dist2(dg, p, x + side, y + side) <= dg->min_d2)
-                return 1;
-        }
+    int64_t cx = cell_of(dg, x + side / 2), cy = cell_of(dg, y + side / 2);
+    for (int k = 0; k < dg->ncov; k++) {
+        double px, py;
+        if (neighbour(dg, cx + dg->cov[k][0], cy + dg->cov[k][1], &px, &py) &&
+            within(dg, px, py, x, y) && within(dg, px, py, x + side, y) &&
+            within(dg, px, py, x, y + side) && within(dg, px, py, x + side, y + side))
+            return 1;
+    }
     return 0;
 }
 
-/* Darts into random live squares; a square that receives a point is covered
- * (its diagonal is at most 2r) and leaves the list. */
+/* Darts into random live squares (dart throwing proper); a square that
+ * receives a point is covered (its diagonal is at most 2r) and leaves. */
 static void throw_darts(struct disk_grid *dg, struct smp_pcg32 *rng, struct square *sq,
                         size_t *live, double side, uint64_t stop, unsigned attempts)
 {
     uint64_t darts = (uint64_t)attempts * *live;
     for (uint64_t t = 0; t < darts && *live && dg->count < stop; t++) {
         size_t k = (size_t)smp_bounded(((uint64_t)smp_pcg32_next(rng) << 32) | smp_pcg32_next(rng), *live);
-        double x = sq[k].x + side * smp_pcg32_unit(rng);
-        double y = sq[k].y + side * smp_pcg32_unit(rng);
+        double x = sq[k].x + side * smp_pcg32_unit_fast(rng);
+        double y = sq[k].y + side * smp_pcg32_unit_fast(rng);
         if (x >= 1 || y >= 1 || dg_conflict(dg, x, y))
             continue;
         dg_insert(dg, x, y);
         sq[k] = sq[--*live];
     }
+}
+
+/* The same darts, square after square in grid order, so the grid stays in
+ * cache: for closing the small holes Bridson's algorithm leaves, where the
+ * order hardly matters (10x faster than random squares on 10^6 points). */
+static void sweep_darts(struct disk_grid *dg, struct smp_pcg32 *rng, struct square *sq,
+                        size_t *live, double side, uint64_t stop, unsigned attempts)
+{
+    size_t kept = 0;
+    for (size_t k = 0; k < *live; k++) {
+        int placed = 0;
+        for (unsigned t = 0; t < attempts && !placed && dg->count < stop; t++) {
+            double x = sq[k].x + side * smp_pcg32_unit_fast(rng);
+            double y = sq[k].y + side * smp_pcg32_unit_fast(rng);
+            if (x < 1 && y < 1 && !dg_conflict(dg, x, y)) {
+                dg_insert(dg, x, y);
+                placed = 1;
+            }
+        }
+        if (!placed)
+            sq[kept++] = sq[k];
+    }
+    *live = kept;
 }
 
 /* Splits every live square in four, keeping the quarters not yet covered
@@ -151,21 +221,23 @@ static struct square *refine(const struct disk_grid *dg, struct square *sq, size
 }
 
 int dg_fill_maximal(struct disk_grid *dg, struct smp_pcg32 *rng, uint64_t stop,
-                    unsigned attempts)
+                    unsigned attempts, int sweep)
 {
     size_t g = dg->g, live = 0;
     struct square *sq = malloc((g * g + 1) * sizeof *sq);
     if (!sq)
         return -1;
-    for (size_t k = 0; k < g * g; k++) {
-        double x = (double)(k % g) * dg->cell, y = (double)(k / g) * dg->cell;
-        if (dg->cells[k] < 0 && !square_covered(dg, x, y, dg->cell))
-            sq[live++] = (struct square){ x, y };
-    }
+    for (size_t row = 0; row < g; row++)
+        for (size_t col = 0; col < g; col++) {
+            double x = (double)col * dg->cell, y = (double)row * dg->cell;
+            if (dg->cellxy[2 * cell_index(dg, (uint32_t)col, (uint32_t)row)] < 0 &&
+                !square_covered(dg, x, y, dg->cell))
+                sq[live++] = (struct square){ x, y };
+        }
     /* 40 levels shrink a square to 2^-40 of a cell: far below any probe. */
     double side = dg->cell;
     for (int level = 0; level < 40 && live && dg->count < stop; level++) {
-        throw_darts(dg, rng, sq, &live, side, stop, attempts);
+        (sweep ? sweep_darts : throw_darts)(dg, rng, sq, &live, side, stop, attempts);
         if (!live || dg->count >= stop)
             break;
         sq = refine(dg, sq, &live, side);

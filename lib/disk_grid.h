@@ -14,9 +14,15 @@ struct disk_grid {
     double r, min_d2;      /* the seed's r: points at least 2r apart; (2r)^2 */
     double cell;           /* cell side, 1 / g */
     uint32_t g;            /* cells per side */
+    uint32_t tiles;        /* 8 x 8 tiles of cells per side (memory layout) */
     int reach;             /* cells within 2r of a cell: ceil(2r g) */
+    int noff;              /* neighbour offsets that can hold a conflict, */
+    int8_t off[128][2];    /* nearest first (reach <= 3 since r < 1/2) */
+    int ncov;              /* the offsets that can hold a point covering a */
+    int8_t cov[128][2];    /* whole cell, nearest first (square_covered) */
     int torus;
-    int32_t *cells;        /* g * g point indices, -1 = empty */
+    double *cellxy;        /* per cell its point (x, y), x = -1 if empty;
+                            * stored by 8 x 8 tiles (see cell_index) */
     double *pts;           /* xy pairs, capacity g * g points */
     uint64_t count;
 };
@@ -33,9 +39,10 @@ void dg_insert(struct disk_grid *dg, double x, double y);
 /* Dart throwing restricted to the squares not yet covered by a disk of
  * radius 2r: `attempts` darts per live square and level, then each square is
  * split in four and the covered quarters dropped, until no square is left
- * (the set is maximal) or `stop` points are placed.  0, or -1 on allocation
+ * (the set is maximal) or `stop` points are placed.  `sweep`: squares in
+ * grid order instead of at random (see throw_darts).  0, or -1 on allocation
  * failure. */
 int dg_fill_maximal(struct disk_grid *dg, struct smp_pcg32 *rng, uint64_t stop,
-                    unsigned attempts);
+                    unsigned attempts, int sweep);
 
 #endif

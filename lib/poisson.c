@@ -25,7 +25,7 @@ static int poisson_run(smp_sampler *s, double r, double **pts)
         return SMP_ERANGE;
     struct smp_pcg32 rng;
     smp_pcg32_seed(&rng, p->seed, 0x706f6973u);
-    if (dg_fill_maximal(&dg, &rng, p->n, p->max_attempts ? p->max_attempts : 2)) {
+    if (dg_fill_maximal(&dg, &rng, p->n, p->max_attempts ? p->max_attempts : 2, 0)) {
         dg_free(&dg);
         return SMP_ENOMEM;
     }

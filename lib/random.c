@@ -3,10 +3,11 @@
  * so any point is computed alone, in O(1), with the same bits everywhere. */
 #include "sampler_impl.h"
 #include "hash.h"
+#include "strata.h"
 
 static double random_value(const smp_sampler *s, uint64_t i, unsigned dim)
 {
-    return smp_unit_from_bits(smp_hash3(s->params.seed, dim, i));
+    return smp_unit_fast(smp_hash3(s->params.seed, dim, i));
 }
 
 const struct smp_family smp_family_random = {
