@@ -1,7 +1,7 @@
 /* bench_strat: time one sampler of smp_stratified(3) on one core.
  * usage: bench_strat SAMPLER N [RADIUS [TORUS]]
  * Creates the sampler (whole sets generate here) and fills every point
- * once; prints "SAMPLER N placed seconds points/s".  With RADIUS, N is only
+ * once; prints "SAMPLER N placed wall-seconds cpu-seconds points/s(cpu)".  With RADIUS, N is only
  * an upper bound: a whole set stops when the square is full (SMP_EFULL is
  * then expected and reported as the number placed). */
 #include <stdio.h>
@@ -30,6 +30,7 @@ int main(int argc, char **argv)
     p.torus = argc > 4 ? atoi(argv[4]) : 0;
     enum { CHUNK = 1 << 16 };
     double *buf = malloc(CHUNK * 2 * sizeof *buf), sum = 0, t0 = now();
+    clock_t c0 = clock();
     smp_sampler *s;
     int rc = smp_sampler_create(argv[1], &p, &s);
     if (rc != SMP_OK && rc != SMP_EFULL) {
@@ -44,9 +45,9 @@ int main(int argc, char **argv)
         smp_sampler_fill(s, i, c, buf);
         sum += buf[0];                      /* keep the work observable */
     }
-    double t = now() - t0;
-    printf("%s %llu %llu %.4f %.4g%s\n", argv[1], (unsigned long long)p.n,
-           (unsigned long long)count, t, (double)count / t, sum < 0 ? "!" : "");
+    double t = now() - t0, cpu = (double)(clock() - c0) / CLOCKS_PER_SEC;
+    printf("%s %llu %llu %.4f %.4f %.4g%s\n", argv[1], (unsigned long long)p.n,
+           (unsigned long long)count, t, cpu, (double)count / cpu, sum < 0 ? "!" : "");
     smp_sampler_free(s);
     free(buf);
     return 0;

@@ -121,7 +121,8 @@ static inline double smp_jitter_offset(double amplitude, uint64_t bits)
 /* (cell + offset) / cells, kept below 1 (the sum may round up to cells). */
 static inline double smp_stratum_value(uint64_t cell, double offset, uint64_t cells)
 {
-    double v = ((double)cell + offset) / (double)cells;
+    /* through int64: cells <= 2^40, and x86-64 converts int64 in one step */
+    double v = ((double)(int64_t)cell + offset) / (double)(int64_t)cells;
     return v < SMP_ONE_MINUS_EPSILON ? v : SMP_ONE_MINUS_EPSILON;
 }
 

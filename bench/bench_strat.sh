@@ -1,0 +1,42 @@
+#!/bin/sh
+# bench_strat.sh BIN BENCHBIN: the stratified and blue-noise samplers of
+# smp_stratified(3), timed on one core, with scipy's qmc.PoissonDisk side by
+# side.  The machine is shared: wall times are noisy, CPU times less so.
+# Radii: our r is the seed's (points at least 2r apart); scipy's `radius` is
+# the minimum distance between points, i.e. 2r.  scipy radius 0.005 = our
+# -r 0.0025, both filling the unit square.
+BIN=$1 BENCHBIN=$2
+B=$BENCHBIN/bench_strat
+LIMIT=${BENCH_LIMIT:-120}
+row() { printf '%-34s %10s %10s %10s %12s\n' "$@"; }
+run() {    # label, then bench_strat arguments
+    label=$1; shift
+    set -- $(timeout "$LIMIT" "$B" "$@" 2>/dev/null || echo "- - timeout - - -")
+    row "$label" "$3" "$4" "$5" "$6"
+}
+row "case" "points" "wall s" "cpu s" "points/s"
+run "cmj 10^8, 2-D"                    cmj 100000000
+run "jitter 10^7, 2-D"                 jitter 10000000
+run "nrooks 10^7, 2-D"                 nrooks 10000000
+run "random 10^7, 2-D"                 random 10000000
+run "pmj02 10^6, 2-D"                  pmj02 1000000
+run "hexjitter 10^7"                   hexjitter 10000000
+run "bridson N=10^6 (r from N)"        bridson 1000000
+run "poisson N=10^6 (r from N)"        poisson 1000000
+run "bridson fill, r=0.0025"           bridson 60000000 0.0025
+run "bridson fill, r=0.0025, torus"    bridson 60000000 0.0025 1
+run "poisson fill, r=0.0025"           poisson 60000000 0.0025
+run "bestcandidate N=10^3"             bestcandidate 1000
+run "bestcandidate N=10^4"             bestcandidate 10000
+if python3 -c 'import scipy.stats.qmc' 2>/dev/null; then
+    timeout "$LIMIT" python3 - <<'PY' || row "scipy PoissonDisk radius=0.005" "-" "timeout" "-" "-"
+import time
+from scipy.stats import qmc
+t = time.time(); c = time.process_time()
+pts = qmc.PoissonDisk(d=2, radius=0.005, seed=1).fill_space()
+w, u = time.time() - t, time.process_time() - c
+print('%-34s %10d %10.4f %10.4f %12.4g' % ('scipy PoissonDisk radius=0.005', len(pts), w, u, len(pts) / u))
+PY
+else
+    echo "scipy not importable: peer skipped"
+fi
