@@ -7,7 +7,7 @@
  *
  * Drawing the k*i candidates one by one costs k N^2 / 2 nearest-point
  * queries (10^5 points: 5 10^10).  Instead, the same random experiment is
- * run lazily, exactly: the square is cut into B ~ k N equal cells; the
+ * run lazily, exactly: the square is cut into B ~ 4 k N equal cells; the
  * number of the k*i candidates falling in each cell is multinomial, revealed
  * cell by cell as a binomial of the candidates not yet placed; within a cell
  * they are uniform.  Only the winner matters, so cells are visited in
@@ -145,7 +145,7 @@ static void bc_cells_free(struct bc_cells *bc)
 static int bc_cells_init(struct bc_cells *bc, uint64_t n, uint64_t k)
 {
     uint64_t g = 1;
-    while (g * g < k * n && g < 4096)
+    while (g * g < 4 * k * n && g < 2048)
         g++;
     bc->g = (uint32_t)g;
     bc->b = g * g;

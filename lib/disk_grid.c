@@ -39,18 +39,19 @@ int dg_init(struct disk_grid *dg, double r, int torus)
     if (!(gd >= 1 && gd <= 46000))
         return -1;
     dg->g = (uint32_t)gd;
-    dg->tiles = (dg->g + 7) / 8;
+    dg->stride = dg->g + 2 * DG_PAD;
     dg->r = r;
     dg->min_d2 = 4 * r * r;
     dg->cell = 1.0 / dg->g;
     dg->reach = (int)ceil(2 * r * dg->g);
+    if (dg->reach > DG_PAD)
+        return -1;
     dg->noff = sorted_offsets(dg, dg->min_d2, dg->off);
-    /* a point covering a cell lies within 2r + cell/sqrt2 of its centre */
-    double rc = 2 * r + 0.70710678118654757 * dg->cell;
-    dg->ncov = sorted_offsets(dg, rc * rc, dg->cov);
+    for (int k = 0; k < dg->noff; k++)
+        dg->delta[k] = (int64_t)dg->off[k][1] * dg->stride + dg->off[k][0];
     dg->torus = torus;
     dg->count = 0;
-    size_t cells = (size_t)dg->tiles * dg->tiles * 64;
+    size_t cells = (size_t)dg->stride * dg->stride;
     dg->pts = malloc((size_t)dg->g * dg->g * 2 * sizeof *dg->pts);
     dg->cellxy = malloc(cells * 2 * sizeof *dg->cellxy);
     if (!dg->pts || !dg->cellxy) {
@@ -58,7 +59,7 @@ int dg_init(struct disk_grid *dg, double r, int torus)
         return -1;
     }
     for (size_t k = 0; k < cells; k++)
-        dg->cellxy[2 * k] = -1;
+        dg->cellxy[2 * k] = dg->cellxy[2 * k + 1] = DG_EMPTY;
     return 0;
 }
 
@@ -76,48 +77,27 @@ static uint32_t cell_of(const struct disk_grid *dg, double t)
     return c < dg->g ? c : dg->g - 1;
 }
 
-/* Cells are stored by 8 x 8 tiles: the 5 x 5 neighbourhood of a test then
- * spans a few nearby cache lines and pages instead of five rows a whole
- * grid width apart (which made a 10^6-point grid miss the TLB each test). */
-static size_t cell_index(const struct disk_grid *dg, uint32_t col, uint32_t row)
+/* The padded index of cell (col, row), -DG_PAD <= col, row < g + DG_PAD. */
+static inline size_t cell_index(const struct disk_grid *dg, int64_t col, int64_t row)
 {
-    return (((size_t)(row >> 3) * dg->tiles + (col >> 3)) << 6) | ((row & 7u) << 3) | (col & 7u);
+    return (size_t)((row + DG_PAD) * dg->stride + col + DG_PAD);
 }
 
-/* The point of cell (col, row) of the unbounded plane: on the torus, the
- * image of the stored point in that period (so small grids, where a cell
- * is met several times, see each image); 0 when none. */
-static int neighbour(const struct disk_grid *dg, int64_t col, int64_t row, double *px,
-                     double *py)
+/* The point of cell (col, row) (or of the pad around the grid): the empty
+ * cells hold DG_EMPTY, farther than any distance, so no test is needed. */
+static inline const double *neighbour(const struct disk_grid *dg, int64_t col, int64_t row)
 {
-    int64_t g = dg->g;
-    double wx = 0, wy = 0;
-    if (col < 0 || col >= g || row < 0 || row >= g) {
-        if (!dg->torus)
-            return 0;
-        int64_t qx = col >= 0 ? col / g : -((-col + g - 1) / g);
-        int64_t qy = row >= 0 ? row / g : -((-row + g - 1) / g);
-        col -= qx * g;
-        row -= qy * g;
-        wx = (double)qx;
-        wy = (double)qy;
-    }
-    const double *c = dg->cellxy + 2 * cell_index(dg, (uint32_t)col, (uint32_t)row);
-    if (c[0] < 0)
-        return 0;
-    *px = c[0] + wx;
-    *py = c[1] + wy;
-    return 1;
+    return dg->cellxy + 2 * cell_index(dg, col, row);
 }
 
+/* Branch-light: one index step and one distance per cell that can hold a
+ * conflict, nearest cells first. */
 int dg_conflict(const struct disk_grid *dg, double x, double y)
 {
-    int64_t cx = cell_of(dg, x), cy = cell_of(dg, y);
+    const double *base = neighbour(dg, cell_of(dg, x), cell_of(dg, y));
     for (int k = 0; k < dg->noff; k++) {
-        double px, py;
-        if (!neighbour(dg, cx + dg->off[k][0], cy + dg->off[k][1], &px, &py))
-            continue;
-        double dx = px - x, dy = py - y;
+        const double *c = base + 2 * dg->delta[k];
+        double dx = c[0] - x, dy = c[1] - y;
         if (dx * dx + dy * dy < dg->min_d2)
             return 1;
     }
@@ -129,9 +109,24 @@ void dg_insert(struct disk_grid *dg, double x, double y)
     uint64_t k = dg->count++;
     dg->pts[2 * k] = x;
     dg->pts[2 * k + 1] = y;
-    double *c = dg->cellxy + 2 * cell_index(dg, cell_of(dg, x), cell_of(dg, y));
+    int64_t cx = cell_of(dg, x), cy = cell_of(dg, y), g = dg->g;
+    double *c = dg->cellxy + 2 * cell_index(dg, cx, cy);
     c[0] = x;
     c[1] = y;
+    if (!dg->torus)
+        return;
+    /* its images in the pad, one period away in each direction (several
+     * periods when g is smaller than the pad) */
+    int64_t w = (DG_PAD + g - 1) / g;
+    for (int64_t wy = -w; wy <= w; wy++)
+        for (int64_t wx = -w; wx <= w; wx++) {
+            int64_t ix = cx + wx * g, iy = cy + wy * g;
+            if ((wx || wy) && ix >= -DG_PAD && ix < g + DG_PAD && iy >= -DG_PAD && iy < g + DG_PAD) {
+                double *e = dg->cellxy + 2 * cell_index(dg, ix, iy);
+                e[0] = x + (double)wx;
+                e[1] = y + (double)wy;
+            }
+        }
 }
 
 /* A live square of the fill: corner (x, y), side dg->cell / 2^level. */
@@ -144,15 +139,15 @@ static int within(const struct disk_grid *dg, double px, double py, double x, do
 }
 
 /* 1 when one disk of radius 2r holds all four corners (disks are convex).
- * The square (side at most a cell) has its centre in cell (cx, cy); the
- * covering point is looked for nearest first. */
+ * Such a disk holds the square's centre too, so its point is within 2r of
+ * the centre: the conflict offsets of the centre's cell, nearest first. */
 static int square_covered(const struct disk_grid *dg, double x, double y, double side)
 {
-    int64_t cx = cell_of(dg, x + side / 2), cy = cell_of(dg, y + side / 2);
-    for (int k = 0; k < dg->ncov; k++) {
-        double px, py;
-        if (neighbour(dg, cx + dg->cov[k][0], cy + dg->cov[k][1], &px, &py) &&
-            within(dg, px, py, x, y) && within(dg, px, py, x + side, y) &&
+    const double *base = neighbour(dg, cell_of(dg, x + side / 2), cell_of(dg, y + side / 2));
+    for (int k = 0; k < dg->noff; k++) {
+        const double *c = base + 2 * dg->delta[k];
+        double px = c[0], py = c[1];
+        if (within(dg, px, py, x, y) && within(dg, px, py, x + side, y) &&
             within(dg, px, py, x, y + side) && within(dg, px, py, x + side, y + side))
             return 1;
     }
@@ -230,7 +225,7 @@ int dg_fill_maximal(struct disk_grid *dg, struct smp_pcg32 *rng, uint64_t stop,
     for (size_t row = 0; row < g; row++)
         for (size_t col = 0; col < g; col++) {
             double x = (double)col * dg->cell, y = (double)row * dg->cell;
-            if (dg->cellxy[2 * cell_index(dg, (uint32_t)col, (uint32_t)row)] < 0 &&
+            if (neighbour(dg, (int64_t)col, (int64_t)row)[0] == DG_EMPTY &&
                 !square_covered(dg, x, y, dg->cell))
                 sq[live++] = (struct square){ x, y };
         }

@@ -10,19 +10,23 @@
 
 #include "hash.h"
 
+/* A border of DG_PAD cells (>= any reach, r < 1/2) around the grid, so a
+ * test needs no bounds checks and no wrapping. */
+enum { DG_PAD = 3 };
+#define DG_EMPTY 1e30
+
 struct disk_grid {
     double r, min_d2;      /* the seed's r: points at least 2r apart; (2r)^2 */
     double cell;           /* cell side, 1 / g */
     uint32_t g;            /* cells per side */
-    uint32_t tiles;        /* 8 x 8 tiles of cells per side (memory layout) */
+    uint32_t stride;       /* g + 2 * DG_PAD: cells per padded row */
     int reach;             /* cells within 2r of a cell: ceil(2r g) */
     int noff;              /* neighbour offsets that can hold a conflict, */
     int8_t off[128][2];    /* nearest first (reach <= 3 since r < 1/2) */
-    int ncov;              /* the offsets that can hold a point covering a */
-    int8_t cov[128][2];    /* whole cell, nearest first (square_covered) */
     int torus;
-    double *cellxy;        /* per cell its point (x, y), x = -1 if empty;
-                            * stored by 8 x 8 tiles (see cell_index) */
+    double *cellxy;        /* per padded cell its point (x, y), DG_EMPTY if
+                            * none; on the torus the pad holds the images */
+    int64_t delta[128];    /* off[] as index steps in the padded grid */
     double *pts;           /* xy pairs, capacity g * g points */
     uint64_t count;
 };
