@@ -2,6 +2,12 @@
 #include "sampler_impl.h"
 
 extern const struct smp_family smp_family_vdc;
+extern const struct smp_family smp_family_halton;
+extern const struct smp_family smp_family_halton_zaremba;
+extern const struct smp_family smp_family_hammersley;
+extern const struct smp_family smp_family_hammersley_zaremba;
+extern const struct smp_family smp_family_sobol;
+extern const struct smp_family smp_family_zerotwo;
 /* stratified and blue-noise (smp_stratified(3)) */
 extern const struct smp_family smp_family_random;
 extern const struct smp_family smp_family_grid;
@@ -16,6 +22,12 @@ extern const struct smp_family smp_family_bestcandidate;
 
 const struct smp_family *const smp_families[] = {
     &smp_family_vdc,
+    &smp_family_halton,
+    &smp_family_halton_zaremba,
+    &smp_family_hammersley,
+    &smp_family_hammersley_zaremba,
+    &smp_family_sobol,
+    &smp_family_zerotwo,
     &smp_family_random,
     &smp_family_grid,
     &smp_family_jitter,
