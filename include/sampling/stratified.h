@@ -12,7 +12,7 @@
 extern "C" {
 #endif
 
-typedef struct smp_sampler smp_sampler;
+struct smp_sampler;
 
 /* A pseudo-random permutation of [0,n) keyed by seed, at index i < n (a
  * hashed bijection with cycle walking, after Kensler 2013): the strata
@@ -22,13 +22,13 @@ uint64_t smp_permute(uint64_t i, uint64_t n, uint64_t seed);
 /* Point k of tile (tx, ty) of a tiled 2-D whole set (bestcandidate, or
  * poisson/bridson made with --torus): ((tx + x_k) tile, (ty + y_k) tile).
  * SMP_EINVAL for a bad sampler or tile <= 0, SMP_ERANGE for k >= count. */
-int smp_tile_point(const smp_sampler *s, double tile, int64_t tx, int64_t ty, uint64_t k,
+int smp_tile_point(const struct smp_sampler *s, double tile, int64_t tx, int64_t ty, uint64_t k,
                    double xy[2]);
 
 /* Every point of the tiled pattern inside [x0,x1) x [y0,y1) (e.g. a pixel),
  * as xy pairs into out (room for cap points); *found is how many there are.
  * SMP_ERANGE when more than cap (the first cap are written). */
-int smp_tile_window(const smp_sampler *s, double tile, double x0, double y0, double x1,
+int smp_tile_window(const struct smp_sampler *s, double tile, double x0, double y0, double x1,
                     double y1, double *out, uint64_t cap, uint64_t *found);
 
 #ifdef __cplusplus
