@@ -138,13 +138,13 @@ static inline uint64_t cmj_div(const struct cmj_state *c, uint64_t s, uint64_t *
  * second division, no hashing per sample (hashed rounds cost 3x the rest
  * of the pattern).  Otherwise the hashed permutation of [0,N). */
 static CMJ_INLINE void cmj_order(const struct cmj_state *c, const struct cmj_pair *pr, uint64_t i,
-                             uint64_t *col, uint64_t *row)
+                             uint64_t a, uint64_t b, uint64_t *col, uint64_t *row)
 {
+    /* (a, b) are the digits of i: i = b m + a */
     if (c->n < 8 || !pr->ord_col || !pr->shift_col) {
         *row = cmj_div(c, smp_perm_apply(&pr->order, i), col);
         return;
     }
-    uint64_t a, b = cmj_div(c, i, &a);
     a += pr->shift_col[b];
     a = pr->ord_col[a >= c->m ? a - c->m : a];
     b += pr->shift_row[a];
@@ -156,17 +156,17 @@ static CMJ_INLINE void cmj_order(const struct cmj_state *c, const struct cmj_pai
 /* Kensler's pattern for the sample in cell (col, row) of pair p: x in
  * column col, sub-column rows(row); y in row row, sub-row cols(col). */
 static CMJ_INLINE void cmj_point(const smp_sampler *s, const struct cmj_state *c, unsigned p,
-                             uint64_t i, double xy[2])
+                             uint64_t i, uint64_t a, uint64_t b, double xy[2])
 {
     const struct cmj_pair *pr = &c->pair[p];
     uint64_t col, row;
-    cmj_order(c, pr, i, &col, &row);
+    cmj_order(c, pr, i, a, b, &col, &row);
     uint64_t smp = row * c->m + col;
     /* one hash, 32 bits of jitter per axis: 2^-32 of a stratum is plenty */
     uint64_t h = smp_mix64(pr->key ^ (smp * 0x9e3779b97f4a7c15u));
-    double a = s->params.jitter;
-    double jx = 0.5 + a * ((double)(uint32_t)(h >> 32) * 0x1p-32 - 0.5);
-    double jy = 0.5 + a * ((double)(uint32_t)h * 0x1p-32 - 0.5);
+    double amp = s->params.jitter;
+    double jx = 0.5 + amp * ((double)(uint32_t)(h >> 32) * 0x1p-32 - 0.5);
+    double jy = 0.5 + amp * ((double)(uint32_t)h * 0x1p-32 - 0.5);
     uint64_t sub_x = pr->row_table ? pr->row_table[row] : smp_perm_apply(&pr->rows, row);
     uint64_t sub_y = pr->col_table ? pr->col_table[col] : smp_perm_apply(&pr->cols, col);
     /* times 1/N: the jitter stays 2^-32 of a stratum from its edge, far
@@ -179,23 +179,32 @@ static CMJ_INLINE void cmj_point(const smp_sampler *s, const struct cmj_state *c
 
 static double cmj_value(const smp_sampler *s, uint64_t i, unsigned dim)
 {
+    const struct cmj_state *c = s->state;
     double xy[2];
-    cmj_point(s, s->state, dim / 2, i, xy);
+    uint64_t a, b = cmj_div(c, i, &a);
+    cmj_point(s, c, dim / 2, i, a, b, xy);
     return xy[dim % 2];
 }
 
-/* The fast path: a pair at a time, point-major. */
+/* The fast path: a pair at a time, point-major; the digits of i are
+ * counted rather than divided out. */
 static void cmj_fill(const smp_sampler *s, uint64_t start, uint64_t count, double *out)
 {
     const struct cmj_state *c = s->state;
     unsigned d = s->params.dims;
+    uint64_t a, b = cmj_div(c, start, &a);
     for (uint64_t k = 0; k < count; k++, out += d) {
+        uint64_t i = start + k;
         double xy[2];
         for (unsigned j = 0; j + 1 < d; j += 2)
-            cmj_point(s, c, j / 2, start + k, out + j);
+            cmj_point(s, c, j / 2, i, a, b, out + j);
         if (d % 2) {
-            cmj_point(s, c, d / 2, start + k, xy);
+            cmj_point(s, c, d / 2, i, a, b, xy);
             out[d - 1] = xy[0];
+        }
+        if (++a == c->m) {
+            a = 0;
+            b++;
         }
     }
 }
