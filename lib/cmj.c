@@ -181,6 +181,7 @@ static double cmj_value(const smp_sampler *s, uint64_t i, unsigned dim)
 {
     const struct cmj_state *c = s->state;
     double xy[2];
+    i %= s->params.n;                       /* past N: wraps (tables are N wide) */
     uint64_t a, b = cmj_div(c, i, &a);
     cmj_point(s, c, dim / 2, i, a, b, xy);
     return xy[dim % 2];

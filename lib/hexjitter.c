@@ -99,6 +99,7 @@ static double wrap_unit(double t)
 static double hex_value(const smp_sampler *s, uint64_t i, unsigned dim)
 {
     const struct hex_state *hs = s->state;
+    i %= s->params.n;                       /* past N: wraps */
     uint64_t c = i % hs->w, r = (i / hs->w) % hs->h;
     double dx, dy;
     hex_offset(s->params.seed, i, s->params.jitter, &dx, &dy);

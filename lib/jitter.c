@@ -38,6 +38,7 @@ static int jitter_init(smp_sampler *s)
 static double jitter_value(const smp_sampler *s, uint64_t i, unsigned dim)
 {
     const struct jitter_state *j = s->state;
+    i %= s->params.n;                       /* past N: wraps */
     unsigned p = dim / 2;
     uint64_t n = s->params.n;
     uint64_t cell = p == 0 ? i : smp_perm_apply(&j->perm[p], i);

@@ -22,6 +22,7 @@ static int nrooks_init(smp_sampler *s)
 static double nrooks_value(const smp_sampler *s, uint64_t i, unsigned dim)
 {
     const struct smp_perm *perm = s->state;
+    i %= s->params.n;                       /* past N: wraps */
     double off = smp_jitter_offset(s->params.jitter, smp_hash3(s->params.seed, dim, ~i));
     return smp_stratum_value(smp_perm_apply(&perm[dim], i), off, s->params.n);
 }

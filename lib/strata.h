@@ -44,7 +44,9 @@ static inline uint64_t smp_perm_apply(const struct smp_perm *p, uint64_t i)
 {
     if (p->n <= 1)
         return 0;
-    uint64_t x = i;
+    /* an index past n is taken modulo n: cycle walking from outside [0,n)
+     * could circle for ever among values >= n */
+    uint64_t x = i < p->n ? i : i % p->n;
     do {
         for (int k = 0; k < 4; k++) {
             x = ((x ^ p->key[k]) * 0xd6e8feb86659fd93u) & p->mask;

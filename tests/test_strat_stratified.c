@@ -321,6 +321,27 @@ static void extremes_stay_below_one(void **state)
     }
 }
 
+/* Indices past N wrap (and terminate: cycle walking from outside [0,N)
+ * could otherwise circle for ever). */
+static void indices_past_n_wrap(void **state)
+{
+    (void)state;
+    const char *names[] = { "jitter", "nrooks", "cmj", "grid", "hexjitter" };
+    for (size_t k = 0; k < sizeof names / sizeof *names; k++) {
+        struct smp_params p;
+        smp_params_default(&p);
+        p.n = 100;
+        smp_sampler *s;
+        assert_int_equal(smp_sampler_create(names[k], &p, &s), SMP_OK);
+        for (uint64_t i = 0; i < 100; i++)
+            for (unsigned j = 0; j < 2; j++) {
+                assert_double_eq(smp_sampler_value(s, i + 100, j), smp_sampler_value(s, i, j));
+                assert_unit(smp_sampler_value(s, i + ((uint64_t)1 << 40), j));
+            }
+        smp_sampler_free(s);
+    }
+}
+
 static void deterministic_and_seeded(void **state)
 {
     (void)state;
@@ -371,6 +392,7 @@ int main(void)
         cmocka_unit_test(hexjitter_centres),
         cmocka_unit_test(permute_is_a_bijection),
         cmocka_unit_test(extremes_stay_below_one),
+        cmocka_unit_test(indices_past_n_wrap),
         cmocka_unit_test(deterministic_and_seeded),
         cmocka_unit_test(registry_describes_them),
     };
