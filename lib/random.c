@@ -12,7 +12,7 @@ static double random_value(const smp_sampler *s, uint64_t i, unsigned dim)
 
 const struct smp_family smp_family_random = {
     .info = { "random", NULL, "independent uniform points (counter-based hash, random access)",
-              SMP_KIND_SEQUENCE, 0xffffffffu, 0, 1, SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE),
+              SMP_KIND_SEQUENCE, 1u << 20, 0, 1, SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE),
               UINT64_MAX },
     .value = random_value,
 };
