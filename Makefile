@@ -97,7 +97,8 @@ $(BUILD)/tests/test_%: $(BUILD)/tests/test_%.o $(TEST_SUPPORT_OBJ) $(COMMON_OBJ)
 
 # Tests: every cmocka binary, then the man pages; a summary line closes the run.
 test check: deps $(TEST_BIN) $(TOOL_BIN)
-	$(Q)SAMPLING_BIN=$(abspath $(BINDIR_B)) sh tests/run-all.sh $(TEST_BIN)
+	$(Q)SAMPLING_BIN=$(abspath $(BINDIR_B)) $(if $(filter 1,$(SANITIZE)),SAMPLING_SANITIZE=1) \
+	  sh tests/run-all.sh $(TEST_BIN)
 	$(Q)$(MAKE) --no-print-directory man-lint
 	$(Q)$(if $(filter 1,$(SANITIZE)),echo "install-check: skipped in the sanitized build",MAKE=$(MAKE) sh tests/install-check.sh)
 

@@ -195,6 +195,8 @@ static void io_failures_exit_1(void **state)
 static void long_runs_stream_in_constant_memory(void **state)
 {
     (void)state;
+    if (getenv("SAMPLING_SANITIZE")) /* ASan reserves terabytes of address space */
+        skip();
     assert_int_equal(run_tool(out, err, "ulimit -v 200000; sampgen -s sobol -d 2 -n 3000000 -o /dev/null"), 0);
     assert_int_equal(run_tool(out, err, "ulimit -v 200000; sampgen -s sobol -d 2 -n 3000000 | tail -n 1"), 0);
     char *o = slurp(out, NULL);

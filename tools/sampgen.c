@@ -116,21 +116,24 @@ int main(int argc, char **argv)
     sp.n = start + p.n;
     FILE *fp = cli_output_open(out);
     char err[256];
-    struct ps_writer *w = ps_writer_open(fp, (enum ps_format)fmt, p.dims, p.n, (unsigned)sets,
+    /* What lives until exit is held in file-scope statics: an error exit from
+     * inside the loop then leaves it reachable, not leaked. */
+    static struct ps_writer *w;
+    static double *buf;
+    static smp_sampler *s;
+    w = ps_writer_open(fp, (enum ps_format)fmt, p.dims, p.n, (unsigned)sets,
                                          err, sizeof err);
     if (!w)
         cli_data_error("%s: %s", out ? out : "<stdout>", err);
     enum { CHUNK = 4096 };
-    double *buf = malloc((size_t)CHUNK * p.dims * sizeof *buf);
+    buf = malloc((size_t)CHUNK * p.dims * sizeof *buf);
     if (!buf)
         cli_data_error("out of memory");
     for (uint64_t m = 0; m < sets; m++) {
         sp.seed = p.seed + m;
-        smp_sampler *s;
         int rc = smp_sampler_create(info->name, &sp, &s);
         if (rc == SMP_EFULL) {
             uint64_t got = smp_sampler_count(s);
-            smp_sampler_free(s);
             cli_data_error("%s: placed only %llu of %llu points (radius too large or too few attempts)",
                            info->name, (unsigned long long)got, (unsigned long long)p.n);
         }

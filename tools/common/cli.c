@@ -152,9 +152,11 @@ FILE *cli_output_open(const char *path)
         /* A device or a pipe (/dev/null, /dev/full, a FIFO) is written in
          * place: renaming a file over it would replace the device. */
         FILE *fp = fopen(path, "wb");
-        char *final = strdup(path);
-        if (!fp || !final)
+        if (!fp)
             cli_data_error("%s: cannot open: %s", path, strerror(errno));
+        char *final = strdup(path);
+        if (!final)
+            cli_data_error("out of memory");
         pending[slot] = (struct pending){fp, NULL, final};
         return fp;
     }
