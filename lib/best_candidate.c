@@ -238,7 +238,7 @@ static void bc_cell_candidates(const struct bc_cells *bc, const struct bc_grid *
 {
     double x0 = (double)(c % bc->g) * bc->w, y0 = (double)(c / bc->g) * bc->w;
     for (uint64_t t = 0; t < cnt; t++) {
-        double x = x0 + bc->w * smp_pcg32_unit_fast(rng), y = y0 + bc->w * smp_pcg32_unit_fast(rng);
+        double x = x0 + bc->w * smp_pcg32_unit(rng), y = y0 + bc->w * smp_pcg32_unit(rng);
         x = x < SMP_ONE_MINUS_EPSILON ? x : SMP_ONE_MINUS_EPSILON;
         y = y < SMP_ONE_MINUS_EPSILON ? y : SMP_ONE_MINUS_EPSILON;
         double d2 = bc_nearest(bg, x, y, best->d2);
@@ -264,7 +264,7 @@ static struct bc_best bc_select(struct bc_cells *bc, const struct bc_grid *bg, u
             if (bc->dc[c] + bc->half <= best.d)
                 continue;
             double p = 1.0 / (double)(int64_t)(bc->b - revealed++);
-            uint64_t cnt = binomial(rem, p, smp_pcg32_unit_fast(rng));
+            uint64_t cnt = binomial(rem, p, smp_pcg32_unit(rng));
             rem -= cnt;
             bc_cell_candidates(bc, bg, (uint32_t)c, cnt, rng, &best);
         }
@@ -288,8 +288,8 @@ static int bc_init(smp_sampler *s)
     for (uint64_t i = 0, rebuilt = 1; i < n && rc == SMP_OK; i++) {
         struct bc_best b = { 0, 0, 0, 0 };
         if (i == 0) {
-            b.x = smp_pcg32_unit_fast(&rng);
-            b.y = smp_pcg32_unit_fast(&rng);
+            b.x = smp_pcg32_unit(&rng);
+            b.y = smp_pcg32_unit(&rng);
         } else {
             b = bc_select(&bc, &bg, k * i, &rng);
         }

@@ -60,7 +60,7 @@ static int bridson_grow(struct disk_grid *dg, struct smp_pcg32 *rng, unsigned k)
     if (!active)
         return -1;
     size_t live = 1;
-    dg_insert(dg, smp_pcg32_unit_fast(rng), smp_pcg32_unit_fast(rng));
+    dg_insert(dg, smp_pcg32_unit(rng), smp_pcg32_unit(rng));
     active[0] = 0;
     while (live) {
         size_t a = live - 1 - (size_t)smp_bounded((uint64_t)smp_pcg32_next(rng) << 32,

@@ -162,8 +162,8 @@ static void throw_darts(struct disk_grid *dg, struct smp_pcg32 *rng, struct squa
     uint64_t darts = (uint64_t)attempts * *live;
     for (uint64_t t = 0; t < darts && *live && dg->count < stop; t++) {
         size_t k = (size_t)smp_bounded(((uint64_t)smp_pcg32_next(rng) << 32) | smp_pcg32_next(rng), *live);
-        double x = sq[k].x + side * smp_pcg32_unit_fast(rng);
-        double y = sq[k].y + side * smp_pcg32_unit_fast(rng);
+        double x = sq[k].x + side * smp_pcg32_unit(rng);
+        double y = sq[k].y + side * smp_pcg32_unit(rng);
         if (x >= 1 || y >= 1 || dg_conflict(dg, x, y))
             continue;
         dg_insert(dg, x, y);
@@ -181,8 +181,8 @@ static void sweep_darts(struct disk_grid *dg, struct smp_pcg32 *rng, struct squa
     for (size_t k = 0; k < *live; k++) {
         int placed = 0;
         for (unsigned t = 0; t < attempts && !placed && dg->count < stop; t++) {
-            double x = sq[k].x + side * smp_pcg32_unit_fast(rng);
-            double y = sq[k].y + side * smp_pcg32_unit_fast(rng);
+            double x = sq[k].x + side * smp_pcg32_unit(rng);
+            double y = sq[k].y + side * smp_pcg32_unit(rng);
             if (x < 1 && y < 1 && !dg_conflict(dg, x, y)) {
                 dg_insert(dg, x, y);
                 placed = 1;

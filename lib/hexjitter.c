@@ -73,7 +73,7 @@ static void hex_offset(uint64_t seed, uint64_t i, double amplitude, double *dx, 
     static const double cosk[6] = { 1, 0.5, -0.5, -1, -0.5, 0.5 };
     static const double sink[6] = { 0, SQRT3 / 2, SQRT3 / 2, 0, -SQRT3 / 2, -SQRT3 / 2 };
     uint64_t h = smp_hash3(seed, i, 0x686578u);
-    double u = smp_unit_fast(h), v = smp_unit_fast(smp_mix64(h + 1));
+    double u = smp_unit_from_bits(h), v = smp_unit_from_bits(smp_mix64(h + 1));
     if (u + v > 1) {                       /* fold the square onto the triangle */
         u = 1 - u;
         v = 1 - v;

@@ -7,7 +7,7 @@
 
 static double random_value(const smp_sampler *s, uint64_t i, unsigned dim)
 {
-    return smp_unit_fast(smp_hash3(s->params.seed, dim, i));
+    return smp_unit_from_bits(smp_hash3(s->params.seed, dim, i));
 }
 
 const struct smp_family smp_family_random = {

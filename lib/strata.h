@@ -98,26 +98,11 @@ static inline void smp_balanced_factors(uint64_t n, unsigned k, uint64_t *f)
         }
 }
 
-/* smp_unit_from_bits, the same value, converted through int64 (the top 53
- * bits fit): x86-64 has no direct uint64 -> double instruction, and the
- * compiler's fallback costs a branch per value. */
-static inline double smp_unit_fast(uint64_t bits)
-{
-    return (double)(int64_t)(bits >> 11) * 0x1p-53;
-}
-
-/* smp_pcg32_unit, the same value, through smp_unit_fast. */
-static inline double smp_pcg32_unit_fast(struct smp_pcg32 *g)
-{
-    uint64_t hi = smp_pcg32_next(g), lo = smp_pcg32_next(g);
-    return smp_unit_fast((hi << 32) | lo);
-}
-
 /* The offset inside a stratum: the centre moved by A (u - 1/2), u uniform,
  * so A = 0 is the centre and A = 1 is uniform over the stratum (exactly u). */
 static inline double smp_jitter_offset(double amplitude, uint64_t bits)
 {
-    return 0.5 + amplitude * (smp_unit_fast(bits) - 0.5);
+    return 0.5 + amplitude * (smp_unit_from_bits(bits) - 0.5);
 }
 
 /* (cell + offset) / cells, kept below 1 (the sum may round up to cells). */
