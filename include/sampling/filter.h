@@ -1,0 +1,128 @@
+/* Reconstruction filters (PBRT 7.8): 1-D kernels, their 2-D separable and
+ * radial forms, integrals, frequency responses, importance sampling and a
+ * tabulated fast path.  Included by <sampling.h>.
+ *
+ * A filter is a small value: smp_filter_init() sets a family's defaults, the
+ * caller may change the public parameters, smp_filter_prepare() validates
+ * them and computes the derived constants.  Every evaluation is a pure
+ * function of a prepared filter; only the support |x| <= radius is evaluated
+ * (zero outside), no NaN for any finite argument, 0 for infinities. */
+#ifndef SAMPLING_FILTER_H
+#define SAMPLING_FILTER_H
+
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+enum smp_filter_kind {
+    SMP_FILTER_BOX = 0,
+    SMP_FILTER_TENT,             /* triangle: 1 - |x|/r */
+    SMP_FILTER_GAUSSIAN,         /* exp(-x^2/2s^2) - exp(-r^2/2s^2) (pbrt) */
+    SMP_FILTER_MITCHELL,         /* Mitchell-Netravali (B, C), on t = 2|x|/r */
+    SMP_FILTER_LANCZOS,          /* sinc(x) sinc(x/tau) */
+    SMP_FILTER_SINC,             /* sinc(x), truncated or windowed */
+    SMP_FILTER_BLACKMAN_HARRIS,  /* the 4-term window as a kernel */
+    SMP_FILTER_COSC,             /* sinc'(x) = cos(pi x)/x - sin(pi x)/(pi x^2) */
+    SMP_FILTER_KIND_COUNT
+};
+
+/* Windows for sinc and cosc, on x/r in [-1, 1]. */
+enum smp_window {
+    SMP_WINDOW_NONE = 0,         /* plain truncation at the radius */
+    SMP_WINDOW_HANN,
+    SMP_WINDOW_BLACKMAN,         /* 0.42 + 0.5 cos + 0.08 cos 2 */
+    SMP_WINDOW_KAISER,           /* I0(alpha sqrt(1 - (x/r)^2)) / I0(alpha) */
+    SMP_WINDOW_BLACKMAN_HARRIS,
+    SMP_WINDOW_COUNT
+};
+
+enum smp_filter_shape {
+    SMP_FILTER_SEPARABLE = 0,    /* k(x) k(y) */
+    SMP_FILTER_RADIAL            /* k(sqrt(x^2 + y^2)) */
+};
+
+struct smp_filter {
+    enum smp_filter_kind kind;
+    enum smp_filter_shape shape;
+    double radius;               /* support [-radius, radius], > 0 */
+    double sigma;                /* gaussian: standard deviation */
+    double b, c;                 /* mitchell: B and C */
+    double tau;                  /* lanczos: lobes of the window sinc */
+    enum smp_window window;      /* sinc, cosc */
+    double alpha;                /* kaiser window: shape */
+    double aux[6];               /* derived constants, set by smp_filter_prepare */
+};
+
+/* Sets f to the defaults of a family by name (box, tent or triangle,
+ * gaussian, mitchell, catmull-rom, bspline, lanczos, sinc, blackman-harris,
+ * cosc), prepared.  SMP_EINVAL for an unknown name. */
+int smp_filter_init(struct smp_filter *f, const char *name);
+/* Validates the parameters and computes the derived constants. */
+int smp_filter_prepare(struct smp_filter *f);
+/* The canonical family name, and window names <-> values (NULL / -1). */
+const char *smp_filter_name(enum smp_filter_kind k);
+const char *smp_window_name(enum smp_window w);
+int smp_window_from_name(const char *name);
+/* Does the kernel take negative values anywhere? */
+int smp_filter_has_negative_lobes(const struct smp_filter *f);
+
+/* Evaluation: the 1-D kernel, and the 2-D form of f->shape. */
+double smp_filter_eval(const struct smp_filter *f, double x);
+double smp_filter_eval2(const struct smp_filter *f, double x, double y);
+double smp_filter_radius(const struct smp_filter *f);
+
+/* Integrals over the support, closed form where one exists (box, tent,
+ * gaussian, mitchell, cosc), Gauss-Legendre to ~1e-14 otherwise. */
+double smp_filter_integral(const struct smp_filter *f);
+double smp_filter_integral2(const struct smp_filter *f);
+
+/* Frequency response F(nu) = integral k(x) exp(-2 pi i nu x) dx, as
+ * out[0] + i out[1] (cycles per unit of x).  Analytic for box and tent,
+ * quadrature otherwise.  The 2-D form at (u, v): the product for separable
+ * filters, the Hankel transform 2 pi int k(r) J0(2 pi q r) r dr for radial. */
+void smp_filter_response(const struct smp_filter *f, double nu, double out[2]);
+void smp_filter_response2(const struct smp_filter *f, double u, double v, double out[2]);
+
+/* Importance sampling (as pbrt-v4's FilterSampler): a piecewise-constant
+ * distribution over |k| on a grid of `cells` per unit of radius per axis
+ * (0: 32), an offset p with density pdf(p) and weight k(p) / pdf(p), whose
+ * sign carries the negative lobes: E[w g(p)] = integral k g. */
+typedef struct smp_filter_sampler smp_filter_sampler;
+int smp_filter_sampler_create(const struct smp_filter *f, unsigned cells,
+                              smp_filter_sampler **out);
+void smp_filter_sampler_free(smp_filter_sampler *s);
+/* u0, u1 in [0,1); writes the offset (x, y) and returns the weight. */
+double smp_filter_sample(const smp_filter_sampler *s, double u0, double u1,
+                         double *x, double *y);
+/* The 1-D sampler of the same kind, on the kernel itself (u in [0,1)). */
+double smp_filter_sample1(const smp_filter_sampler *s, double u, double *x);
+
+/* The tabulated fast path: k(|x|) linearly interpolated from a table whose
+ * size follows the absolute error asked for (tol > 0); the error reached,
+ * measured on a grid 16 times finer than the table, is in max_error. */
+struct smp_filter_table {
+    double radius, scale;        /* scale = cells per unit of |x| */
+    size_t n;                    /* cells; n + 2 values */
+    double max_error;
+    double *v;
+};
+int smp_filter_table_create(const struct smp_filter *f, double tol,
+                            struct smp_filter_table *t);
+void smp_filter_table_free(struct smp_filter_table *t);
+static inline double smp_filter_table_eval(const struct smp_filter_table *t, double x)
+{
+    double a = (x < 0 ? -x : x) * t->scale;
+    if (!(a < (double)t->n))
+        return 0.0;
+    size_t i = (size_t)a;
+    double fr = a - (double)i;
+    return t->v[i] + fr * (t->v[i + 1] - t->v[i]);
+}
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

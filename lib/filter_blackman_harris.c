@@ -1,0 +1,20 @@
+/* The 4-term Blackman-Harris window used as a kernel (Harris 1978, the
+ * "minimum 4-sample" set; the filter of Cycles and others): a smooth,
+ * positive, nearly Gaussian bump that is 6e-5 at the radius. */
+#include "filter_impl.h"
+
+static void bh_defaults(struct smp_filter *f) { f->radius = 2.0; }
+
+static double bh_eval(const struct smp_filter *f, double a)
+{
+    return smp_blackman_harris_window(f->radius, a);
+}
+
+/* int_{-r}^{r} = 2 r a0: the cosine terms integrate to zero over whole
+ * periods. */
+static double bh_integral(const struct smp_filter *f) { return 2.0 * f->radius * 0.35875; }
+
+const struct smp_filter_family smp_filter_blackman_harris = {
+    .name = "blackman-harris", .defaults = bh_defaults, .eval = bh_eval,
+    .integral = bh_integral,
+};
