@@ -7,7 +7,7 @@ static void bh_defaults(struct smp_filter *f) { f->radius = 2.0; }
 
 static double bh_eval(const struct smp_filter *f, double a)
 {
-    return smp_blackman_harris_window(f->radius, a);
+    return (double)smp_blackman_harris_window(f->radius, a);
 }
 
 /* int_{-r}^{r} = 2 r a0: the cosine terms integrate to zero over whole

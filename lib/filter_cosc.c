@@ -14,43 +14,36 @@ static void cosc_defaults(struct smp_filter *f)
     f->alpha = 4.0;
 }
 
-static int cosc_prepare(struct smp_filter *f)
+static smp_ld cosc_series(smp_ld z)
 {
-    f->aux[5] = smp_bessel_i0(f->alpha);
-    return SMP_OK;
-}
-
-static double cosc_series(double z)
-{
-    /* term_k = (-1)^k 2k z^(2k-1)/(2k+1)!; summed smallest first. */
-    double terms[16], z2 = z * z, p = z / 6.0;   /* z^(2k-1)/(2k+1)! at k=1 */
+    /* term_k = (-1)^k 2k z^(2k-1)/(2k+1)!, summed smallest first. */
+    smp_ld terms[24], z2 = z * z, p = z / 6.0L;   /* z^(2k-1)/(2k+1)! at k = 1 */
     int n = 0;
-    for (int k = 1; k < 16; k++) {
-        terms[n++] = (k & 1 ? -2.0 : 2.0) * k * p;
-        if (p < 0x1p-60 * z)
+    for (int k = 1; k < 24; k++) {
+        terms[n++] = (k & 1 ? -2.0L : 2.0L) * k * p;
+        if (p <= 0x1p-70L * z)
             break;
-        p *= z2 / ((2.0 * k + 2.0) * (2.0 * k + 3.0));
+        p *= z2 / ((2.0L * k + 2.0L) * (2.0L * k + 3.0L));
     }
-    double s = 0.0;
+    smp_ld s = 0.0L;
     while (n > 0)
         s += terms[--n];
-    return SMP_PI * s;
+    return SMP_PI_L * s;
 }
 
-static double cosc_value(double a)
+static smp_ld cosc_value(double a)
 {
-    double z = SMP_PI * a;
-    if (z < 2.0)
+    smp_ld z = SMP_PI_L * a;
+    if (z < 2.0L)
         return cosc_series(z);
     return (z * smp_cospi(a) - smp_sinpi(a)) / (z * a);
 }
 
 static double cosc_eval(const struct smp_filter *f, double a)
 {
-    return cosc_value(a) * smp_window_eval(f, a);
+    return (double)(cosc_value(a) * smp_window_eval(f, a));
 }
 
 const struct smp_filter_family smp_filter_cosc = {
-    .name = "cosc", .defaults = cosc_defaults, .prepare = cosc_prepare,
-    .eval = cosc_eval, .odd = 1, .negative_lobes = 1,
+    .name = "cosc", .defaults = cosc_defaults, .eval = cosc_eval, .odd = 1, .negative_lobes = 1,
 };

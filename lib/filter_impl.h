@@ -32,54 +32,61 @@ extern const struct smp_filter_family smp_filter_box, smp_filter_tent,
     smp_filter_gaussian, smp_filter_mitchell, smp_filter_lanczos, smp_filter_sinc,
     smp_filter_blackman_harris, smp_filter_cosc;
 
-/* sin(pi x) and cos(pi x) with the argument reduced exactly first, so the
- * zeros at the integers (and half-integers) are kept to full relative
- * accuracy: x - round(x) is exact for every double. */
-static inline double smp_sinpi(double x)
+/* The kernels are evaluated in long double and rounded once at the end:
+ * on x86-64 (64-bit significand) that leaves each well-conditioned formula
+ * within a fraction of an ulp of double; where long double is double the
+ * same code is still correct, to a few ulps.  The formulas below are written
+ * in the variables that are well conditioned (r - |x| near the radius,
+ * x - round(x) near the integers), so the extra bits are not lost to
+ * cancellation. */
+typedef long double smp_ld;
+#define SMP_PI_L 3.141592653589793238462643383279502884L
+
+/* sin(pi x) and cos(pi x) with the argument reduced exactly first: x -
+ * round(x) is exact for every double, so the zeros keep relative accuracy. */
+static inline smp_ld smp_sinpi(double x)
 {
-    double n = nearbyint(x), r = x - n;
-    double s = sin(SMP_PI * r);
+    double n = nearbyint(x);
+    smp_ld s = sinl(SMP_PI_L * (smp_ld)(x - n));
     return fmod(n, 2.0) == 0.0 ? s : -s;
 }
 
-static inline double smp_cospi(double x)
+static inline smp_ld smp_cospi(double x)
 {
-    double n = nearbyint(x), r = x - n;
-    /* cos(pi r) for |r| <= 1/2 has no zero inside but at +-1/2, where it is
-     * sin(pi (1/2 - |r|)) and 1/2 - |r| is exact. */
-    double ar = fabs(r);
-    double c = ar > 0.25 ? sin(SMP_PI * (0.5 - ar)) : cos(SMP_PI * ar);
+    double n = nearbyint(x), r = fabs(x - n);
+    /* cos(pi r), r in [0, 1/2], vanishes at 1/2: there sin(pi (1/2 - r)),
+     * 1/2 - r exact. */
+    smp_ld c = r > 0.25 ? sinl(SMP_PI_L * (smp_ld)(0.5 - r)) : cosl(SMP_PI_L * r);
     return fmod(n, 2.0) == 0.0 ? c : -c;
 }
 
-/* sin(pi x / d) for d > 0, reduced with one fma: x - n d is rounded once,
- * so it keeps its relative accuracy near every zero x = n d. */
-static inline double smp_sinpi_ratio(double x, double d)
+/* sin(pi x / d) for d > 0: x - n d (n the nearest integer to x/d) formed by
+ * one fma, so it keeps its relative accuracy near every zero x = n d. */
+static inline smp_ld smp_sinpi_ratio(double x, double d)
 {
     double n = nearbyint(x / d);
-    double r = fma(-n, d, x) / d;
-    double s = sin(SMP_PI * r);
+    smp_ld m = (smp_ld)x - (smp_ld)n * d;
+    smp_ld s = sinl(SMP_PI_L * m / d);
     return fmod(n, 2.0) == 0.0 ? s : -s;
 }
 
-/* sinc(x) = sin(pi x)/(pi x), 1 at 0; the series below 2^-12 where
- * sin(pi x) would lose nothing but the division is cheaper to avoid. */
-static inline double smp_sinc(double x)
+/* sin(pi x) / (pi x); the series 1 - (pi x)^2/6 below 2^-20 avoids 0/0. */
+static inline smp_ld smp_sinc(double x)
 {
     double ax = fabs(x);
-    if (ax < 0x1p-12) {
-        double z = SMP_PI * ax;
-        return 1.0 - z * z / 6.0;
+    if (ax < 0x1p-20) {
+        smp_ld z = SMP_PI_L * ax;
+        return 1.0L - z * z / 6.0L;
     }
-    return smp_sinpi(ax) / (SMP_PI * ax);
+    return smp_sinpi(ax) / (SMP_PI_L * ax);
 }
 
 /* The window w(a / r), 0 <= a <= r, for smp_window w. */
-double smp_window_eval(const struct smp_filter *f, double a);
+smp_ld smp_window_eval(const struct smp_filter *f, double a);
 /* I0, the modified Bessel function of order 0 (power series). */
-double smp_bessel_i0(double x);
-/* The 4-term Blackman-Harris window on s = (r - a)/r in [0,1]. */
-double smp_blackman_harris_window(double r, double a);
+smp_ld smp_bessel_i0(smp_ld x);
+/* The 4-term Blackman-Harris window at a, 0 <= a <= r. */
+smp_ld smp_blackman_harris_window(double r, double a);
 
 /* Gauss-Legendre quadrature of g over [a, b] in `panels` equal panels. */
 double smp_quad_gl(double (*g)(const void *ctx, double x), const void *ctx,

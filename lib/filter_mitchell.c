@@ -29,24 +29,23 @@ static int mitchell_prepare(struct smp_filter *f)
     return SMP_OK;
 }
 
-static double mitchell_inner(double b, double c, double t, double u)
+static smp_ld mitchell_inner(smp_ld b, smp_ld c, smp_ld t, smp_ld u)
 {
-    if (t < 0.5)   /* (12-9B-6C) t^3 + (-18+12B+6C) t^2 + (6-2B) */
-        return ((12.0 - 9.0 * b - 6.0 * c) * t + (-18.0 + 12.0 * b + 6.0 * c)) * t * t + (6.0 - 2.0 * b);
+    if (t < 0.5L)   /* (12-9B-6C) t^3 + (-18+12B+6C) t^2 + (6-2B) */
+        return ((12 - 9 * b - 6 * c) * t + (-18 + 12 * b + 6 * c)) * t * t + (6 - 2 * b);
     /* The same cubic about t = 1. */
-    return b + u * ((3.0 * b + 6.0 * c) + u * ((18.0 - 15.0 * b - 12.0 * c) - (12.0 - 9.0 * b - 6.0 * c) * u));
+    return b + u * ((3 * b + 6 * c) + u * ((18 - 15 * b - 12 * c) - (12 - 9 * b - 6 * c) * u));
 }
 
 static double mitchell_eval(const struct smp_filter *f, double a)
 {
-    double r = f->radius, half = 0.5 * r;
+    smp_ld r = f->radius, half = 0.5L * r, b = f->b, c = f->c;
     if (a < half)
-        return mitchell_inner(f->b, f->c, a / half, (half - a) / half) / 6.0;
-    double s = (r - a) / half;
-    double k = f->b + 6.0 * f->c;
+        return (double)(mitchell_inner(b, c, a / half, (half - a) / half) / 6);
+    smp_ld s = (r - a) / half, k = b + 6 * c;
     /* (B + 6C) s - 6C = (B + 6C)(s - s0), s - s0 = (x0 - |x|) / (r/2). */
-    double lin = k != 0.0 ? k * (((f->aux[0] - a) + f->aux[1]) / half) : -6.0 * f->c;
-    return s * s * lin / 6.0;
+    smp_ld lin = k != 0 ? k * (((smp_ld)f->aux[0] - a) + f->aux[1]) / half : -6 * c;
+    return (double)(s * s * lin / 6);
 }
 
 /* The family integrates to 1 over t in [-2, 2] for every B, C. */

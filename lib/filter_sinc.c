@@ -1,7 +1,7 @@
 /* The sinc family: sinc(x) truncated at the radius or windowed, and Lanczos
  * sinc(x) sinc(x/tau) (PBRT 7.8.1, pbrt-v4 LanczosSincFilter).  sin(pi x) is
  * reduced exactly before the sine (smp_sinpi), so the zeros at the integers
- * keep their relative accuracy; sinc(x/tau) is reduced with one fma. */
+ * keep their relative accuracy; sin(pi x/tau) is reduced the same way. */
 #include "filter_impl.h"
 
 static void sinc_defaults(struct smp_filter *f)
@@ -11,16 +11,9 @@ static void sinc_defaults(struct smp_filter *f)
     f->alpha = 4.0;
 }
 
-/* aux[5]: I0(alpha), the Kaiser window's normaliser. */
-static int windowed_prepare(struct smp_filter *f)
-{
-    f->aux[5] = smp_bessel_i0(f->alpha);
-    return SMP_OK;
-}
-
 static double sinc_eval(const struct smp_filter *f, double a)
 {
-    return smp_sinc(a) * smp_window_eval(f, a);
+    return (double)(smp_sinc(a) * smp_window_eval(f, a));
 }
 
 static void lanczos_defaults(struct smp_filter *f)
@@ -36,15 +29,13 @@ static int lanczos_prepare(struct smp_filter *f)
 
 static double lanczos_eval(const struct smp_filter *f, double a)
 {
-    double z = SMP_PI * a / f->tau;
-    double win = a < 0x1p-14 * f->tau ? 1.0 - z * z / 6.0
-                                      : f->tau * smp_sinpi_ratio(a, f->tau) / (SMP_PI * a);
-    return smp_sinc(a) * win;
+    smp_ld z = SMP_PI_L * a / f->tau;
+    smp_ld win = a < 0x1p-20 * f->tau ? 1.0L - z * z / 6.0L : smp_sinpi_ratio(a, f->tau) / z;
+    return (double)(smp_sinc(a) * win);
 }
 
 const struct smp_filter_family smp_filter_sinc = {
-    .name = "sinc", .defaults = sinc_defaults, .prepare = windowed_prepare,
-    .eval = sinc_eval, .negative_lobes = 1,
+    .name = "sinc", .defaults = sinc_defaults, .eval = sinc_eval, .negative_lobes = 1,
 };
 
 const struct smp_filter_family smp_filter_lanczos = {

@@ -1,0 +1,305 @@
+/* Filters: published values, closed forms, integrals and Fourier transforms
+ * against quadrature written here, importance sampling, the tabulated path,
+ * bad parameters and non-finite arguments. */
+#define _XOPEN_SOURCE 700   /* M_PI */
+#include "check.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sampling.h"
+
+static const char *const names[] = {
+    "box", "tent", "gaussian", "mitchell", "catmull-rom", "bspline",
+    "lanczos", "sinc", "blackman-harris", "cosc",
+};
+#define NNAMES (sizeof names / sizeof *names)
+
+static struct smp_filter make(const char *name)
+{
+    struct smp_filter f;
+    assert_int_equal(smp_filter_init(&f, name), SMP_OK);
+    return f;
+}
+
+/* Composite Simpson in long double over [a, b] of k(x) cos(2 pi nu x) (or
+ * sin), 2n panels: independent of the library's Gauss-Legendre. */
+static double simpson(const struct smp_filter *f, double a, double b, double nu, int sine, int n)
+{
+    long double h = ((long double)b - a) / (2 * n), s = 0;
+    for (int i = 0; i <= 2 * n; i++) {
+        long double x = a + i * h;
+        long double ph = 2 * 3.14159265358979323846264338327950288L * nu * x;
+        long double v = smp_filter_eval(f, (double)x) * (sine ? sinl(ph) : cosl(ph));
+        s += v * (i == 0 || i == 2 * n ? 1 : i % 2 ? 4 : 2);
+    }
+    return (double)(s * h / 3);
+}
+
+/* Mitchell & Netravali (1988): k(0) = (6 - 2B)/6, k(1) = B/6 in the units
+ * where the radius is 2; Catmull-Rom k(1.5) = -1/16; cosc(1/2) = -4/pi,
+ * cosc(1) = -1 (from the definition). */
+static void published_values(void **state)
+{
+    (void)state;
+    struct smp_filter m = make("mitchell"), cr = make("catmull-rom"), bs = make("bspline");
+    assert_rel(smp_filter_eval(&m, 0), 8.0 / 9.0, 1e-15);
+    assert_rel(smp_filter_eval(&m, 1), 1.0 / 18.0, 1e-15);
+    assert_rel(smp_filter_eval(&cr, 0), 1.0, 1e-15);
+    assert_close(smp_filter_eval(&cr, 1), 0.0, 1e-17);
+    assert_rel(smp_filter_eval(&cr, 1.5), -0.0625, 1e-15);
+    assert_rel(smp_filter_eval(&bs, 0), 2.0 / 3.0, 1e-15);
+    assert_rel(smp_filter_eval(&bs, 1), 1.0 / 6.0, 1e-15);
+    assert_close(smp_filter_eval(&m, 2), 0.0, 0.0);
+    struct smp_filter c = make("cosc");
+    assert_rel(smp_filter_eval(&c, 0.5), -4.0 / M_PI, 1e-15);
+    assert_rel(smp_filter_eval(&c, 1.0), -1.0, 1e-15);
+    assert_rel(smp_filter_eval(&c, -1.0), 1.0, 1e-15);
+    assert_double_eq(smp_filter_eval(&c, 0.0), 0.0);
+    struct smp_filter s = make("sinc");
+    assert_double_eq(smp_filter_eval(&s, 0.0), 1.0);
+    assert_double_eq(smp_filter_eval(&s, 2.0), 0.0);
+    assert_rel(smp_filter_eval(&s, 0.5), 2.0 / M_PI, 1e-15);
+    struct smp_filter g = make("gaussian");
+    assert_rel(smp_filter_eval(&g, 0.5), exp(-0.5) - exp(-4.5), 1e-15);
+}
+
+/* Zero outside the support and at infinities, no NaN for any finite x,
+ * the radius as set, continuity at the radius where the kernel is. */
+static void support_and_non_finite(void **state)
+{
+    (void)state;
+    for (size_t k = 0; k < NNAMES; k++) {
+        struct smp_filter f = make(names[k]);
+        double r = smp_filter_radius(&f);
+        assert_double_eq(smp_filter_eval(&f, INFINITY), 0.0);
+        assert_double_eq(smp_filter_eval(&f, -INFINITY), 0.0);
+        assert_double_eq(smp_filter_eval(&f, NAN), 0.0);
+        assert_double_eq(smp_filter_eval(&f, nextafter(r, INFINITY)), 0.0);
+        assert_double_eq(smp_filter_eval2(&f, 0.0, INFINITY), 0.0);
+        double xs[] = { 1e-300, 4.9e-324, 1e-10, 0.5 * r, r, -r, 1e300, -1e300 };
+        for (size_t i = 0; i < sizeof xs / sizeof *xs; i++)
+            assert_false(isnan(smp_filter_eval(&f, xs[i])));
+        if (strcmp(names[k], "box") && strcmp(names[k], "blackman-harris") &&
+            strcmp(names[k], "sinc") && strcmp(names[k], "cosc"))
+            assert_close(smp_filter_eval(&f, nextafter(r, 0)), 0.0, 1e-12);
+    }
+}
+
+static void bad_parameters_are_refused(void **state)
+{
+    (void)state;
+    struct smp_filter f;
+    assert_int_equal(smp_filter_init(&f, "nosuch"), SMP_EINVAL);
+    f = make("gaussian");
+    f.sigma = 0;
+    assert_int_equal(smp_filter_prepare(&f), SMP_EINVAL);
+    f = make("box");
+    f.radius = 0;
+    assert_int_equal(smp_filter_prepare(&f), SMP_EINVAL);
+    f.radius = NAN;
+    assert_int_equal(smp_filter_prepare(&f), SMP_EINVAL);
+    f = make("lanczos");
+    f.tau = -1;
+    assert_int_equal(smp_filter_prepare(&f), SMP_EINVAL);
+    f = make("mitchell");
+    f.b = INFINITY;
+    assert_int_equal(smp_filter_prepare(&f), SMP_EINVAL);
+    f = make("sinc");
+    f.window = SMP_WINDOW_COUNT;
+    assert_int_equal(smp_filter_prepare(&f), SMP_EINVAL);
+    assert_int_equal(smp_window_from_name("kaiser"), SMP_WINDOW_KAISER);
+    assert_int_equal(smp_window_from_name("nope"), -1);
+}
+
+/* Integrals: closed forms (box 2r, tent r, mitchell r/2, cosc 0) and every
+ * kernel against Simpson to 1e-12. */
+static void integrals(void **state)
+{
+    (void)state;
+    struct smp_filter b = make("box"), t = make("tent"), m = make("mitchell");
+    assert_rel(smp_filter_integral(&b), 1.0, 1e-15);
+    assert_rel(smp_filter_integral(&t), 1.0, 1e-15);
+    assert_rel(smp_filter_integral(&m), 1.0, 1e-15);
+    for (size_t k = 0; k < NNAMES; k++) {
+        struct smp_filter f = make(names[k]);
+        double r = f.radius;
+        /* Simpson per smooth piece: mitchell breaks at r/2. */
+        double ref = simpson(&f, -r, -r / 2, 0, 0, 20000) + simpson(&f, -r / 2, r / 2, 0, 0, 40000) +
+                     simpson(&f, r / 2, r, 0, 0, 20000);
+        if (!strcmp(names[k], "box"))
+            ref = 2 * r;   /* Simpson sees the jump at the ends */
+        assert_close(smp_filter_integral(&f), ref, 1e-12);
+    }
+    /* 2-D: separable is the square; radial against polar Simpson. */
+    struct smp_filter g = make("gaussian");
+    double i1 = smp_filter_integral(&g);
+    assert_close(smp_filter_integral2(&g), i1 * i1, 1e-14);
+    g.shape = SMP_FILTER_RADIAL;
+    smp_filter_prepare(&g);
+    /* 2 pi int_0^r k(rho) rho d rho, closed form for the pbrt Gaussian:
+     * 2 pi s^2 (1 - E) - pi r^2 E. */
+    double s2 = 0.25, E = exp(-1.5 * 1.5 / (2 * s2));
+    assert_close(smp_filter_integral2(&g), 2 * M_PI * s2 * (1 - E) - M_PI * 2.25 * E, 1e-12);
+}
+
+/* Frequency responses: analytic box and tent, quadrature for the others,
+ * all against Simpson; cosc's is imaginary. */
+static void frequency_responses(void **state)
+{
+    (void)state;
+    const double nus[] = { 0.0, 0.1, 0.37, 0.5, 1.3, 2.5 };
+    for (size_t k = 0; k < NNAMES; k++) {
+        struct smp_filter f = make(names[k]);
+        double r = f.radius;
+        for (size_t i = 0; i < sizeof nus / sizeof *nus; i++) {
+            double out[2];
+            smp_filter_response(&f, nus[i], out);
+            int odd = !strcmp(names[k], "cosc");
+            double ref = simpson(&f, -r, -r / 2, nus[i], odd, 20000) +
+                         simpson(&f, -r / 2, r / 2, nus[i], odd, 40000) +
+                         simpson(&f, r / 2, r, nus[i], odd, 20000);
+            if (!strcmp(names[k], "box"))
+                ref = sin(2 * M_PI * nus[i] * r) / (M_PI * (nus[i] ? nus[i] : 1)) + (nus[i] ? 0 : 2 * r - sin(2 * M_PI * r) / M_PI);
+            if (odd) {
+                assert_close(out[0], 0.0, 0.0);
+                assert_close(out[1], -ref, 1e-10);
+            } else {
+                assert_close(out[0], ref, 1e-10);
+                assert_close(out[1], 0.0, 0.0);
+            }
+        }
+    }
+    /* The box's transform is sin(2 pi nu r)/(pi nu), exactly. */
+    struct smp_filter b = make("box");
+    double out[2];
+    smp_filter_response(&b, 0.8, out);
+    assert_rel(out[0], sin(2 * M_PI * 0.8 * 0.5) / (M_PI * 0.8), 1e-14);
+}
+
+/* Radial 2-D transform against a direct polar double integral of
+ * k(rho) cos(2 pi q rho cos theta) (no Bessel function here). */
+static void radial_response(void **state)
+{
+    (void)state;
+    struct smp_filter f = make("mitchell");
+    f.shape = SMP_FILTER_RADIAL;
+    smp_filter_prepare(&f);
+    const double qs[] = { 0.0, 0.2, 0.45 };
+    for (size_t i = 0; i < 3; i++) {
+        int nr = 1000, nt = 200;
+        long double s = 0;
+        for (int a = 0; a < nr; a++) {
+            double rho = (a + 0.5) * f.radius / nr;
+            long double inner = 0;
+            for (int b = 0; b < nt; b++) {
+                double th = (b + 0.5) * 2 * M_PI / nt;
+                inner += cosl(2 * M_PI * qs[i] * rho * cos(th));
+            }
+            s += smp_filter_eval(&f, rho) * rho * inner * (2 * M_PI / nt);
+        }
+        double ref = (double)(s * f.radius / nr), out[2];
+        smp_filter_response2(&f, qs[i] * 0.6, qs[i] * 0.8, out);
+        assert_close(out[0], ref, 2e-6);
+    }
+    /* Separable 2-D is the product of the 1-D transforms. */
+    struct smp_filter t = make("tent");
+    double a[2], b[2], c[2];
+    smp_filter_response(&t, 0.3, a);
+    smp_filter_response(&t, 0.7, b);
+    smp_filter_response2(&t, 0.3, 0.7, c);
+    assert_rel(c[0], a[0] * b[0], 1e-15);
+}
+
+/* Importance sampling: E[w] = int k and E[w x^2] = int k x^2 (stratified u),
+ * samples in the support, constant weight for the box. */
+static void importance_sampling(void **state)
+{
+    (void)state;
+    const char *which[] = { "box", "gaussian", "mitchell", "lanczos" };
+    for (int shape = 0; shape < 2; shape++)
+        for (size_t k = 0; k < 4; k++) {
+            struct smp_filter f = make(which[k]);
+            f.shape = shape ? SMP_FILTER_RADIAL : SMP_FILTER_SEPARABLE;
+            smp_filter_prepare(&f);
+            smp_filter_sampler *s;
+            assert_int_equal(smp_filter_sampler_create(&f, 0, &s), SMP_OK);
+            int n = 1000;
+            long double sw = 0, sx2 = 0;
+            for (int i = 0; i < n; i++)
+                for (int j = 0; j < n; j++) {
+                    double x, y, w = smp_filter_sample(s, (i + 0.5) / n, (j + 0.5) / n, &x, &y);
+                    assert_true(fabs(x) <= f.radius && fabs(y) <= f.radius);
+                    sw += w;
+                    sx2 += w * x * x;
+                    if (k == 0 && !shape)
+                        assert_rel(w, 1.0, 1e-12);
+                }
+            double I = smp_filter_integral2(&f);
+            assert_close((double)(sw / ((long double)n * n)), I, 1e-2 * fabs(I) + 1e-4);
+            /* int k(x) k(y) x^2 (separable), by the 1-D Simpson here. */
+            if (!shape) {
+                double r = f.radius, i2 = 0, h = 2 * r / 20000;
+                for (int q = 0; q <= 20000; q++) {
+                    double x = -r + q * h;
+                    i2 += smp_filter_eval(&f, x) * x * x * (q == 0 || q == 20000 ? 1 : q % 2 ? 4 : 2);
+                }
+                i2 *= h / 3 * smp_filter_integral(&f);
+                assert_close((double)(sx2 / ((long double)n * n)), i2, 1e-2 * fabs(i2) + 5e-3);
+            }
+            /* 1-D, finely stratified: E[w] = int k to 1e-4. */
+            if (!shape) {
+                long double s1 = 0;
+                for (int i = 0; i < 200000; i++) {
+                    double x;
+                    s1 += smp_filter_sample1(s, (i + 0.5) / 200000, &x);
+                }
+                assert_close((double)(s1 / 200000), smp_filter_integral(&f), 1e-4);
+            }
+            smp_filter_sampler_free(s);
+        }
+}
+
+/* The table: measured error below what was asked, checked here on a grid
+ * of its own; its size grows as the tolerance shrinks. */
+static void tabulated_fast_path(void **state)
+{
+    (void)state;
+    const char *which[] = { "gaussian", "mitchell", "lanczos", "tent", "blackman-harris" };
+    for (size_t k = 0; k < 5; k++) {
+        struct smp_filter f = make(which[k]);
+        size_t prev = 0;
+        for (double tol = 1e-3; tol >= 1e-7; tol /= 100) {
+            struct smp_filter_table t;
+            assert_int_equal(smp_filter_table_create(&f, tol, &t), SMP_OK);
+            assert_true(t.max_error <= tol);
+            assert_true(t.n >= prev);
+            prev = t.n;
+            for (int i = 0; i < 100000; i++) {
+                double x = -f.radius + 2 * f.radius * (i + 0.37) / 100000;
+                assert_close(smp_filter_table_eval(&t, x), smp_filter_eval(&f, x), tol * 1.01);
+            }
+            smp_filter_table_free(&t);
+        }
+    }
+    struct smp_filter c = make("cosc");
+    struct smp_filter_table t;
+    assert_int_equal(smp_filter_table_create(&c, 1e-3, &t), SMP_ENOTSUP);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(published_values),
+        cmocka_unit_test(support_and_non_finite),
+        cmocka_unit_test(bad_parameters_are_refused),
+        cmocka_unit_test(integrals),
+        cmocka_unit_test(frequency_responses),
+        cmocka_unit_test(radial_response),
+        cmocka_unit_test(importance_sampling),
+        cmocka_unit_test(tabulated_fast_path),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
