@@ -1,0 +1,125 @@
+/* Weighted splatting, separable filters by one row of weights per axis. */
+#include "film.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+int film_init(struct film *fm, int w, int h, int c, const struct smp_filter *f,
+              const struct smp_filter_table *tab)
+{
+    memset(fm, 0, sizeof *fm);
+    fm->w = w;
+    fm->h = h;
+    fm->c = c;
+    fm->f = *f;
+    fm->tab = f->shape == SMP_FILTER_SEPARABLE ? tab : NULL;
+    fm->r = smp_filter_radius(f);
+    fm->neg = smp_filter_has_negative_lobes(f);
+    fm->nmax = (int)ceil(2.0 * fm->r) + 2;
+    size_t n = (size_t)w * h;
+    fm->sum = calloc(n * c, sizeof(double));
+    fm->wsum = calloc(n, sizeof(double));
+    fm->wx = malloc(sizeof(double) * fm->nmax);
+    fm->wy = malloc(sizeof(double) * fm->nmax);
+    if (fm->neg) {
+        fm->asum = calloc(n * c, sizeof(double));
+        fm->awsum = calloc(n, sizeof(double));
+    }
+    if (!fm->sum || !fm->wsum || !fm->wx || !fm->wy || (fm->neg && (!fm->asum || !fm->awsum))) {
+        film_free(fm);
+        return -1;
+    }
+    return 0;
+}
+
+void film_free(struct film *fm)
+{
+    free(fm->sum);
+    free(fm->wsum);
+    free(fm->asum);
+    free(fm->awsum);
+    free(fm->wx);
+    free(fm->wy);
+    memset(fm, 0, sizeof *fm);
+}
+
+static inline double weight(const struct film *fm, double d)
+{
+    return fm->tab ? smp_filter_table_eval(fm->tab, d) : smp_filter_eval(&fm->f, d);
+}
+
+void film_add(struct film *fm, int px, int py, double w, const double *v)
+{
+    size_t p = (size_t)py * fm->w + px;
+    for (int k = 0; k < fm->c; k++)
+        fm->sum[p * fm->c + k] += w * v[k];
+    fm->wsum[p] += w;
+    if (fm->neg) {
+        double aw = fabs(w);
+        for (int k = 0; k < fm->c; k++)
+            fm->asum[p * fm->c + k] += aw * v[k];
+        fm->awsum[p] += aw;
+    }
+}
+
+/* The pixels whose centres i + 1/2 lie within r of x: [lo, hi], clamped. */
+static void span(double x, double r, int n, int *lo, int *hi)
+{
+    double a = ceil(x - r - 0.5), b = floor(x + r - 0.5);
+    *lo = a < 0 ? 0 : (int)a;
+    *hi = b > n - 1 ? n - 1 : (int)b;
+}
+
+void film_splat(struct film *fm, double x, double y, const double *v)
+{
+    int x0, x1, y0, y1;
+    span(x, fm->r, fm->w, &x0, &x1);
+    span(y, fm->r, fm->h, &y0, &y1);
+    if (x0 > x1 || y0 > y1)
+        return;
+    if (fm->f.shape == SMP_FILTER_RADIAL) {
+        for (int j = y0; j <= y1; j++)
+            for (int i = x0; i <= x1; i++) {
+                double w = smp_filter_eval2(&fm->f, i + 0.5 - x, j + 0.5 - y);
+                if (w != 0.0)
+                    film_add(fm, i, j, w, v);
+            }
+        return;
+    }
+    for (int i = x0; i <= x1; i++)
+        fm->wx[i - x0] = weight(fm, i + 0.5 - x);
+    for (int j = y0; j <= y1; j++)
+        fm->wy[j - y0] = weight(fm, j + 0.5 - y);
+    if (fm->c == 1 && !fm->neg) {
+        /* The common case, kept tight: one value, no |w| sums. */
+        for (int j = y0; j <= y1; j++) {
+            double wy = fm->wy[j - y0], *s = fm->sum + (size_t)j * fm->w, *ws = fm->wsum + (size_t)j * fm->w;
+            for (int i = x0; i <= x1; i++) {
+                double w = wy * fm->wx[i - x0];
+                s[i] += w * v[0];
+                ws[i] += w;
+            }
+        }
+        return;
+    }
+    for (int j = y0; j <= y1; j++)
+        for (int i = x0; i <= x1; i++)
+            film_add(fm, i, j, fm->wy[j - y0] * fm->wx[i - x0], v);
+}
+
+long film_resolve(const struct film *fm, struct image *out)
+{
+    long fallback = 0;
+    for (size_t p = 0; p < (size_t)fm->w * fm->h; p++) {
+        double ws = fm->wsum[p];
+        int use_abs = fm->neg && fm->awsum[p] > 0.0 && !(ws > 1e-3 * fm->awsum[p]);
+        fallback += use_abs;
+        for (int k = 0; k < fm->c; k++) {
+            double v = use_abs ? fm->asum[p * fm->c + k] / fm->awsum[p]
+                     : ws != 0.0 ? fm->sum[p * fm->c + k] / ws : 0.0;
+            out->px[p * fm->c + k] = (float)v;
+        }
+    }
+    return fallback;
+}

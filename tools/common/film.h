@@ -1,0 +1,36 @@
+/* recon's image accumulator: weighted splatting (PBRT 7.8, pbrt-v4
+ * RGBFilm::AddSample): each sample adds w f and w to every pixel whose
+ * centre lies within the filter's support, w the filter at the offset;
+ * a pixel is sum(w f) / sum(w). */
+#ifndef FILM_H
+#define FILM_H
+
+#include "imageio.h"
+#include "sampling.h"
+
+struct film {
+    int w, h, c;
+    struct smp_filter f;
+    const struct smp_filter_table *tab;   /* the fast path, or NULL */
+    double r;
+    int neg;                              /* negative lobes: keep |w| sums too */
+    double *sum, *wsum;                   /* c per pixel, 1 per pixel */
+    double *asum, *awsum;                 /* sum |w| f, sum |w| (neg only) */
+    double *wx, *wy;                      /* per-sample weights, one row each */
+    int nmax;
+};
+
+int film_init(struct film *fm, int w, int h, int c, const struct smp_filter *f,
+              const struct smp_filter_table *tab);
+void film_free(struct film *fm);
+/* A sample at (x, y) in pixels (0..w, 0..h) with c values. */
+void film_splat(struct film *fm, double x, double y, const double *v);
+/* A sample credited to one pixel only, with weight w (filter importance
+ * sampling: the filter is already in the sample's density and weight). */
+void film_add(struct film *fm, int px, int py, double w, const double *v);
+/* The image: sum(w f)/sum(w); where sum(w) is not positive against
+ * sum(|w|) (negative lobes with too few samples), sum(|w| f)/sum(|w|);
+ * 0 where no sample reached.  Returns how many pixels took the fallback. */
+long film_resolve(const struct film *fm, struct image *out);
+
+#endif

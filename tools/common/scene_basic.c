@@ -1,0 +1,120 @@
+/* The plane scenes: constant, zone plate, slanted edge, disk, and the
+ * perspective checkerboard of the lecture notes.  Coordinates in pixels:
+ * X = u0 w across, Y = u1 h down. */
+#include "scene.h"
+
+#include <math.h>
+
+static const double PI = 3.14159265358979323846;
+
+/* ---- constant: v everywhere, its box average exact. */
+static double constant_eval(const struct scene *s, const double *u)
+{
+    (void)u;
+    return s->p[0];
+}
+
+static double constant_box(const struct scene *s, int px, int py)
+{
+    (void)px; (void)py;
+    return s->p[0];
+}
+
+const struct scene_kind scene_constant = {
+    "constant", "the value v everywhere (reconstruction must be exact)", 2,
+    { "v", NULL }, { 0.5 }, constant_eval, constant_box,
+};
+
+/* ---- zoneplate: 1/2 + 1/2 cos(pi f r^2 / R), r from the centre, R = w/2:
+ * the local frequency f r / R cycles per pixel rises linearly from the
+ * centre and is f (default: Nyquist) at the left and right edges. */
+static double zoneplate_eval(const struct scene *s, const double *u)
+{
+    double x = u[0] * s->w - 0.5 * s->w, y = u[1] * s->h - 0.5 * s->h;
+    return 0.5 + 0.5 * cos(PI * s->p[0] * (x * x + y * y) / (0.5 * s->w));
+}
+
+const struct scene_kind scene_zoneplate = {
+    "zoneplate", "concentric rings whose frequency reaches f cycles/pixel at the edges", 2,
+    { "f", NULL }, { 0.5 }, zoneplate_eval, NULL,
+};
+
+/* ---- edge: hi on one side of a line through the centre at `angle`
+ * degrees from the vertical, lo on the other (ISO 12233's slanted edge). */
+static double edge_side(const struct scene *s, double x, double y)
+{
+    double a = s->p[0] * PI / 180.0;
+    return (x - 0.5 * s->w) * cos(a) - (y - 0.5 * s->h) * sin(a);
+}
+
+static double edge_eval(const struct scene *s, const double *u)
+{
+    return edge_side(s, u[0] * s->w, u[1] * s->h) >= 0.0 ? s->p[2] : s->p[1];
+}
+
+/* The area of the unit pixel on the hi side: the half-plane clips the
+ * square to a convex polygon (Sutherland-Hodgman), shoelace area. */
+static double edge_box(const struct scene *s, int px, int py)
+{
+    double vx[4] = { px, px + 1.0, px + 1.0, px }, vy[4] = { py, py, py + 1.0, py + 1.0 };
+    double ox[8], oy[8];
+    int n = 0;
+    for (int i = 0; i < 4; i++) {
+        int j = (i + 1) % 4;
+        double di = edge_side(s, vx[i], vy[i]), dj = edge_side(s, vx[j], vy[j]);
+        if (di >= 0) { ox[n] = vx[i]; oy[n++] = vy[i]; }
+        if ((di >= 0) != (dj >= 0)) {
+            double t = di / (di - dj);
+            ox[n] = vx[i] + t * (vx[j] - vx[i]);
+            oy[n++] = vy[i] + t * (vy[j] - vy[i]);
+        }
+    }
+    double area = 0;
+    for (int i = 0; i < n; i++)
+        area += ox[i] * oy[(i + 1) % n] - ox[(i + 1) % n] * oy[i];
+    area = fabs(area) * 0.5;
+    return s->p[1] + (s->p[2] - s->p[1]) * area;
+}
+
+const struct scene_kind scene_edge = {
+    "edge", "a slanted edge through the centre, angle in degrees from vertical", 2,
+    { "angle", "lo", "hi", NULL }, { 5.0, 0.0, 1.0 }, edge_eval, edge_box,
+};
+
+/* ---- disk: 1 inside a disk of radius r (a fraction of the height) at the
+ * centre, 0 outside. */
+double scene_disk_at(const struct scene *s, double x, double y, double cx)
+{
+    double dx = x - cx, dy = y - 0.5 * s->h, rr = s->p[0] * s->h;
+    return dx * dx + dy * dy <= rr * rr ? 1.0 : 0.0;
+}
+
+static double disk_eval(const struct scene *s, const double *u)
+{
+    return scene_disk_at(s, u[0] * s->w, u[1] * s->h, 0.5 * s->w);
+}
+
+const struct scene_kind scene_disk = {
+    "disk", "a disk of radius r (fraction of the height) at the centre", 2,
+    { "r", NULL }, { 0.35 }, disk_eval, NULL,
+};
+
+/* ---- checker: the infinite checkerboard of the lecture notes, a ground
+ * plane `height` below a pinhole camera looking at the horizon, vertical
+ * field of view `fov` degrees, horizon `horizon` of the way down; squares of
+ * side `size`; the sky is 1/2. */
+static double checker_eval(const struct scene *s, const double *u)
+{
+    double t = tan(0.5 * s->p[1] * PI / 180.0) / (0.5 * s->h);
+    double sx = (u[0] * s->w - 0.5 * s->w) * t, sy = (u[1] * s->h - s->p[2] * s->h) * t;
+    if (!(sy > 0.0))
+        return 0.5;
+    double z = s->p[0] / sy, x = sx * z;
+    long long i = (long long)floor(x / s->p[3]), j = (long long)floor(z / s->p[3]);
+    return ((i + j) & 1) ? 1.0 : 0.0;
+}
+
+const struct scene_kind scene_checker = {
+    "checker", "an infinite checkerboard in perspective, to the horizon", 2,
+    { "height", "fov", "horizon", "size", NULL }, { 1.0, 60.0, 0.3, 1.0 }, checker_eval, NULL,
+};

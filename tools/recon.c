@@ -1,0 +1,349 @@
+/* recon: reconstruct an image of a scene from samples, with its error. */
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "sampling.h"
+#include "cli.h"
+#include "film.h"
+#include "filter_spec.h"
+#include "imageio.h"
+#include "pixel_sampler.h"
+#include "pointio.h"
+#include "render.h"
+#include "scene.h"
+
+static const char usage_text[] =
+"usage: recon [--scene NAME[:k=v,...]] [-r WxH] [-f FILTER[:k=v,...]]\n"
+"             [--sampler S --spp K [--seed S] [--adaptive TOL]] [--values]\n"
+"             [--fis] [--table TOL] [-o OUT.exr|OUT.png] [--ref FILE | --ref-spp K]\n"
+"             [--stats] [-q] [-h|--help] [--version] [FILE]\n"
+"Reconstructs a WxH image from sample points (FILE, '-' or stdin: the first\n"
+"two coordinates in [0,1) on the image plane) or from samples made with\n"
+"--sampler, of a scene, or of the values the points carry (--values:\n"
+"x y v1 ... vk).  Defaults: --scene zoneplate -r 512x512 -f mitchell.\n"
+"Filters: box tent gaussian mitchell catmull-rom bspline lanczos sinc\n"
+"blackman-harris cosc; keys radius sigma b c tau window alpha shape.\n"
+"Scenes: zoneplate checker edge disk constant image:FILE defocus motion.\n"
+"See recon(1).\n";
+
+struct options {
+    const char *scene, *filter, *sampler, *out, *ref, *input;
+    int w, h, values, fis, stats;
+    unsigned spp, ref_spp;
+    uint64_t seed;
+    double adaptive, table;
+};
+
+enum { OPT_SCENE = 256, OPT_SAMPLER, OPT_SPP, OPT_SEED, OPT_ADAPTIVE, OPT_VALUES, OPT_REF,
+       OPT_REFSPP, OPT_STATS, OPT_FIS, OPT_TABLE, OPT_VERSION };
+
+static void parse_resolution(const char *s, struct options *o)
+{
+    char *x = strchr(s, 'x'), buf[64];
+    unsigned w, h;
+    if (!x || (size_t)(x - s) >= sizeof buf)
+        cli_usage_error("-r %s: expected WxH", s);
+    memcpy(buf, s, (size_t)(x - s));
+    buf[x - s] = '\0';
+    if (cli_parse_unsigned(buf, &w) || cli_parse_unsigned(x + 1, &h) || w == 0 || h == 0 ||
+        w > 65536 || h > 65536 || (double)w * h > 1e9)
+        cli_usage_error("-r %s: expected WxH, each 1..65536", s);
+    o->w = (int)w;
+    o->h = (int)h;
+}
+
+static void parse_options(int argc, char **argv, struct options *o)
+{
+    static const struct option longopts[] = {
+        {"scene", required_argument, 0, OPT_SCENE}, {"sampler", required_argument, 0, OPT_SAMPLER},
+        {"spp", required_argument, 0, OPT_SPP}, {"seed", required_argument, 0, OPT_SEED},
+        {"adaptive", required_argument, 0, OPT_ADAPTIVE}, {"values", no_argument, 0, OPT_VALUES},
+        {"ref", required_argument, 0, OPT_REF}, {"ref-spp", required_argument, 0, OPT_REFSPP},
+        {"stats", no_argument, 0, OPT_STATS}, {"fis", no_argument, 0, OPT_FIS},
+        {"table", required_argument, 0, OPT_TABLE}, {"filter", required_argument, 0, 'f'},
+        {"help", no_argument, 0, 'h'}, {"version", no_argument, 0, OPT_VERSION}, {0, 0, 0, 0}};
+    opterr = 0;
+    int c;
+    while ((c = getopt_long(argc, argv, ":r:f:o:qh", longopts, NULL)) != -1) {
+        switch (c) {
+        case 'r': parse_resolution(optarg, o); break;
+        case 'f': o->filter = optarg; break;
+        case 'o': o->out = optarg; break;
+        case 'q': break;
+        case 'h': fputs(usage_text, stdout); exit(0);
+        case OPT_VERSION: printf("recon (libsampling) %s\n", SMP_VERSION); exit(0);
+        case OPT_SCENE: o->scene = optarg; break;
+        case OPT_SAMPLER: o->sampler = optarg; break;
+        case OPT_SPP: o->spp = cli_opt_unsigned("--spp", optarg); break;
+        case OPT_SEED: o->seed = cli_opt_u64("--seed", optarg); break;
+        case OPT_ADAPTIVE: o->adaptive = cli_opt_double("--adaptive", optarg); break;
+        case OPT_VALUES: o->values = 1; break;
+        case OPT_REF: o->ref = optarg; break;
+        case OPT_REFSPP: o->ref_spp = cli_opt_unsigned("--ref-spp", optarg); break;
+        case OPT_STATS: o->stats = 1; break;
+        case OPT_FIS: o->fis = 1; break;
+        case OPT_TABLE: o->table = cli_opt_double("--table", optarg); break;
+        case ':': cli_usage_error("option %s needs a value", argv[optind - 1]);
+        default: cli_usage_error("unknown option %s", argv[optind - 1]);
+        }
+    }
+    if (optind < argc)
+        o->input = argv[optind++];
+    if (optind < argc)
+        cli_usage_error("unexpected argument '%s'", argv[optind]);
+}
+
+static void check_options(const struct options *o)
+{
+    if (o->sampler && (o->input || o->values))
+        cli_usage_error("--sampler makes the samples: no input file or --values with it");
+    if (o->sampler && (o->spp == 0 || o->spp > 1u << 20))
+        cli_usage_error("--sampler needs --spp K, 1..1048576");
+    if (!o->sampler && (o->spp || o->adaptive != 0.0))
+        cli_usage_error("--spp and --adaptive go with --sampler");
+    if (o->adaptive < 0.0 || !isfinite(o->adaptive))
+        cli_usage_error("--adaptive %g: expected a positive tolerance", o->adaptive);
+    if (o->fis && !o->sampler)
+        cli_usage_error("--fis needs --sampler (samples made per pixel)");
+    if (o->ref && o->ref_spp)
+        cli_usage_error("--ref and --ref-spp exclude each other");
+    if (o->ref_spp > 1u << 16)
+        cli_usage_error("--ref-spp %u: at most 65536", o->ref_spp);
+    if (o->table < 0.0 || !isfinite(o->table))
+        cli_usage_error("--table %g: expected a positive tolerance", o->table);
+    if (o->out) {
+        char ext[16];
+        cli_extension(o->out, ext, sizeof ext);
+        if (strcmp(ext, "exr") && strcmp(ext, "png"))
+            cli_usage_error("-o %s: the output is .exr or .png", o->out);
+    }
+    if (!o->out && !o->ref && !o->ref_spp && !o->stats)
+        cli_usage_error("nothing to do: give -o, --ref, --ref-spp or --stats");
+}
+
+static double now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+/* Every point of every set, splatted; values from the scene or carried. */
+static uint64_t splat_points(const struct options *o, const struct scene *sc, struct film *fm)
+{
+    char err[512];
+    struct ps_list list = {0};
+    struct ps_read_opts ro = { .lo = 0.0, .hi = 1.0, .hi_open = 1, .check_range = !o->values };
+    const char *path = o->input ? o->input : "-";
+    if (ps_read(path, &ro, &list, err, sizeof err))
+        cli_data_error("%s", err);
+    uint64_t n = 0;
+    unsigned need = o->values ? 2 + (unsigned)fm->c : sc->kind->dims;
+    for (size_t s = 0; s < list.count; s++) {
+        const struct ps_set *set = &list.sets[s];
+        if (set->d < need) {
+            ps_list_free(&list);
+            cli_data_error("%s: %u coordinates per point, %s needs %u", path, set->d,
+                           o->values ? "--values" : sc->kind->name, need);
+        }
+        for (size_t i = 0; i < set->n; i++, n++) {
+            const double *x = set->x + i * set->d;
+            if (!(x[0] >= 0.0 && x[0] < 1.0 && x[1] >= 0.0 && x[1] < 1.0)) {
+                ps_list_free(&list);
+                cli_data_error("%s: point %zu of set %zu: position outside [0,1)", path, i + 1, s + 1);
+            }
+            double v = o->values ? 0.0 : scene_eval(sc, x);
+            film_splat(fm, x[0] * fm->w, x[1] * fm->h, o->values ? x + 2 : &v);
+        }
+    }
+    ps_list_free(&list);
+    return n;
+}
+
+/* The number of values --values points carry: from the first set. */
+static int value_channels(const char *path)
+{
+    char err[512];
+    struct ps_list list = {0};
+    if (ps_read(path, NULL, &list, err, sizeof err))
+        cli_data_error("%s", err);
+    int c = list.count ? (int)list.sets[0].d - 2 : 1;
+    ps_list_free(&list);
+    if (c != 1 && c != 3 && c != 4)
+        cli_data_error("%s: --values points carry 1, 3 or 4 values after x y, not %d", path, c);
+    return c;
+}
+
+static double rmse(const struct image *a, const struct image *b)
+{
+    long double s = 0;
+    size_t n = (size_t)a->w * a->h * a->c;
+    for (size_t i = 0; i < n; i++) {
+        long double d = (long double)a->px[i] - b->px[i];
+        s += d * d;
+    }
+    return (double)sqrtl(s / n);
+}
+
+static void print_error(const char *label, double e)
+{
+    printf("%srmse %.6g\n%spsnr %.3f\n", label, e, label, e > 0 ? 20.0 * log10(1.0 / e) : INFINITY);
+}
+
+struct run {
+    struct options o;
+    struct smp_filter filter;
+    struct smp_filter_table table;
+    struct scene scene;
+    int have_scene, channels;
+};
+
+static void make_film(const struct run *r, struct film *fm)
+{
+    if (film_init(fm, r->o.w, r->o.h, r->channels, &r->filter, r->o.table > 0 ? &r->table : NULL))
+        cli_data_error("out of memory for a %dx%d image", r->o.w, r->o.h);
+}
+
+static void resolve(const struct film *fm, struct image *im)
+{
+    if (image_alloc(im, fm->w, fm->h, fm->c))
+        cli_data_error("out of memory for a %dx%d image", fm->w, fm->h);
+    film_resolve(fm, im);
+}
+
+/* The samples the options ask for, into a resolved image. */
+static uint64_t render_main(struct run *r, struct image *im, int adaptive, unsigned spp)
+{
+    struct film fm;
+    make_film(r, &fm);
+    uint64_t n;
+    if (r->o.sampler) {
+        char err[512];
+        int usage;
+        struct pixel_sampler ps;
+        if (pixel_sampler_init(&ps, r->o.sampler, r->scene.kind->dims, spp, r->o.seed, &usage, err, sizeof err)) {
+            if (usage)
+                cli_usage_error("%s", err);
+            cli_data_error("%s", err);
+        }
+        smp_filter_sampler *fis = NULL;
+        if (r->o.fis && smp_filter_sampler_create(&r->filter, 0, &fis) != SMP_OK)
+            cli_data_error("out of memory for the filter sampler");
+        struct render rd = { &r->scene, &ps, fis, spp, r->o.adaptive, 0 };
+        if (adaptive)
+            render_adaptive(&rd, &fm);
+        else
+            render_uniform(&rd, &fm);
+        n = rd.samples;
+        smp_filter_sampler_free(fis);
+        pixel_sampler_free(&ps);
+    } else {
+        n = splat_points(&r->o, &r->scene, &fm);
+    }
+    resolve(&fm, im);
+    film_free(&fm);
+    return n;
+}
+
+static void load_reference(struct run *r, struct image *ref)
+{
+    char err[512];
+    if (r->o.ref) {
+        if (image_read(r->o.ref, ref, err, sizeof err))
+            cli_data_error("%s", err);
+        if (ref->w != r->o.w || ref->h != r->o.h || ref->c != r->channels)
+            cli_data_error("%s: %dx%d with %d channel(s), the image is %dx%d with %d", r->o.ref,
+                           ref->w, ref->h, ref->c, r->o.w, r->o.h, r->channels);
+        return;
+    }
+    struct film fm;
+    make_film(r, &fm);
+    render_reference(&r->scene, r->o.ref_spp, r->o.seed ^ 0xa5a5a5a5u, &fm);
+    resolve(&fm, ref);
+    film_free(&fm);
+}
+
+static void write_output(const struct run *r, const struct image *im)
+{
+    char err[512];
+    FILE *fp = cli_output_open(r->o.out);
+    if (!fp)
+        cli_data_error("%s: cannot create", r->o.out);
+    if (image_write(fp, r->o.out, im, err, sizeof err))
+        cli_data_error("%s", err);
+    cli_output_commit(fp);
+}
+
+static void setup(struct run *r)
+{
+    char err[512];
+    if (filter_from_spec(r->o.filter, &r->filter, err, sizeof err))
+        cli_usage_error("%s", err);
+    if (r->o.table > 0) {
+        int rc = smp_filter_table_create(&r->filter, r->o.table, &r->table);
+        if (rc != SMP_OK)
+            cli_usage_error("--table %g: %s", r->o.table, smp_strerror(rc));
+    }
+    r->channels = r->o.values ? value_channels(r->o.input ? r->o.input : "-") : 1;
+    if (r->o.values && !r->o.input && r->o.ref_spp)
+        cli_usage_error("--values from stdin cannot be read twice; give FILE");
+    r->have_scene = !r->o.values || r->o.ref_spp;
+    if (r->have_scene) {
+        const char *s = r->o.scene ? r->o.scene : "zoneplate";
+        if (scene_create(s, r->o.w, r->o.h, &r->scene, err, sizeof err)) {
+            if (!strncmp(s, "image:", 6))
+                cli_data_error("%s", err);
+            cli_usage_error("%s", err);
+        }
+    }
+    if (r->o.ref_spp && r->channels != 1)
+        cli_usage_error("--ref-spp renders one channel; the points carry %d", r->channels);
+}
+
+int main(int argc, char **argv)
+{
+    cli_init(argv[0]);
+    struct run r;
+    memset(&r, 0, sizeof r);
+    r.o = (struct options){ .filter = "mitchell", .w = 512, .h = 512, .seed = 1 };
+    parse_options(argc, argv, &r.o);
+    check_options(&r.o);
+    if (r.o.values && r.o.input && !strcmp(r.o.input, "-"))
+        cli_usage_error("--values reads FILE (twice), not stdin");
+    setup(&r);
+
+    struct image im = {0}, ref = {0};
+    int adaptive = r.o.adaptive > 0.0;
+    double t0 = now();
+    uint64_t n = render_main(&r, &im, adaptive, r.o.spp);
+    double t1 = now();
+    if (r.o.out)
+        write_output(&r, &im);
+    if (r.o.ref || r.o.ref_spp) {
+        load_reference(&r, &ref);
+        print_error("", rmse(&im, &ref));
+    }
+    if (r.o.stats) {
+        printf("samples %llu\ntime %.3f s\nsamples/s %.4g\n", (unsigned long long)n, t1 - t0,
+               t1 > t0 ? n / (t1 - t0) : 0.0);
+        if (adaptive && ref.px) {
+            /* The same budget spent uniformly, for comparison. */
+            unsigned u = (unsigned)llround((double)n / ((double)r.o.w * r.o.h));
+            struct image uni = {0};
+            render_main(&r, &uni, 0, u < 1 ? 1 : u);
+            printf("uniform spp %u\n", u < 1 ? 1 : u);
+            print_error("uniform ", rmse(&uni, &ref));
+            image_free(&uni);
+        }
+    }
+    image_free(&im);
+    image_free(&ref);
+    if (r.have_scene)
+        scene_free(&r.scene);
+    smp_filter_table_free(&r.table);
+    return 0;
+}
