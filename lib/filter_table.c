@@ -29,6 +29,7 @@ int smp_filter_table_create(const struct smp_filter *f, double tol, struct smp_f
     t->n = (size_t)n;
     t->radius = r;
     t->scale = t->n / r;
+    t->limit = (double)t->n;
     t->v = malloc(sizeof(double) * (t->n + 2));
     if (!t->v)
         return SMP_ENOMEM;

@@ -181,6 +181,7 @@ static void bad_input(void **state)
         { 2, "-r 8x8 --scene nosuch", good }, { 2, "-r 8x8 --scene zoneplate:f=abc", good },
         { 2, "-r 8x0", good }, { 2, "-r 8x8 --spp 4", good }, { 2, "-r 8x8 --sampler nosuch --spp 4", NULL },
         { 2, "-r 8x8 --sampler vdc --spp 4", NULL }, { 2, "-r 8x8 --frobnicate", good },
+        { 1, "-r 8x8 --ref /nonexistent.exr", good }, { 2, "-r 8x8 --fis", good },
         { 2, "-r 8x8 --ref-spp 4 --ref x.png", good },
     };
     for (size_t k = 0; k < sizeof cases / sizeof *cases; k++) {
@@ -243,6 +244,65 @@ static void end_to_end(void **state)
     free(o);
 }
 
+static double read_number(const char *key)
+{
+    char *o = slurp(out, NULL), *p = o ? strstr(o, key) : NULL;
+    double v = NAN;
+    if (p)
+        sscanf(p + strlen(key), " %lf", &v);
+    free(o);
+    return v;
+}
+
+/* --sampler: errors fall as spp grows, a constant is exact, the output is
+ * deterministic, EXR holds the floats (read back exactly as written by a
+ * second run's --ref: error 0). */
+static void sampler_runs(void **state)
+{
+    (void)state;
+    if (!smp_sampler_find("sobol"))
+        skip();
+    char exr[600];
+    snprintf(exr, sizeof exr, "%s/z.exr", dir);
+    double e[3];
+    unsigned spp[3] = { 1, 4, 16 };
+    for (int k = 0; k < 3; k++) {
+        assert_int_equal(run_tool(out, err, "recon -r 32x32 --scene disk --sampler sobol --spp %u -f box --ref-spp 256", spp[k]), 0);
+        e[k] = read_number("rmse");
+    }
+    assert_true(e[1] < e[0] && e[2] < e[1]);
+    assert_int_equal(run_tool(out, err, "recon -r 16x16 --scene constant:v=0.7 --sampler sobol --spp 4 -f lanczos --ref-spp 4"), 0);
+    assert_close(read_number("rmse"), 0.0, 1e-7);
+    assert_int_equal(run_tool(out, err, "recon -r 24x16 --scene motion --sampler sobol --spp 8 -o '%s'", exr), 0);
+    assert_int_equal(run_tool(out, err, "recon -r 24x16 --scene motion --sampler sobol --spp 8 --ref '%s'", exr), 0);
+    assert_close(read_number("rmse"), 0.0, 0.0);
+    struct image im;
+    char msg[256];
+    assert_int_equal(image_read(exr, &im, msg, sizeof msg), 0);
+    assert_int_equal(im.w, 24);
+    assert_int_equal(im.h, 16);
+    image_free(&im);
+    /* A reference of the wrong size is a data error. */
+    assert_int_equal(run_tool(out, err, "recon -r 8x8 --scene motion --sampler sobol --spp 8 --ref '%s'", exr), 1);
+    assert_true(one_line());
+    /* Filter importance sampling converges to the splatted image. */
+    assert_int_equal(run_tool(out, err, "recon -r 16x16 --scene edge --sampler sobol --spp 1024 --fis -f gaussian --ref-spp 1024"), 0);
+    assert_true(read_number("rmse") < 0.02);
+}
+
+/* --adaptive spends fewer samples than the uniform maximum and reaches a
+ * lower error than a uniform run of the same budget on an edge. */
+static void adaptive_beats_uniform_on_an_edge(void **state)
+{
+    (void)state;
+    if (!smp_sampler_find("sobol"))
+        skip();
+    assert_int_equal(run_tool(out, err, "recon -r 64x64 --scene edge --sampler sobol --spp 64 --adaptive 0.01 -f box --ref-spp 256 --stats"), 0);
+    double spent = read_number("samples"), ea = read_number("rmse"), eu = read_number("uniform rmse");
+    assert_true(spent < 64.0 * 64 * 64 / 4);
+    assert_true(ea < eu);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -251,6 +311,8 @@ int main(void)
         cmocka_unit_test(edge_box_average_is_exact),
         cmocka_unit_test(bad_input),
         cmocka_unit_test(end_to_end),
+        cmocka_unit_test(sampler_runs),
+        cmocka_unit_test(adaptive_beats_uniform_on_an_edge),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -318,15 +318,17 @@ int main(int argc, char **argv)
 
     struct image im = {0}, ref = {0};
     int adaptive = r.o.adaptive > 0.0;
+    if (r.o.ref)   /* before any output: a bad reference leaves no file */
+        load_reference(&r, &ref);
     double t0 = now();
     uint64_t n = render_main(&r, &im, adaptive, r.o.spp);
     double t1 = now();
     if (r.o.out)
         write_output(&r, &im);
-    if (r.o.ref || r.o.ref_spp) {
+    if (r.o.ref_spp)
         load_reference(&r, &ref);
+    if (ref.px)
         print_error("", rmse(&im, &ref));
-    }
     if (r.o.stats) {
         printf("samples %llu\ntime %.3f s\nsamples/s %.4g\n", (unsigned long long)n, t1 - t0,
                t1 > t0 ? n / (t1 - t0) : 0.0);

@@ -104,6 +104,7 @@ double smp_filter_sample1(const smp_filter_sampler *s, double u, double *x);
  * measured on a grid 16 times finer than the table, is in max_error. */
 struct smp_filter_table {
     double radius, scale;        /* scale = cells per unit of |x| */
+    double limit;                /* n, as a double */
     size_t n;                    /* cells; n + 2 values */
     double max_error;
     double *v;
@@ -114,9 +115,9 @@ void smp_filter_table_free(struct smp_filter_table *t);
 static inline double smp_filter_table_eval(const struct smp_filter_table *t, double x)
 {
     double a = (x < 0 ? -x : x) * t->scale;
-    if (!(a < (double)t->n))
+    if (!(a < t->limit))
         return 0.0;
-    size_t i = (size_t)a;
+    long i = (long)a;   /* signed: a cheap conversion; a < n <= 2^24 */
     double fr = a - (double)i;
     return t->v[i] + fr * (t->v[i + 1] - t->v[i]);
 }

@@ -14,7 +14,8 @@ struct film {
     const struct smp_filter_table *tab;   /* the fast path, or NULL */
     double r;
     int neg;                              /* negative lobes: keep |w| sums too */
-    double *sum, *wsum;                   /* c per pixel, 1 per pixel */
+    double *acc;                          /* c = 1: w f, w, |w| f, |w| per pixel */
+    double *sum, *wsum;                   /* c > 1: c per pixel, 1 per pixel */
     double *asum, *awsum;                 /* sum |w| f, sum |w| (neg only) */
     double *wx, *wy;                      /* per-sample weights, one row each */
     int nmax;

@@ -30,8 +30,16 @@ const struct scene_kind scene_constant = {
  * centre and is f (default: Nyquist) at the left and right edges. */
 static double zoneplate_eval(const struct scene *s, const double *u)
 {
-    double x = u[0] * s->w - 0.5 * s->w, y = u[1] * s->h - 0.5 * s->h;
-    return 0.5 + 0.5 * cos(PI * s->p[0] * (x * x + y * y) / (0.5 * s->w));
+    double x = (u[0] - 0.5) * s->w, y = (u[1] - 0.5) * s->h;
+    /* The phase in half-turns, t = f r^2 / R, reduced exactly to [-1, 1]
+     * (t - 2 round(t/2)) and then to a quarter turn, where cos is cheap and
+     * keeps its accuracy however many rings lie inside. */
+    double t = s->p[0] * (x * x + y * y) / (0.5 * s->w);
+    double half = 0.5 * t;
+    long long n = (long long)(half + 0.5);
+    double r = t - 2.0 * (double)n, a = fabs(r);
+    double c = a > 0.5 ? -cos(PI * (1.0 - a)) : cos(PI * a);
+    return 0.5 + 0.5 * c;
 }
 
 const struct scene_kind scene_zoneplate = {

@@ -1,0 +1,43 @@
+#!/bin/sh
+# recon at 1920x1080, 16 samples per pixel (33 million samples), sampling
+# included, one core: the zone plate through several filters, exact and
+# tabulated, with the error against a 64 spp reference at 480x270 beside.
+# Writes bench/results/recon.md.  The machine is shared: the load average
+# and a calibration loop are recorded with the figures.
+set -e
+BIN=$1
+mkdir -p bench/out bench/results
+md=bench/results/recon.md
+sampler=${SAMPLER:-sobol}
+calib() {
+    # A dependent multiply-add chain in awk is too slow to mean anything:
+    # time a fixed recon run instead, small enough to be stable.
+    s=$(date +%s.%N); "$BIN/recon" -r 240x135 --sampler "$sampler" --spp 16 -f box --stats >/dev/null; e=$(date +%s.%N)
+    echo "$s $e" | awk '{printf "%.3f", $2 - $1}'
+}
+run() {   # label, recon args...
+    label=$1; shift
+    out=$( { /usr/bin/time -f "%U %e" "$BIN/recon" -r 1920x1080 --sampler "$sampler" --spp 16 --stats "$@" >bench/out/recon.txt; } 2>&1 )
+    user=${out% *}; real=${out#* }
+    sps=$(awk '/^samples\/s/ {print $2}' bench/out/recon.txt)
+    err=$("$BIN/recon" -r 480x270 --sampler "$sampler" --spp 16 --ref-spp 64 "$@" | awk '/^rmse/ {print $2}')
+    echo "| $label | \`$*\` | $user | $real | $sps | $err |"
+}
+{
+    echo "## recon: 1920x1080 at 16 spp of zoneplate"
+    echo
+    echo "Command: \`make bench\` (bench/bench_recon.sh), $(date -u +%Y-%m-%d), $(nproc) cores shared with the rest of the team, load average $(cut -d' ' -f1-3 /proc/loadavg) at the start; sampler $sampler (per-pixel rotated), 33,177,600 samples per run, sampling, scene evaluation, splatting and resolve included, output not written.  Timing noise: a 240x135 16 spp box run took $(calib) s."
+    echo
+    echo "| filter | options | user s | wall s | samples/s | rmse vs 64 spp (480x270) |"
+    echo "|---|---|---|---|---|---|"
+    run "mitchell r=2, table 1e-6" -f mitchell --table 1e-6
+    run "mitchell r=2, exact" -f mitchell
+    run "box r=0.5, table" -f box --table 1e-6
+    run "gaussian r=1.5, table" -f gaussian --table 1e-6
+    run "lanczos r=3, table" -f lanczos --table 1e-6
+    echo
+    echo "Peers: none run (no library here reconstructs from scattered samples with these filters; pbrt does it inside its renderer)."
+    echo
+} > "$md.tmp"
+mv "$md.tmp" "$md"
+cat "$md"
