@@ -146,8 +146,9 @@ static uint64_t splat_points(const struct options *o, const struct scene *sc, st
     for (size_t s = 0; s < list.count; s++) {
         const struct ps_set *set = &list.sets[s];
         if (set->d < need) {
+            unsigned d = set->d;
             ps_list_free(&list);
-            cli_data_error("%s: %u coordinates per point, %s needs %u", path, set->d,
+            cli_data_error("%s: %u coordinates per point, %s needs %u", path, d,
                            o->values ? "--values" : sc->kind->name, need);
         }
         for (size_t i = 0; i < set->n; i++, n++) {
