@@ -1,6 +1,6 @@
-/* recon: the splatting sum against a brute-force one written here, exact
- * reconstruction of a constant, the edge scene's exact pixel averages, and
- * the tool end to end (errors, exit codes, no partial output, PNG out). */
+/* recon's parts: the splatting sum against a brute-force one written here,
+ * exact reconstruction of a constant, the edge scene's exact pixel
+ * averages.  The tool end to end is in test_recon_cli.c. */
 #include "check.h"
 
 #include <math.h>
@@ -135,184 +135,12 @@ static void edge_box_average_is_exact(void **state)
     scene_free(&s);
 }
 
-static void write_points(const char *path, const char *text)
-{
-    FILE *fp = fopen(path, "w");
-    assert_non_null(fp);
-    fputs(text, fp);
-    fclose(fp);
-}
-
-static int one_line(void)
-{
-    size_t len;
-    char *e = slurp(err, &len);
-    int ok = e && len > 0 && strchr(e, '\n') == e + len - 1;
-    free(e);
-    return ok;
-}
-
-static int exists(const char *path)
-{
-    struct stat st;
-    return stat(path, &st) == 0;
-}
-
-/* Bad input: one line, exit 1 (data) or 2 (usage), no output file. */
-static void bad_input(void **state)
-{
-    (void)state;
-    char good[600], outside[600], nan[600], three[600], png[600];
-    snprintf(good, sizeof good, "%s/good.txt", dir);
-    snprintf(outside, sizeof outside, "%s/outside.txt", dir);
-    snprintf(nan, sizeof nan, "%s/nan.txt", dir);
-    snprintf(three, sizeof three, "%s/two-values.txt", dir);
-    snprintf(png, sizeof png, "%s/never.png", dir);
-    write_points(good, "0.1 0.2\n0.5 0.5\n");
-    write_points(outside, "0.1 0.2\n1.0 0.5\n");
-    write_points(nan, "0.1 0.2\nnan 0.5\n");
-    write_points(three, "0.1 0.2 0.3 0.4\n");
-    struct { int rc; const char *args; const char *file; } cases[] = {
-        { 1, "-r 8x8", outside }, { 1, "-r 8x8", nan }, { 1, "-r 8x8 --values", three },
-        { 1, "-r 8x8 --scene image:/nonexistent.png", good },
-        { 1, "-r 8x8 --scene defocus", good },
-        { 2, "-r 8x8 -f nosuch", good }, { 2, "-r 8x8 -f mitchell:q=1", good },
-        { 2, "-r 8x8 -f gaussian:sigma=0", good }, { 2, "-r 8x8 -f box:window=hann", good },
-        { 2, "-r 8x8 --scene nosuch", good }, { 2, "-r 8x8 --scene zoneplate:f=abc", good },
-        { 2, "-r 8x0", good }, { 2, "-r 8x8 --spp 4", good }, { 2, "-r 8x8 --sampler nosuch --spp 4", NULL },
-        { 2, "-r 8x8 --sampler vdc --spp 4", NULL }, { 2, "-r 8x8 --frobnicate", good },
-        { 1, "-r 8x8 --ref /nonexistent.exr", good }, { 2, "-r 8x8 --fis", good },
-        { 2, "-r 8x8 --ref-spp 4 --ref x.png", good },
-    };
-    for (size_t k = 0; k < sizeof cases / sizeof *cases; k++) {
-        int rc = run_tool(out, err, "recon %s -o '%s' %s", cases[k].args, png,
-                          cases[k].file ? cases[k].file : "");
-        if (rc != cases[k].rc)
-            fail_msg("recon %s %s: exit %d, expected %d", cases[k].args, cases[k].file ? cases[k].file : "", rc, cases[k].rc);
-        assert_true(one_line());
-        assert_false(exists(png));
-    }
-    /* Another extension than .exr/.png is a usage error. */
-    assert_int_equal(run_tool(out, err, "recon -r 8x8 -o '%s/x.tif' '%s'", dir, good), 2);
-}
-
-/* A constant scene through the whole tool against its exact box average:
- * error 0; and --values carrying the scene's values gives the same PNG. */
-static void end_to_end(void **state)
-{
-    (void)state;
-    char pts[600], vals[600], a[600], b[600];
-    snprintf(pts, sizeof pts, "%s/pts.txt", dir);
-    snprintf(vals, sizeof vals, "%s/vals.txt", dir);
-    snprintf(a, sizeof a, "%s/a.png", dir);
-    snprintf(b, sizeof b, "%s/b.png", dir);
-    FILE *fp = fopen(pts, "w"), *fv = fopen(vals, "w");
-    for (int i = 0; i < 16 * 16 * 32; i++) {
-        double x = uniform(), y = uniform();
-        fprintf(fp, "%.17g %.17g\n", x, y);
-        fprintf(fv, "%.17g %.17g 0.25\n", x, y);
-    }
-    fclose(fp);
-    fclose(fv);
-    assert_int_equal(run_tool(out, err, "recon -r 16x16 -f box --scene constant:v=0.25 --ref-spp 4 '%s'", pts), 0);
-    char *o = slurp(out, NULL);
-    assert_non_null(strstr(o, "rmse 0\n"));
-    free(o);
-    assert_int_equal(run_tool(out, err, "recon -r 16x16 --scene constant:v=0.25 -o '%s' '%s'", a, pts), 0);
-    assert_int_equal(run_tool(out, err, "recon -r 16x16 --values -o '%s' '%s'", b, vals), 0);
-    size_t la, lb;
-    char *da = slurp(a, &la), *db = slurp(b, &lb);
-    assert_int_equal(la, lb);
-    assert_memory_equal(da, db, la);
-    free(da);
-    free(db);
-    /* The PNG reads back as 0.25 to 8-bit sRGB precision. */
-    struct image im;
-    char e[256];
-    assert_int_equal(image_read(a, &im, e, sizeof e), 0);
-    assert_int_equal(im.w, 16);
-    assert_int_equal(im.h, 16);
-    for (int p = 0; p < 256; p++)
-        assert_close(im.px[p * im.c], 0.25, 0.003);
-    image_free(&im);
-    /* --ref against that image: the PNG's quantisation only. */
-    assert_int_equal(run_tool(out, err, "recon -r 16x16 --scene constant:v=0.25 --ref '%s' '%s'", a, pts), 0);
-    o = slurp(out, NULL);
-    double e1 = -1;
-    assert_int_equal(sscanf(o, "rmse %lf", &e1), 1);
-    assert_true(e1 >= 0 && e1 < 0.003);
-    free(o);
-}
-
-static double read_number(const char *key)
-{
-    char *o = slurp(out, NULL), *p = o ? strstr(o, key) : NULL;
-    double v = NAN;
-    if (p)
-        sscanf(p + strlen(key), " %lf", &v);
-    free(o);
-    return v;
-}
-
-/* --sampler: errors fall as spp grows, a constant is exact, the output is
- * deterministic, EXR holds the floats (read back exactly as written by a
- * second run's --ref: error 0). */
-static void sampler_runs(void **state)
-{
-    (void)state;
-    if (!smp_sampler_find("sobol"))
-        skip();
-    char exr[600];
-    snprintf(exr, sizeof exr, "%s/z.exr", dir);
-    double e[3];
-    unsigned spp[3] = { 1, 4, 16 };
-    for (int k = 0; k < 3; k++) {
-        assert_int_equal(run_tool(out, err, "recon -r 32x32 --scene disk --sampler sobol --spp %u -f box --ref-spp 256", spp[k]), 0);
-        e[k] = read_number("rmse");
-    }
-    assert_true(e[1] < e[0] && e[2] < e[1]);
-    assert_int_equal(run_tool(out, err, "recon -r 16x16 --scene constant:v=0.7 --sampler sobol --spp 4 -f lanczos --ref-spp 4"), 0);
-    assert_close(read_number("rmse"), 0.0, 1e-7);
-    assert_int_equal(run_tool(out, err, "recon -r 24x16 --scene motion --sampler sobol --spp 8 -o '%s'", exr), 0);
-    assert_int_equal(run_tool(out, err, "recon -r 24x16 --scene motion --sampler sobol --spp 8 --ref '%s'", exr), 0);
-    assert_close(read_number("rmse"), 0.0, 0.0);
-    struct image im;
-    char msg[256];
-    assert_int_equal(image_read(exr, &im, msg, sizeof msg), 0);
-    assert_int_equal(im.w, 24);
-    assert_int_equal(im.h, 16);
-    image_free(&im);
-    /* A reference of the wrong size is a data error. */
-    assert_int_equal(run_tool(out, err, "recon -r 8x8 --scene motion --sampler sobol --spp 8 --ref '%s'", exr), 1);
-    assert_true(one_line());
-    /* Filter importance sampling converges to the splatted image. */
-    assert_int_equal(run_tool(out, err, "recon -r 16x16 --scene edge --sampler sobol --spp 1024 --fis -f gaussian --ref-spp 1024"), 0);
-    assert_true(read_number("rmse") < 0.02);
-}
-
-/* --adaptive spends fewer samples than the uniform maximum and reaches a
- * lower error than a uniform run of the same budget on an edge. */
-static void adaptive_beats_uniform_on_an_edge(void **state)
-{
-    (void)state;
-    if (!smp_sampler_find("sobol"))
-        skip();
-    assert_int_equal(run_tool(out, err, "recon -r 64x64 --scene edge --sampler sobol --spp 64 --adaptive 0.01 -f box --ref-spp 256 --stats"), 0);
-    double spent = read_number("samples"), ea = read_number("rmse"), eu = read_number("uniform rmse");
-    assert_true(spent < 64.0 * 64 * 64 / 4);
-    assert_true(ea < eu);
-}
-
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(splatting_matches_brute_force),
         cmocka_unit_test(constant_is_exact),
         cmocka_unit_test(edge_box_average_is_exact),
-        cmocka_unit_test(bad_input),
-        cmocka_unit_test(end_to_end),
-        cmocka_unit_test(sampler_runs),
-        cmocka_unit_test(adaptive_beats_uniform_on_an_edge),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -38,7 +38,10 @@ static double zoneplate_eval(const struct scene *s, const double *u)
     double half = 0.5 * t;
     long long n = (long long)(half + 0.5);
     double r = t - 2.0 * (double)n, a = fabs(r);
-    double c = a > 0.5 ? -cos(PI * (1.0 - a)) : cos(PI * a);
+    /* cos(pi a), a in [0, 1], from arguments below pi/4 only (libm's
+     * shortest path): cos, or sin of the complement, by octant. */
+    double c = a <= 0.25 ? cos(PI * a) : a <= 0.5 ? sin(PI * (0.5 - a))
+             : a <= 0.75 ? -sin(PI * (a - 0.5)) : -cos(PI * (1.0 - a));
     return 0.5 + 0.5 * c;
 }
 
