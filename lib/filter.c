@@ -164,6 +164,12 @@ double smp_filter_integral2(const struct smp_filter *f)
     return out[0];
 }
 
+double smp_filter_response_quadrature(const struct smp_filter *f, double nu)
+{
+    struct quad_ctx q = { f, family_of(f), fabs(nu), 1 };
+    return 2.0 * quad_half(&q);
+}
+
 void smp_filter_response(const struct smp_filter *f, double nu, double out[2])
 {
     const struct smp_filter_family *fam = family_of(f);

@@ -14,7 +14,19 @@ static double bh_eval(const struct smp_filter *f, double a)
  * periods. */
 static double bh_integral(const struct smp_filter *f) { return 2.0 * f->radius * 0.35875; }
 
+/* Each term a_k cos(k pi x / r) over [-r, r] transforms to
+ * a_k r [sinc(2 r nu - k) + sinc(2 r nu + k)] (sinc(x) = sin(pi x)/(pi x)). */
+static double bh_response(const struct smp_filter *f, double nu)
+{
+    static const double a[4] = { 0.35875, 0.48829, 0.14128, 0.01168 };
+    double r = f->radius, z = 2.0 * r * nu;
+    smp_ld sum = 0.0L;
+    for (int k = 3; k >= 0; k--)
+        sum += a[k] * (smp_sinc(z - k) + smp_sinc(z + k));
+    return (double)(r * sum);
+}
+
 const struct smp_filter_family smp_filter_blackman_harris = {
     .name = "blackman-harris", .defaults = bh_defaults, .eval = bh_eval,
-    .integral = bh_integral,
+    .integral = bh_integral, .response = bh_response,
 };

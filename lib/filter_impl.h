@@ -88,6 +88,10 @@ smp_ld smp_bessel_i0(smp_ld x);
 /* The 4-term Blackman-Harris window at a, 0 <= a <= r. */
 smp_ld smp_blackman_harris_window(double r, double a);
 
+/* 2 int_0^r k(x) cos(2 pi nu x) dx by quadrature (lib/filter.c), for the
+ * families whose closed form loses accuracy somewhere. */
+double smp_filter_response_quadrature(const struct smp_filter *f, double nu);
+
 /* Gauss-Legendre quadrature of g over [a, b] in `panels` equal panels. */
 double smp_quad_gl(double (*g)(const void *ctx, double x), const void *ctx,
                    double a, double b, unsigned panels);

@@ -51,8 +51,34 @@ static double mitchell_eval(const struct smp_filter *f, double a)
 /* The family integrates to 1 over t in [-2, 2] for every B, C. */
 static double mitchell_integral(const struct smp_filter *f) { return 0.5 * f->radius; }
 
+/* int P(t) cos(b t) dt for a cubic P = p[0] + p[1] t + p[2] t^2 + p[3] t^3,
+ * by parts: P sin/b + P' cos/b^2 - P'' sin/b^3 - P''' cos/b^4. */
+static smp_ld cubic_cos_antiderivative(const smp_ld p[4], smp_ld b, smp_ld t)
+{
+    smp_ld s = sinl(b * t), c = cosl(b * t);
+    smp_ld v = ((p[3] * t + p[2]) * t + p[1]) * t + p[0];
+    smp_ld d1 = (3 * p[3] * t + 2 * p[2]) * t + p[1], d2 = 6 * p[3] * t + 2 * p[2], d3 = 6 * p[3];
+    return v * s / b + d1 * c / (b * b) - d2 * s / (b * b * b) - d3 * c / (b * b * b * b);
+}
+
+/* F(nu) = 2 int_0^r k(x) cos(2 pi nu x) dx = (r/6) sum over the two cubics
+ * of int P(t) cos(pi nu r t) dt, in closed form; below pi nu r = 1 the
+ * terms (up to 1/b^4) would cancel, and quadrature is used instead. */
+static double mitchell_response(const struct smp_filter *f, double nu)
+{
+    smp_ld b = SMP_PI_L * nu * f->radius, B = f->b, C = f->c;
+    if (b < 1.0L)
+        return smp_filter_response_quadrature(f, nu);
+    const smp_ld inner[4] = { 6 - 2 * B, 0, -18 + 12 * B + 6 * C, 12 - 9 * B - 6 * C };
+    const smp_ld outer[4] = { 8 * B + 24 * C, -12 * B - 48 * C, 6 * B + 30 * C, -B - 6 * C };
+    smp_ld sum = cubic_cos_antiderivative(inner, b, 1) - cubic_cos_antiderivative(inner, b, 0) +
+                 cubic_cos_antiderivative(outer, b, 2) - cubic_cos_antiderivative(outer, b, 1);
+    return (double)(f->radius * sum / 6);
+}
+
 const struct smp_filter_family smp_filter_mitchell = {
     .name = "mitchell", .defaults = mitchell_defaults, .prepare = mitchell_prepare,
-    .eval = mitchell_eval, .integral = mitchell_integral, .negative_lobes = 1,
+    .eval = mitchell_eval, .integral = mitchell_integral, .response = mitchell_response,
+    .negative_lobes = 1,
     .breaks = { 0.5, 0.0 },
 };

@@ -79,8 +79,8 @@ double smp_filter_integral(const struct smp_filter *f);
 double smp_filter_integral2(const struct smp_filter *f);
 
 /* Frequency response F(nu) = integral k(x) exp(-2 pi i nu x) dx, as
- * out[0] + i out[1] (cycles per unit of x).  Analytic for box and tent,
- * quadrature otherwise.  The 2-D form at (u, v): the product for separable
+ * out[0] + i out[1] (cycles per unit of x).  Closed forms for box, tent,
+ * blackman-harris and mitchell (above pi nu r = 1), quadrature otherwise.  The 2-D form at (u, v): the product for separable
  * filters, the Hankel transform 2 pi int k(r) J0(2 pi q r) r dr for radial. */
 void smp_filter_response(const struct smp_filter *f, double nu, double out[2]);
 void smp_filter_response2(const struct smp_filter *f, double u, double v, double out[2]);
