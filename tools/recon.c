@@ -234,7 +234,7 @@ static uint64_t render_main(struct run *r, struct image *im, int adaptive, unsig
         smp_filter_sampler *fis = NULL;
         if (r->o.fis && smp_filter_sampler_create(&r->filter, 0, &fis) != SMP_OK)
             cli_data_error("out of memory for the filter sampler");
-        struct render rd = { &r->scene, &ps, fis, spp, r->o.adaptive, 0 };
+        struct render rd = { &r->scene, &ps, fis, spp, r->o.adaptive, 0, 0, 0 };
         if (adaptive)
             render_adaptive(&rd, &fm);
         else

@@ -80,7 +80,7 @@ void pixel_sampler_get(const struct pixel_sampler *ps, const double *shift, unsi
     for (unsigned d = 0; d < ps->dims; d++) {
         /* Rotation mod 1; a sum that rounds up to 1 wraps to 0. */
         double v = b[d] + shift[d];
-        v = v >= 1.0 ? v - 1.0 : v;
+        v -= (double)(v >= 1.0);   /* branch-free: the wrap is a coin toss */
         u[d] = v < 1.0 ? v : 0.0;
     }
 }

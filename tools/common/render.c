@@ -20,21 +20,58 @@ static double take_sample(struct render *r, struct film *fm, int px, int py, dou
         v = scene_eval(r->scene, u);
         film_add(fm, px, py, w, &v);
     } else {
-        u[0] = (px + u[0]) / fm->w;
-        u[1] = (py + u[1]) / fm->h;
+        /* The position in pixels is splatted as is; the scene gets it in
+         * [0,1) (a product, clamped below 1, instead of a division). */
+        double x = px + u[0], y = py + u[1];
+        u[0] = x * r->inv_w;
+        u[1] = y * r->inv_h;
+        u[0] = u[0] < 1.0 ? u[0] : SMP_ONE_MINUS_EPSILON;
+        u[1] = u[1] < 1.0 ? u[1] : SMP_ONE_MINUS_EPSILON;
         v = scene_eval(r->scene, u);
-        film_splat(fm, u[0] * fm->w, u[1] * fm->h, &v);
+        film_splat(fm, x, y, &v);
     }
     r->samples++;
     return v;
 }
 
+/* Samples of one pixel in batches: all positions, then all scene values,
+ * then all splats.  Each stage's iterations are independent, so the
+ * processor overlaps them (one sample at a time, the long dependency chain
+ * of a scene value would stall the splat behind it). */
+enum { BATCH = 32, MAXD = 16 };
+
+static void uniform_pixel(struct render *r, struct film *fm, int px, int py, const double *shift)
+{
+    double u[BATCH][MAXD], xs[BATCH], ys[BATCH], vs[BATCH];
+    for (unsigned j0 = 0; j0 < r->spp; j0 += BATCH) {
+        unsigned n = r->spp - j0 < BATCH ? r->spp - j0 : BATCH;
+        for (unsigned k = 0; k < n; k++) {
+            pixel_sampler_get(r->ps, shift, j0 + k, u[k]);
+            xs[k] = px + u[k][0];
+            ys[k] = py + u[k][1];
+            u[k][0] = xs[k] * r->inv_w < 1.0 ? xs[k] * r->inv_w : SMP_ONE_MINUS_EPSILON;
+            u[k][1] = ys[k] * r->inv_h < 1.0 ? ys[k] * r->inv_h : SMP_ONE_MINUS_EPSILON;
+        }
+        for (unsigned k = 0; k < n; k++)
+            vs[k] = scene_eval(r->scene, u[k]);
+        for (unsigned k = 0; k < n; k++)
+            film_splat(fm, xs[k], ys[k], &vs[k]);
+        r->samples += n;
+    }
+}
+
 void render_uniform(struct render *r, struct film *fm)
 {
     double shift[16], u[16];
+    r->inv_w = 1.0 / fm->w;
+    r->inv_h = 1.0 / fm->h;
     for (int py = 0; py < fm->h; py++)
         for (int px = 0; px < fm->w; px++) {
             pixel_sampler_shift(r->ps, (uint64_t)py * fm->w + px, shift);
+            if (!r->fis) {
+                uniform_pixel(r, fm, px, py, shift);
+                continue;
+            }
             for (unsigned j = 0; j < r->spp; j++) {
                 pixel_sampler_get(r->ps, shift, j, u);
                 take_sample(r, fm, px, py, u);
@@ -44,6 +81,8 @@ void render_uniform(struct render *r, struct film *fm)
 
 void render_adaptive(struct render *r, struct film *fm)
 {
+    r->inv_w = 1.0 / fm->w;
+    r->inv_h = 1.0 / fm->h;
     double shift[16], u[16];
     unsigned first = r->spp < 4 ? r->spp : 4;
     for (int py = 0; py < fm->h; py++)

@@ -17,6 +17,7 @@ struct render {
     unsigned spp;                    /* per pixel (the most, when adaptive) */
     double tol;                      /* adaptive: stop when the error estimate is below */
     uint64_t samples;                /* spent, counted by the loops */
+    double inv_w, inv_h;             /* set by the loops */
 };
 
 /* spp samples in every pixel. */

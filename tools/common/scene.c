@@ -43,6 +43,7 @@ int scene_create(const char *text, int w, int h, struct scene *out, char *err, s
     memset(out, 0, sizeof *out);
     out->w = w;
     out->h = h;
+    out->inv_half_w = 2.0 / w;
     if (!strncmp(text, "image:", 6)) {
         out->kind = &scene_image;
         if (image_read(text + 6, &out->tex, err, errlen))

@@ -27,6 +27,7 @@ struct scene_kind {
 struct scene {
     const struct scene_kind *kind;
     int w, h;                      /* the image, for scenes sized in pixels */
+    double inv_half_w;             /* 2 / w */
     double p[6];                   /* parameters, in the order of kind->keys */
     struct image tex;              /* image:FILE */
 };

@@ -27,22 +27,40 @@ const struct scene_kind scene_constant = {
 
 /* ---- zoneplate: 1/2 + 1/2 cos(pi f r^2 / R), r from the centre, R = w/2:
  * the local frequency f r / R cycles per pixel rises linearly from the
- * centre and is f (default: Nyquist) at the left and right edges. */
+ * centre and is f (default: Nyquist) at the left and right edges.
+ * It is evaluated tens of millions of times, so its cosine is the Taylor
+ * polynomial of cos z on the reduced argument z in [0, pi/2], 11 terms in
+ * z^2 (truncation below 2e-17), branch-free: absolute error ~1e-16, which is
+ * what a value in [0,1] needs. */
+static double cos_quarter(double z)
+{
+    /* a_k = (-1)^k / (2k)!, k = 0 .. 10, in w = z^2, by Estrin's scheme
+     * (pairs, then pairs of pairs): a short dependency chain. */
+    static const double a[11] = {
+        1.0, -1.0 / 2.0, 1.0 / 24.0, -1.0 / 720.0, 1.0 / 40320.0, -1.0 / 3628800.0,
+        1.0 / 479001600.0, -1.0 / 87178291200.0, 1.0 / 20922789888000.0,
+        -1.0 / 6402373705728000.0, 1.0 / 2432902008176640000.0,
+    };
+    double w = z * z, w2 = w * w, w4 = w2 * w2, w8 = w4 * w4;
+    double p01 = a[0] + a[1] * w, p23 = a[2] + a[3] * w, p45 = a[4] + a[5] * w;
+    double p67 = a[6] + a[7] * w, p89 = a[8] + a[9] * w;
+    double q0 = p01 + p23 * w2, q1 = p45 + p67 * w2, q2 = p89 + a[10] * w2;
+    return (q0 + q1 * w4) + q2 * w8;
+}
+
 static double zoneplate_eval(const struct scene *s, const double *u)
 {
     double x = (u[0] - 0.5) * s->w, y = (u[1] - 0.5) * s->h;
-    /* The phase in half-turns, t = f r^2 / R, reduced exactly to [-1, 1]
-     * (t - 2 round(t/2)) and then to a quarter turn, where cos is cheap and
-     * keeps its accuracy however many rings lie inside. */
-    double t = s->p[0] * (x * x + y * y) / (0.5 * s->w);
-    double half = 0.5 * t;
-    long long n = (long long)(half + 0.5);
-    double r = t - 2.0 * (double)n, a = fabs(r);
-    /* cos(pi a), a in [0, 1], from arguments below pi/4 only (libm's
-     * shortest path): cos, or sin of the complement, by octant. */
-    double c = a <= 0.25 ? cos(PI * a) : a <= 0.5 ? sin(PI * (0.5 - a))
-             : a <= 0.75 ? -sin(PI * (a - 0.5)) : -cos(PI * (1.0 - a));
-    return 0.5 + 0.5 * c;
+    /* The phase in half-turns, t = f r^2 / R >= 0, reduced exactly to
+     * [-1, 1] (t - 2 round(t/2)), folded to a quarter turn. */
+    double t = s->p[0] * (x * x + y * y) * s->inv_half_w;
+    long long n = (long long)(0.5 * t + 0.5);
+    double a = fabs(t - 2.0 * (double)n);
+    /* Branch-free (the rings make the fold unpredictable): m = 1 folds
+     * a to 1 - a and flips the sign. */
+    double m = (double)(a > 0.5);
+    double c = cos_quarter(PI * (a + m * (1.0 - 2.0 * a)));
+    return 0.5 + 0.5 * (1.0 - 2.0 * m) * c;
 }
 
 const struct scene_kind scene_zoneplate = {
