@@ -1,0 +1,111 @@
+/* Per-operation costs behind recon: a filter weight exact and tabulated,
+ * a zone-plate value, a splat; and a calibration loop (a dependent
+ * multiply-add chain, ~8 cycles an iteration on an idle x86-64 core) so
+ * that figures from a shared machine can be read against its speed at the
+ * time.  CPU time, best of 5. */
+#include <stdio.h>
+#include <time.h>
+
+#include "film.h"
+#include "sampling.h"
+#include "scene.h"
+
+static double cpu(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+#define N 4000000L
+static volatile double sink;
+
+static double calibration(void)
+{
+    double x = 0.0;
+    for (long i = 0; i < 10 * N; i++)
+        x = x * 0.999999 + 1.0;
+    sink = x;
+    return 10.0 * N;
+}
+
+static const char *const names[] = { "box", "tent", "gaussian", "mitchell", "lanczos", "sinc", "blackman-harris", "cosc" };
+static struct smp_filter cur;
+static struct smp_filter_table tab;
+
+static double eval_exact(void)
+{
+    double s = 0.0, r = cur.radius;
+    for (long i = 0; i < N; i++)
+        s += smp_filter_eval(&cur, r * (double)(i % 1000) / 1000.0);
+    sink = s;
+    return N;
+}
+
+static double eval_table(void)
+{
+    double s = 0.0, r = cur.radius;
+    for (long i = 0; i < N; i++)
+        s += smp_filter_table_eval(&tab, r * (double)(i % 1000) / 1000.0);
+    sink = s;
+    return N;
+}
+
+static struct scene zp;
+static double zoneplate(void)
+{
+    double s = 0.0, u[2];
+    for (long i = 0; i < N; i++) {
+        u[0] = ((double)(i % 1920) + 0.37) / 1920.0;
+        u[1] = ((double)((i / 1920) % 1080) + 0.61) / 1080.0;
+        s += scene_eval(&zp, u);
+    }
+    sink = s;
+    return N;
+}
+
+static struct film fm;
+static double splat(void)
+{
+    double v = 0.5;
+    for (long i = 0; i < N; i++)
+        film_splat(&fm, (double)((i / 16) % 1920) + (double)(i % 16) / 16.0 + 0.03,
+                   (double)(((i / 16) / 1920) % 1080) + 0.5, &v);
+    return N;
+}
+
+static double best_ns(double (*f)(void))
+{
+    double best = 1e30;
+    for (int rep = 0; rep < 5; rep++) {
+        double t0 = cpu(), n = f(), t1 = cpu();
+        if ((t1 - t0) / n < best)
+            best = (t1 - t0) / n;
+    }
+    return best * 1e9;
+}
+
+int main(void)
+{
+    printf("| operation | ns (CPU, best of 5) |\n|---|---|\n");
+    printf("| calibration: dependent multiply-add | %.2f |\n", best_ns(calibration));
+    for (size_t k = 0; k < sizeof names / sizeof *names; k++) {
+        smp_filter_init(&cur, names[k]);
+        printf("| %s, exact (long double) | %.1f |\n", names[k], best_ns(eval_exact));
+        if (smp_filter_table_create(&cur, 1e-6, &tab) == SMP_OK) {
+            printf("| %s, table 1e-6 (%zu cells, error %.2g) | %.1f |\n", names[k], tab.n, tab.max_error,
+                   best_ns(eval_table));
+            smp_filter_table_free(&tab);
+        }
+    }
+    char err[256];
+    scene_create("zoneplate", 1920, 1080, &zp, err, sizeof err);
+    printf("| zoneplate value | %.1f |\n", best_ns(zoneplate));
+    smp_filter_init(&cur, "mitchell");
+    smp_filter_table_create(&cur, 1e-6, &tab);
+    film_init(&fm, 1920, 1080, 1, &cur, &tab);
+    printf("| splat, mitchell r=2 table (16 pixels) | %.1f |\n", best_ns(splat));
+    film_free(&fm);
+    smp_filter_table_free(&tab);
+    return 0;
+}
