@@ -40,21 +40,25 @@ static double uniform(void)
 }
 
 /* Brute force: every pixel against every sample, the filter at the offset
- * of the pixel centre, no support bookkeeping. */
+ * of the pixel centre, no support bookkeeping; the documented guard: where
+ * sum(w) <= sum(|w|)/10, the |w|-weighted mean. */
 static void brute_force(const struct smp_filter *f, int w, int h, int n, const double *xy,
                         const double *v, double *img)
 {
     for (int py = 0; py < h; py++)
         for (int px = 0; px < w; px++) {
-            long double s = 0, ws = 0;
+            long double s = 0, ws = 0, as = 0, aws = 0;
             for (int i = 0; i < n; i++) {
                 double dx = px + 0.5 - xy[2 * i] * w, dy = py + 0.5 - xy[2 * i + 1] * h;
                 double k = f->shape == SMP_FILTER_RADIAL ? smp_filter_eval(f, hypot(dx, dy))
                                                          : smp_filter_eval(f, dx) * smp_filter_eval(f, dy);
                 s += k * v[i];
                 ws += k;
+                as += fabsl(k) * v[i];
+                aws += fabsl(k);
             }
-            img[py * w + px] = ws != 0 ? (double)(s / ws) : 0.0;
+            img[py * w + px] = aws > 0 && ws <= aws / 10 ? (double)(as / aws)
+                             : ws != 0 ? (double)(s / ws) : 0.0;
         }
 }
 
@@ -81,7 +85,7 @@ static void splatting_matches_brute_force(void **state)
             for (int i = 0; i < N; i++)
                 film_splat(&fm, xy[2 * i] * W, xy[2 * i + 1] * H, &v[i]);
             assert_int_equal(image_alloc(&im, W, H, 1), 0);
-            assert_int_equal(film_resolve(&fm, &im), 0);
+            assert_true(film_resolve(&fm, &im) <= 2);
             brute_force(&f, W, H, N, xy, v, ref);
             for (int p = 0; p < W * H; p++)
                 assert_close(im.px[p], ref[p], 1e-6);

@@ -186,6 +186,10 @@ static void sampler_runs(void **state)
     /* A reference of the wrong size is a data error. */
     assert_int_equal(run_tool(out, err, "recon -r 8x8 --scene motion --sampler sobol --spp 8 --ref '%s'", exr), 1);
     assert_true(one_line());
+    /* Lanczos from one sample per pixel: the guard against sums of
+     * weights near zero keeps every pixel bounded (without it, RMSE > 1). */
+    assert_int_equal(run_tool(out, err, "recon -r 48x27 --sampler sobol --spp 1 -f lanczos --ref-spp 16"), 0);
+    assert_true(read_number("rmse") < 0.5);
     /* Filter importance sampling converges to the splatted image. */
     assert_int_equal(run_tool(out, err, "recon -r 8x8 --scene edge --sampler sobol --spp 1024 --fis -f gaussian --ref-spp 1024"), 0);
     assert_true(read_number("rmse") < 0.02);

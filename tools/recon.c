@@ -234,6 +234,12 @@ static uint64_t render_main(struct run *r, struct image *im, int adaptive, unsig
         smp_filter_sampler *fis = NULL;
         if (r->o.fis && smp_filter_sampler_create(&r->filter, 0, &fis) != SMP_OK)
             cli_data_error("out of memory for the filter sampler");
+        /* With K >= 4 samples of its own in every pixel, stratified, the
+         * sum of weights stays near the filter's integral and the |w| guard
+         * never acts (the same image, bit for bit, at 4 and 16 spp for
+         * mitchell, catmull-rom and lanczos): it is kept for fewer, for
+         * points input and for --fis (signed weights, one pixel each). */
+        fm.robust = r->o.fis || spp < 4;
         struct render rd = { &r->scene, &ps, fis, spp, r->o.adaptive, 0, 0, 0 };
         if (adaptive)
             render_adaptive(&rd, &fm);

@@ -16,6 +16,7 @@ int film_init(struct film *fm, int w, int h, int c, const struct smp_filter *f,
     fm->tab = f->shape == SMP_FILTER_SEPARABLE ? tab : NULL;
     fm->r = smp_filter_radius(f);
     fm->neg = smp_filter_has_negative_lobes(f);
+    fm->robust = 1;
     fm->nmax = (int)ceil(2.0 * fm->r) + 2;
     size_t n = (size_t)w * h;
     if (c == 1) {
@@ -51,11 +52,6 @@ void film_free(struct film *fm)
     free(fm->wx);
     free(fm->wy);
     memset(fm, 0, sizeof *fm);
-}
-
-static inline double weight(const struct film *fm, double d)
-{
-    return fm->tab ? smp_filter_table_eval(fm->tab, d) : smp_filter_eval(&fm->f, d);
 }
 
 void film_add(struct film *fm, int px, int py, double w, const double *v)
@@ -112,10 +108,17 @@ void film_splat(struct film *fm, double x, double y, const double *v)
             }
         return;
     }
-    for (int i = x0; i <= x1; i++)
-        fm->wx[i - x0] = weight(fm, i + 0.5 - x);
-    for (int j = y0; j <= y1; j++)
-        fm->wy[j - y0] = weight(fm, j + 0.5 - y);
+    if (fm->tab) {
+        for (int i = x0; i <= x1; i++)
+            fm->wx[i - x0] = smp_filter_table_eval(fm->tab, i + 0.5 - x);
+        for (int j = y0; j <= y1; j++)
+            fm->wy[j - y0] = smp_filter_table_eval(fm->tab, j + 0.5 - y);
+    } else {
+        for (int i = x0; i <= x1; i++)
+            fm->wx[i - x0] = smp_filter_eval(&fm->f, i + 0.5 - x);
+        for (int j = y0; j <= y1; j++)
+            fm->wy[j - y0] = smp_filter_eval(&fm->f, j + 0.5 - y);
+    }
     if (fm->c == 1) {
         /* The common case, kept tight: one value, the four sums of a pixel
          * side by side (w f, w, |w| f, |w|). */
@@ -123,16 +126,23 @@ void film_splat(struct film *fm, double x, double y, const double *v)
         const double *wx = fm->wx - x0;
         for (int j = y0; j <= y1; j++) {
             double wy = fm->wy[j - y0], *a = fm->acc + 4 * ((size_t)j * fm->w);
-            for (int i = x0; i <= x1; i++) {
-                /* One multiply-add per sum, in a shape the vectoriser
-                 * turns into two 2-wide operations. */
-                double w = wy * wx[i], aw = fabs(w);
-                double *q = a + 4 * i;
-                q[0] += w * val;
-                q[1] += w * 1.0;
-                q[2] += aw * val;
-                q[3] += aw * 1.0;
-            }
+            if (fm->robust)
+                for (int i = x0; i <= x1; i++) {
+                    /* One multiply-add per sum, in a shape the vectoriser
+                     * turns into two 2-wide operations. */
+                    double w = wy * wx[i], aw = fabs(w);
+                    double *q = a + 4 * i;
+                    q[0] += w * val;
+                    q[1] += w * 1.0;
+                    q[2] += aw * val;
+                    q[3] += aw * 1.0;
+                }
+            else
+                for (int i = x0; i <= x1; i++) {
+                    double w = wy * wx[i], *q = a + 4 * i;
+                    q[0] += w * val;
+                    q[1] += w * 1.0;
+                }
         }
         return;
     }
@@ -156,7 +166,7 @@ long film_resolve(const struct film *fm, struct image *out)
                 as = fm->neg ? fm->asum[p * fm->c + k] : s;
                 aws = fm->neg ? fm->awsum[p] : ws;
             }
-            int use_abs = aws > 0.0 && !(ws > 1e-3 * aws);
+            int use_abs = aws > 0.0 && !(ws > 0.1 * aws);
             fallback += use_abs && k == 0;
             out->px[p * fm->c + k] = (float)(use_abs ? as / aws : ws != 0.0 ? s / ws : 0.0);
         }

@@ -13,7 +13,8 @@ struct film {
     struct smp_filter f;
     const struct smp_filter_table *tab;   /* the fast path, or NULL */
     double r;
-    int neg;                              /* negative lobes: keep |w| sums too */
+    int neg;                              /* negative lobes */
+    int robust;                           /* splats keep the |w| sums (default) */
     double *acc;                          /* c = 1: w f, w, |w| f, |w| per pixel */
     double *sum, *wsum;                   /* c > 1: c per pixel, 1 per pixel */
     double *asum, *awsum;                 /* sum |w| f, sum |w| (neg only) */
@@ -24,13 +25,16 @@ struct film {
 int film_init(struct film *fm, int w, int h, int c, const struct smp_filter *f,
               const struct smp_filter_table *tab);
 void film_free(struct film *fm);
-/* A sample at (x, y) in pixels (0..w, 0..h) with c values. */
+/* A sample at (x, y) in pixels (0..w, 0..h) with c values.  With
+ * fm->robust cleared (c = 1 only), splats keep no |w| sums and the
+ * fallback below never applies: for callers whose every pixel receives its
+ * own stratified samples, where sum(w) stays near the filter's integral. */
 void film_splat(struct film *fm, double x, double y, const double *v);
 /* A sample credited to one pixel only, with weight w (filter importance
  * sampling: the filter is already in the sample's density and weight). */
 void film_add(struct film *fm, int px, int py, double w, const double *v);
-/* The image: sum(w f)/sum(w); where sum(w) is not positive against
- * sum(|w|) (negative lobes with too few samples), sum(|w| f)/sum(|w|);
+/* The image: sum(w f)/sum(w); where sum(w) is not above 1/10 of sum(|w|)
+ * (negative lobes with too few samples), sum(|w| f)/sum(|w|);
  * 0 where no sample reached.  Returns how many pixels took the fallback. */
 long film_resolve(const struct film *fm, struct image *out);
 
