@@ -1,4 +1,5 @@
 /* sampgen: make point sets with any sampler of libsampling. */
+#include <errno.h>
 #include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -115,21 +116,24 @@ int main(int argc, char **argv)
     sp.n = start + p.n;
     FILE *fp = cli_output_open(out);
     char err[256];
-    struct ps_writer *w = ps_writer_open(fp, (enum ps_format)fmt, p.dims, p.n, (unsigned)sets,
+    /* What lives until exit is held in file-scope statics: an error exit from
+     * inside the loop then leaves it reachable, not leaked. */
+    static struct ps_writer *w;
+    static double *buf;
+    static smp_sampler *s;
+    w = ps_writer_open(fp, (enum ps_format)fmt, p.dims, p.n, (unsigned)sets,
                                          err, sizeof err);
     if (!w)
         cli_data_error("%s: %s", out ? out : "<stdout>", err);
     enum { CHUNK = 4096 };
-    double *buf = malloc((size_t)CHUNK * p.dims * sizeof *buf);
+    buf = malloc((size_t)CHUNK * p.dims * sizeof *buf);
     if (!buf)
         cli_data_error("out of memory");
     for (uint64_t m = 0; m < sets; m++) {
         sp.seed = p.seed + m;
-        smp_sampler *s;
         int rc = smp_sampler_create(info->name, &sp, &s);
         if (rc == SMP_EFULL) {
             uint64_t got = smp_sampler_count(s);
-            smp_sampler_free(s);
             cli_data_error("%s: placed only %llu of %llu points (radius too large or too few attempts)",
                            info->name, (unsigned long long)got, (unsigned long long)p.n);
         }
@@ -141,15 +145,22 @@ int main(int argc, char **argv)
             if (rc != SMP_OK)
                 cli_data_error("%s: %s", info->name, smp_strerror(rc));
             if (ps_writer_points(w, buf, cnt))
-                cli_data_error("%s: write error", out ? out : "<stdout>");
+                cli_data_error("%s: write error: %s", out ? out : "<stdout>", strerror(errno));
         }
         smp_sampler_free(s);
         if (m + 1 < sets && ps_writer_end_set(w))
-            cli_data_error("%s: write error", out ? out : "<stdout>");
+            cli_data_error("%s: write error: %s", out ? out : "<stdout>", strerror(errno));
     }
     free(buf);
     if (ps_writer_close(w, err, sizeof err))
         cli_data_error("%s: %s", out ? out : "<stdout>", err);
     cli_output_commit(fp);
+    /* A .f64 file has no header: its layout goes beside it, in NAME.f64.dims,
+     * so that every reader knows the dimension and the set size. */
+    if (fmt == PS_F64 && out && strcmp(out, "-") != 0 &&
+        ps_f64_write_sidecar(out, p.dims, p.n, (unsigned)sets, err, sizeof err)) {
+        remove(out);
+        cli_data_error("%s", err);
+    }
     return 0;
 }
