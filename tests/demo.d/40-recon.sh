@@ -1,10 +1,12 @@
 # recon: images of scenes from samples, with their error (RMSE, PSNR).
 echo "== recon: the lecture notes' texture example, exact (256 spp) against 1 and 4 spp"
 recon -r 512x512 --scene checker --sampler sobol --spp 16 -f gaussian -o "$OUT/texture.exr"
-for spp in 1 4; do
-    echo "-- $spp sample(s) per pixel (sobol, per-pixel rotated), box filter:"
-    recon -r 128x128 --scene image:"$OUT/texture.exr" -f box --sampler sobol --spp $spp \
-        --ref-spp 256 -o "$OUT/texture-${spp}spp.png"
+for s in jitter bestcandidate; do
+    for spp in 1 4; do
+        echo "-- $s, $spp sample(s) per pixel, box filter:"
+        recon -r 128x128 --scene image:"$OUT/texture.exr" -f box --sampler $s --spp $spp \
+            --ref-spp 256 -o "$OUT/texture-$s-${spp}spp.png"
+    done
 done
 echo "== recon: sampgen's points through a Lanczos filter, the zone plate"
 sampgen -s halton -n 65536 -d 2 | recon -r 128x128 -f lanczos --ref-spp 64 -o "$OUT/zoneplate.png"
