@@ -30,7 +30,7 @@ run() {   # label, recon args...
     run "gaussian r=1.5, table" -f gaussian --table 1e-6
     run "lanczos r=3, table" -f lanczos --table 1e-6
     echo
-    echo "The target of the issue is the first row under 3 s on one core; compare its user time with that (the machine's speed at the time is the calibration line below).  Per sample: about 115 ns of CPU here, of which the splat of 16 pixels with four sums each is about 85, the zone plate 33, the sampler and the loop the rest."
+    echo "The target of the issue is the first row under 3 s on one core; compare its user time with that (the machine's speed at the time is the calibration line below).  In recon the splat keeps two sums per pixel (every pixel has 16 stratified samples of its own, see recon(1)); the splat line below keeps the four of the guarded path."
     echo
     echo "Costs of the parts (bench_recon; the calibration line tells the machine's speed at the time: about 2.5 ns on an idle 3 GHz core):"
     echo
