@@ -127,6 +127,16 @@ static void end_to_end(void **state)
     assert_memory_equal(da, db, la);
     free(da);
     free(db);
+    /* The same from a pipe (a renderer's samples on standard input). */
+    assert_int_equal(run_tool(out, err, "cat '%s' | recon -r 16x16 --values -o '%s.pipe.png'", vals, b), 0);
+    char piped[700];
+    snprintf(piped, sizeof piped, "%s.pipe.png", b);
+    db = slurp(piped, &lb);
+    da = slurp(a, &la);
+    assert_int_equal(la, lb);
+    assert_memory_equal(da, db, la);
+    free(da);
+    free(db);
     /* The PNG reads back as 0.25 to 8-bit sRGB precision. */
     struct image im;
     char e[256];

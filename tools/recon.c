@@ -132,50 +132,46 @@ static double now(void)
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-/* Every point of every set, splatted; values from the scene or carried. */
-static uint64_t splat_points(const struct options *o, const struct scene *sc, struct film *fm)
+/* The points of FILE (or stdin), read once: positions range-checked by the
+ * reader (file:line) unless they carry values, whose own range is free. */
+static void read_points(const struct options *o, struct ps_list *list)
 {
     char err[512];
-    struct ps_list list = {0};
     struct ps_read_opts ro = { .lo = 0.0, .hi = 1.0, .hi_open = 1, .check_range = !o->values };
-    const char *path = o->input ? o->input : "-";
-    if (ps_read(path, &ro, &list, err, sizeof err))
+    if (ps_read(o->input ? o->input : "-", &ro, list, err, sizeof err))
         cli_data_error("%s", err);
+}
+
+/* Every point of every set, splatted; values from the scene or carried. */
+static uint64_t splat_points(const struct options *o, const struct ps_list *list,
+                             const struct scene *sc, struct film *fm)
+{
+    const char *path = o->input ? o->input : "-";
     uint64_t n = 0;
     unsigned need = o->values ? 2 + (unsigned)fm->c : sc->kind->dims;
-    for (size_t s = 0; s < list.count; s++) {
-        const struct ps_set *set = &list.sets[s];
-        if (set->d < need) {
-            unsigned d = set->d;
-            ps_list_free(&list);
-            cli_data_error("%s: %u coordinates per point, %s needs %u", path, d,
+    for (size_t s = 0; s < list->count; s++) {
+        const struct ps_set *set = &list->sets[s];
+        if (set->d < need)
+            cli_data_error("%s: %u coordinates per point, %s needs %u", path, set->d,
                            o->values ? "--values" : sc->kind->name, need);
-        }
         for (size_t i = 0; i < set->n; i++, n++) {
             const double *x = set->x + i * set->d;
-            if (!(x[0] >= 0.0 && x[0] < 1.0 && x[1] >= 0.0 && x[1] < 1.0)) {
-                ps_list_free(&list);
+            if (!(x[0] >= 0.0 && x[0] < 1.0 && x[1] >= 0.0 && x[1] < 1.0))
                 cli_data_error("%s: point %zu of set %zu: position outside [0,1)", path, i + 1, s + 1);
-            }
             double v = o->values ? 0.0 : scene_eval(sc, x);
             film_splat(fm, x[0] * fm->w, x[1] * fm->h, o->values ? x + 2 : &v);
         }
     }
-    ps_list_free(&list);
     return n;
 }
 
 /* The number of values --values points carry: from the first set. */
-static int value_channels(const char *path)
+static int value_channels(const struct options *o, const struct ps_list *list)
 {
-    char err[512];
-    struct ps_list list = {0};
-    if (ps_read(path, NULL, &list, err, sizeof err))
-        cli_data_error("%s", err);
-    int c = list.count ? (int)list.sets[0].d - 2 : 1;
-    ps_list_free(&list);
+    int c = list->count ? (int)list->sets[0].d - 2 : 1;
     if (c != 1 && c != 3 && c != 4)
-        cli_data_error("%s: --values points carry 1, 3 or 4 values after x y, not %d", path, c);
+        cli_data_error("%s: --values points carry 1, 3 or 4 values after x y, not %d",
+                       o->input ? o->input : "-", c);
     return c;
 }
 
@@ -200,6 +196,7 @@ struct run {
     struct smp_filter filter;
     struct smp_filter_table table;
     struct scene scene;
+    struct ps_list points;       /* without --sampler */
     int have_scene, channels;
 };
 
@@ -249,7 +246,7 @@ static uint64_t render_main(struct run *r, struct image *im, int adaptive, unsig
         smp_filter_sampler_free(fis);
         pixel_sampler_free(&ps);
     } else {
-        n = splat_points(&r->o, &r->scene, &fm);
+        n = splat_points(&r->o, &r->points, &r->scene, &fm);
     }
     resolve(&fm, im);
     film_free(&fm);
@@ -295,9 +292,9 @@ static void setup(struct run *r)
         if (rc != SMP_OK)
             cli_usage_error("--table %g: %s", r->o.table, smp_strerror(rc));
     }
-    r->channels = r->o.values ? value_channels(r->o.input ? r->o.input : "-") : 1;
-    if (r->o.values && !r->o.input && r->o.ref_spp)
-        cli_usage_error("--values from stdin cannot be read twice; give FILE");
+    if (!r->o.sampler)
+        read_points(&r->o, &r->points);
+    r->channels = r->o.values ? value_channels(&r->o, &r->points) : 1;
     r->have_scene = !r->o.values || r->o.ref_spp;
     if (r->have_scene) {
         const char *s = r->o.scene ? r->o.scene : "zoneplate";
@@ -319,8 +316,6 @@ int main(int argc, char **argv)
     r.o = (struct options){ .filter = "mitchell", .w = 512, .h = 512, .seed = 1 };
     parse_options(argc, argv, &r.o);
     check_options(&r.o);
-    if (r.o.values && r.o.input && !strcmp(r.o.input, "-"))
-        cli_usage_error("--values reads FILE (twice), not stdin");
     setup(&r);
 
     struct image im = {0}, ref = {0};
@@ -354,5 +349,6 @@ int main(int argc, char **argv)
     if (r.have_scene)
         scene_free(&r.scene);
     smp_filter_table_free(&r.table);
+    ps_list_free(&r.points);
     return 0;
 }
