@@ -79,7 +79,8 @@ static void usage_errors_exit_2_with_one_line(void **state)
     const char *bad[] = {
         "-r 1", "-r abc", "-r", "--frobnicate", "-o x.txt", "--dims 1,2,3,4", "--dims a",
         "--dims 1,", "--tol 1", "--fmax -1", "-j 999", "--image a.png GRID", "--dims 0 -o x.exr GRID",
-        "--anisotropy -o x.exr GRID", "--filter box", "GRID.unknownext", "--image x.exr -r 64",
+        "--anisotropy -o x.exr GRID", "--filter nosuch", "--filter box GRID", "--filter box --nodc",
+        "--filter box:radius=-1", "GRID.unknownext", "--image x.exr -r 64",
     };
     for (size_t k = 0; k < sizeof bad / sizeof *bad; k++) {
         char cmd[1200];
@@ -331,6 +332,41 @@ static void every_point_format_reads_alike(void **state)
     free(first);
 }
 
+static double sinc(double x)
+{
+    return x == 0 ? 1 : sin(3.14159265358979323846 * x) / (3.14159265358979323846 * x);
+}
+
+/* --filter: the unit box's response is sinc(f), the tent's of radius 1
+ * sinc(f)^2 (closed forms); the picture holds H(u) H(v). */
+static void filter_responses(void **state)
+{
+    (void)state;
+    double f[256], p[256], a[256];
+    assert_int_equal(run_tool(out, err, "spectrum --filter box --fmax 3 -r 121 --anisotropy"), 0);
+    assert_int_equal(read_columns(f, p, a, 256), 61);
+    for (int r = 0; r <= 60; r++) {
+        assert_close(f[r], r * 0.05, 1e-15);
+        assert_close(p[r], sinc(f[r]), 1e-12);
+    }
+    assert_int_equal(run_tool(out, err, "spectrum --filter tent:radius=1 --fmax 2 -r 81"), 0);
+    assert_int_equal(read_columns(f, p, NULL, 256), 41);
+    for (int r = 0; r <= 40; r++)
+        assert_close(p[r], sinc(f[r]) * sinc(f[r]), 1e-12);
+    char exr[600], msg[512];
+    snprintf(exr, sizeof exr, "%s/box.exr", dir);
+    assert_int_equal(run_tool(out, err, "spectrum --filter box --fmax 2 -r 41 -o '%s'", exr), 0);
+    struct image im;
+    assert_int_equal(image_read(exr, &im, msg, sizeof msg), 0);
+    assert_int_equal(im.w, 41);
+    for (int row = 0; row < 41; row++)
+        for (int col = 0; col < 41; col++) {
+            double u = (col - 20) * 0.1, v = (40 - row - 20) * 0.1;
+            assert_close(im.px[row * 41 + col], sinc(u) * sinc(v), 1e-6);
+        }
+    image_free(&im);
+}
+
 static void help_and_version(void **state)
 {
     (void)state;
@@ -353,6 +389,7 @@ int main(void)
         cmocka_unit_test(picture_outputs),
         cmocka_unit_test(image_spectrum_of_a_cosine),
         cmocka_unit_test(every_point_format_reads_alike),
+        cmocka_unit_test(filter_responses),
         cmocka_unit_test(help_and_version),
     };
     return cmocka_run_group_tests(tests, setup, teardown);

@@ -11,15 +11,17 @@
 
 #include "sampling.h"
 #include "cli.h"
+#include "filter_spec.h"
 #include "imageio.h"
 #include "pointio.h"
 
 static const char usage_text[] =
 "usage: spectrum [-r RES] [--fmax F] [--dims I[,J[,K]]] [--nodc] [-o OUT.exr|OUT.png]\n"
 "                [--radial FILE|-] [--anisotropy] [--normalize] [--tol T] [-j THREADS]\n"
-"                [--image IMG] [FILE...]\n"
+"                [--image IMG] [--filter NAME[:k=v,...]] [FILE...]\n"
 "The power spectrum (periodogram) of the point sets in FILE... (all sets of all\n"
-"files averaged; standard input when none), or of the image IMG: -o writes the\n"
+"files averaged; standard input when none), of the image IMG, or the frequency\n"
+"response of a reconstruction filter (as recon -f takes it): -o writes the\n"
 "2-D spectrum with DC in the centre (.exr raw power, .png tone mapped),\n"
 "--radial the columns 'frequency power [anisotropy_dB]'.  Default -r: about\n"
 "10 N^(1/dims) frequencies across; default output: --radial -.  See spectrum(1).\n";
@@ -32,7 +34,7 @@ struct opts {
     int nodc, anisotropy, normalize, quiet;
     double tol;             /* > 0: NUFFT */
     unsigned threads;
-    const char *out, *radial, *image;
+    const char *out, *radial, *image, *filter;
 };
 
 /* The averaged spectrum: res^dim values, frequency step, sets, N. */
@@ -96,7 +98,7 @@ static void parse_args(int argc, char **argv, struct opts *o)
         case OPT_IMAGE: o->image = optarg; break;
         case OPT_NORMALIZE: o->normalize = 1; break;
         case OPT_TOL: o->tol = cli_opt_double("--tol", optarg); break;
-        case OPT_FILTER: cli_usage_error("--filter: not available in this build (see spectrum(1))");
+        case OPT_FILTER: o->filter = optarg; break;
         case 'h': fputs(usage_text, stdout); exit(0);
         case OPT_VERSION: printf("spectrum (libsampling) %s\n", SMP_VERSION); exit(0);
         case ':': cli_usage_error("option '%s' needs a value (see spectrum --help)", argv[optind - 1]);
@@ -119,6 +121,10 @@ static void check_args(const struct opts *o, int nfiles)
         cli_usage_error("-o: '%s': the spectrum is written as .exr or .png", o->out);
     if (o->image && nfiles)
         cli_usage_error("--image takes no point-set files");
+    if (o->filter && (o->image || nfiles))
+        cli_usage_error("--filter takes no point-set files and no --image");
+    if (o->filter && (o->ndims || o->tol || o->normalize || o->nodc))
+        cli_usage_error("--dims, --tol, --normalize and --nodc apply to point sets, not to --filter");
     if (o->image && (o->ndims || o->res || o->fmax || o->tol || o->normalize))
         cli_usage_error("--dims, -r, --fmax, --tol and --normalize apply to point sets, not to --image");
     if (o->out && o->ndims && o->ndims != 2)
@@ -313,6 +319,62 @@ static void image_spectrum(const struct opts *o, struct spectrum *sp)
     image_free(&im);
 }
 
+/* ---- Filters ------------------------------------------------------------- */
+
+/* The response normalised to 1 at DC (the kernel's integral), its real part:
+ * the kernels are even, so the imaginary part is rounding. */
+static double filter_h(const struct smp_filter *f, double u, double v, double dc)
+{
+    double r[2];
+    smp_filter_response2(f, u, v, r);
+    return r[0] / dc;
+}
+
+/* The 2-D response H(u, v) on the window (1-D responses multiplied for
+ * separable filters, the Hankel transform for radial ones), kept signed in
+ * sp->power; the power |H|^2 for the anisotropy in sq. */
+static void filter_spectrum(const struct opts *o, struct spectrum *sp, double **sq)
+{
+    struct smp_filter f;
+    char err[512];
+    if (filter_from_spec(o->filter, &f, err, sizeof err))
+        cli_usage_error("--filter: %s", err);
+    unsigned res = o->res ? o->res : 257;
+    double fmax = o->fmax ? o->fmax : 2.0;
+    double dc = filter_h(&f, 0, 0, 1.0);
+    if (!(fabs(dc) > 0))
+        cli_usage_error("--filter: '%s' integrates to 0: no response to normalise", o->filter);
+    sp->dim = 2;
+    sp->res = sp->w = sp->h = res;
+    sp->step = fmax / (double)(res / 2);
+    sp->sets = sp->n = 1;
+    size_t cells = (size_t)res * res;
+    sp->power = malloc(cells * sizeof *sp->power);
+    *sq = malloc(cells * sizeof **sq);
+    double *axis = malloc(res * sizeof *axis);
+    if (!sp->power || !*sq || !axis)
+        cli_data_error("out of memory");
+    for (unsigned a = 0; a < res; a++)
+        axis[a] = filter_h(&f, ((double)a - (double)(res / 2)) * sp->step, 0, dc) + 0.0;
+    /* radial kernels: H depends on (|u|, |v|) unordered only -- an eighth */
+    size_t c = res / 2, nc = c + 1;
+    double *oct = f.shape == SMP_FILTER_SEPARABLE ? NULL : malloc(nc * nc * sizeof *oct);
+    for (size_t i = 0; oct && i < nc; i++)
+        for (size_t j = 0; j <= i; j++)
+            oct[i * nc + j] = filter_h(&f, (double)i * sp->step, (double)j * sp->step, dc) + 0.0;
+    if (f.shape != SMP_FILTER_SEPARABLE && !oct)
+        cli_data_error("out of memory");
+    for (unsigned b = 0; b < res; b++)
+        for (unsigned a = 0; a < res; a++) {
+            size_t i = (size_t)labs((long)a - (long)c), j = (size_t)labs((long)b - (long)c);
+            double h = oct ? (i >= j ? oct[i * nc + j] : oct[j * nc + i]) : axis[a] * axis[b];
+            sp->power[(size_t)b * res + a] = h;
+            (*sq)[(size_t)b * res + a] = h * h;
+        }
+    free(oct);
+    free(axis);
+}
+
 /* ---- Outputs ------------------------------------------------------------- */
 
 /* Display value of a power for the PNG: P / (1 + P) as the sRGB-encoded grey
@@ -335,7 +397,10 @@ static FILE *write_picture(const struct opts *o, const struct spectrum *sp)
         for (unsigned a = 0; a < sp->w; a++) {
             /* top row: the highest y frequency */
             double p = sp->power[(size_t)(sp->h - 1 - b) * sp->w + a];
-            im.px[(size_t)b * sp->w + a] = png ? tone(p) : (float)p;
+            if (o->filter)   /* |H| as grey, clamped by image_write */
+                im.px[(size_t)b * sp->w + a] = png ? (float)fabs(p) : (float)p;
+            else
+                im.px[(size_t)b * sp->w + a] = png ? tone(p) : (float)p;
         }
     FILE *fp = cli_output_open(o->out);
     char err[512];
@@ -345,19 +410,23 @@ static FILE *write_picture(const struct opts *o, const struct spectrum *sp)
     return fp;
 }
 
-static FILE *write_radial(const struct opts *o, const struct spectrum *sp)
+/* Filters: the response along the u axis (signed, the seed's curve) and the
+ * anisotropy of |H|^2 over each ring; point sets and images: ring means. */
+static FILE *write_radial(const struct opts *o, const struct spectrum *sp, const double *sq)
 {
     size_t nr = sp->res / 2 + 1;
     double *mean = malloc(nr * sizeof *mean), *anis = malloc(nr * sizeof *anis);
     if (!mean || !anis)
         cli_data_error("out of memory");
-    int rc = smp_spectrum_radial(sp->power, sp->res, sp->dim, nr, mean, anis, NULL);
+    int rc = smp_spectrum_radial(sq ? sq : sp->power, sp->res, sp->dim, nr, mean, anis, NULL);
     if (rc != SMP_OK)
         cli_data_error("radial average: %s", smp_strerror(rc));
+    for (size_t r = 0; sq && r < nr; r++)
+        mean[r] = sp->power[(size_t)(sp->res / 2) * sp->res + sp->res / 2 + r];
     /* PSA's frequency unit: N^(1/D), the mean spacing's inverse (sqrt(N) in 2-D) */
     double unit = o->normalize ? sp->step / pow((double)sp->n, 1.0 / sp->dim) : sp->step;
     FILE *fp = cli_output_open(o->radial);
-    fprintf(fp, "# frequency%s power%s\n", o->normalize ? "/N^(1/D)" : "",
+    fprintf(fp, "# frequency%s %s%s\n", o->normalize ? "/N^(1/D)" : "", sq ? "response" : "power",
             o->anisotropy ? " anisotropy_dB" : "");
     for (size_t r = 0; r < nr; r++) {
         char f[32], p[32], a[32];
@@ -388,7 +457,10 @@ int main(int argc, char **argv)
     if (!o.out && !o.radial)
         o.radial = "-";
     struct spectrum sp = {0};
-    if (o.image)
+    double *sq = NULL;
+    if (o.filter)
+        filter_spectrum(&o, &sp, &sq);
+    else if (o.image)
         image_spectrum(&o, &sp);
     else
         point_spectrum(&o, nfiles, argv + optind, &sp);
@@ -396,11 +468,12 @@ int main(int argc, char **argv)
         cli_data_error("%s: --radial needs a square image (%ux%u)", o.image, sp.w, sp.h);
     /* both outputs written in full before either is renamed into place */
     FILE *pic = o.out ? write_picture(&o, &sp) : NULL;
-    FILE *rad = o.radial ? write_radial(&o, &sp) : NULL;
+    FILE *rad = o.radial ? write_radial(&o, &sp, sq) : NULL;
     if (pic)
         cli_output_commit(pic);
     if (rad)
         cli_output_commit(rad);
     free(sp.power);
+    free(sq);
     return 0;
 }
