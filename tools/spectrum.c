@@ -393,6 +393,16 @@ static FILE *write_picture(const struct opts *o, const struct spectrum *sp)
         cli_data_error("%s: out of memory", o->out);
     char ext[16];
     int png = !strcmp(cli_extension(o->out, ext, sizeof ext), "png");
+    /* images: power relative to its mean away from DC, so mid grey is the
+     * average (point sets are already in those units: white noise is 1) */
+    double scale = 1;
+    if (o->image) {
+        double s = 0;
+        size_t total = (size_t)sp->w * sp->h, dc = (size_t)(sp->h / 2) * sp->w + sp->w / 2;
+        for (size_t i = 0; i < total; i++)
+            s += i == dc ? 0 : sp->power[i];
+        scale = total > 1 && s > 0 ? (double)(total - 1) / s : 1;
+    }
     for (unsigned b = 0; b < sp->h; b++)
         for (unsigned a = 0; a < sp->w; a++) {
             /* top row: the highest y frequency */
@@ -400,7 +410,7 @@ static FILE *write_picture(const struct opts *o, const struct spectrum *sp)
             if (o->filter)   /* |H| as grey, clamped by image_write */
                 im.px[(size_t)b * sp->w + a] = png ? (float)fabs(p) : (float)p;
             else
-                im.px[(size_t)b * sp->w + a] = png ? tone(p) : (float)p;
+                im.px[(size_t)b * sp->w + a] = png ? tone(p * scale) : (float)p;
         }
     FILE *fp = cli_output_open(o->out);
     char err[512];
