@@ -111,5 +111,6 @@ int smp_sampler_fill(const smp_sampler *s, uint64_t start, uint64_t count, doubl
 #endif
 
 #include "sampling/sequence.h"
+#include "sampling/discrepancy.h"
 
 #endif

@@ -1,0 +1,116 @@
+/* How good are the samples: exact star discrepancy, the L2 family of
+ * discrepancies and geometric measures of point sets in [0,1]^d.
+ * Included by <sampling.h>.  Point sets are point-major: x[i*d + k] is
+ * coordinate k of point i.  See smp_discrepancy(3). */
+#ifndef SAMPLING_DISCREPANCY_H
+#define SAMPLING_DISCREPANCY_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* A caller-supplied "parallel for", so that the library stays thread-free:
+ * run() must call task(arg, k) exactly once for every k in [0, count), in any
+ * order and on any threads, and return when every call has finished.  The
+ * library reduces the tasks' results in a fixed order: the same bits for any
+ * number of threads.  A NULL struct smp_parallel means "one thread". */
+struct smp_parallel {
+    void (*run)(void *ctx, size_t count, void (*task)(void *arg, size_t k), void *arg);
+    void *ctx;
+};
+
+/* Progress and cancellation for long computations: report() is called now and
+ * then with the fraction done (0..1); a nonzero return stops the work, which
+ * then returns SMP_ERANGE.  NULL: no reports, never stopped. */
+struct smp_progress {
+    int (*report)(void *ctx, double fraction);
+    void *ctx;
+};
+
+/* ---- The L2 family ------------------------------------------------------- */
+enum smp_l2_kind {
+    SMP_L2_STAR = 0,      /* Warnock's L2-star discrepancy (anchored boxes) */
+    SMP_L2_CENTERED,      /* Hickernell's centred L2 discrepancy */
+    SMP_L2_WRAP,          /* Hickernell's wrap-around L2 discrepancy */
+    SMP_L2_MIXTURE,       /* Zhou, Fang and Ning's mixture discrepancy */
+    SMP_L2_SYMMETRIC,     /* Hickernell's symmetric L2 discrepancy */
+    SMP_L2_GENERALIZED,   /* Hickernell's generalised (modified) L2-star: every projection */
+    SMP_L2_UNANCHORED,    /* L2 discrepancy over all boxes [a,b) */
+    SMP_L2_DIAPHONY,      /* Zinterhof's diaphony, normalised to [0,1] */
+    SMP_L2_KIND_COUNT
+};
+
+/* Name <-> kind, for command lines ("l2star", "cd", "wd", "md", "sd", "gl2",
+ * "ul2", "diaphony"); NULL / -1 when unknown. */
+const char *smp_l2_name(enum smp_l2_kind kind);
+int smp_l2_from_name(const char *name);
+
+enum smp_l2_algorithm {
+    SMP_L2_AUTO = 0,      /* the faster of the two where both apply */
+    SMP_L2_PAIRS,         /* the O(N^2 d) pair sum, blocked and symmetric */
+    SMP_L2_SWEEP          /* O(N log N) sort + Fenwick sweep (d <= 2, max/min kernels) */
+};
+
+/* Flags reported by smp_l2_discrepancy(). */
+#define SMP_L2_CLAMPED  1u   /* the computed square was below zero by rounding: clamped to 0 */
+#define SMP_L2_USED_SWEEP 2u /* the sweep algorithm was used */
+
+/* The square of the discrepancy `kind` of the n points x (d coordinates each,
+ * in [0,1]) in *squared (take sqrt() for the discrepancy itself), computed with
+ * double-double sums and compensated per-pair products.  par may be NULL.
+ * Returns SMP_OK, SMP_EINVAL (n or d zero, unknown kind, a sweep asked where it
+ * does not apply), SMP_ENOMEM. */
+int smp_l2_discrepancy(enum smp_l2_kind kind, const double *x, size_t n, unsigned d,
+                       enum smp_l2_algorithm algo, const struct smp_parallel *par,
+                       double *squared, unsigned *flags);
+
+/* Whether SMP_L2_SWEEP applies to kind in d dimensions. */
+int smp_l2_sweep_applies(enum smp_l2_kind kind, unsigned d);
+
+/* ---- Star discrepancy ---------------------------------------------------- */
+/* The exact star discrepancy D*_N: the supremum over anchored boxes [0,q) and
+ * [0,q] of |volume - fraction of points inside|.  d = 1: closed form after
+ * sorting; d = 2: a kinetic-segment-tree sweep in O(N log^2 N); d >= 3: the
+ * sweep of the last dimension over a recursive problem, O(N^(d-1) log^2 N).
+ * progress may be NULL.  Returns SMP_OK, SMP_EINVAL, SMP_ENOMEM, SMP_ERANGE
+ * (stopped by progress). */
+int smp_star_discrepancy(const double *x, size_t n, unsigned d,
+                         const struct smp_progress *progress, double *value);
+
+/* A rough count of elementary steps smp_star_discrepancy() takes (to decide up
+ * front between the exact value and bounds). */
+double smp_star_cost(size_t n, unsigned d);
+
+/* Rigorous bounds lower <= D*_N <= upper.  The lower bound is the discrepancy
+ * of the best box found by threshold accepting over critical boxes (after
+ * Gnewuch, Wahlstrom and Winzen 2012), iterations steps from seed; the upper
+ * bound comes from bracketing every box between two boxes of a uniform grid of
+ * cells per side (Thiemard's bracketing idea with a uniform bracketing cover).
+ * Returns SMP_OK, SMP_EINVAL, SMP_ENOMEM. */
+int smp_star_bounds(const double *x, size_t n, unsigned d, uint64_t iterations,
+                    uint64_t seed, unsigned cells, double *lower, double *upper);
+
+/* The extreme (unanchored) discrepancy: the supremum over all boxes [a,b),
+ * [a,b] in [0,1]^d of |volume - fraction inside|.  d = 1 exact in O(N log N);
+ * d = 2 exact in O(N^3).  Other d: SMP_ENOTSUP. */
+int smp_extreme_discrepancy(const double *x, size_t n, unsigned d, double *value);
+
+/* ---- Geometric measures -------------------------------------------------- */
+/* The smallest distance between two of the n points (Euclidean, or on the
+ * unit torus when torus is set), by a k-d tree in O(N log N).  n >= 2. */
+int smp_min_distance(const double *x, size_t n, unsigned d, int torus, double *dist);
+/* The mean over points of the distance to the nearest other point. */
+int smp_mean_nn_distance(const double *x, size_t n, unsigned d, int torus, double *mean);
+/* The spacing of the densest packing of n points in the unit torus in 2-D
+ * (hexagonal): sqrt(2 / (sqrt(3) n)); mindist divided by it is PSA's
+ * normalised minimum distance. */
+double smp_hex_spacing(size_t n);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

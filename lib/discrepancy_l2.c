@@ -1,0 +1,205 @@
+/* The L2 family of discrepancies: names, the constant and one-point terms,
+ * and the choice between the pair sum and the sweep.  Every measure is
+ *   D^2 = scale * (c0 - (2/N) sum_i prod_k g1(x_ik) + (1/N^2) sum_ij prod_k k1(x_ik, x_jk))
+ * (Warnock 1972 for L2-star; Hickernell 1998 for centred, wrap-around,
+ * symmetric and modified; Zhou, Fang and Ning 2013 for mixture; Zinterhof 1976
+ * and Hellekalek's normalisation for diaphony).  The terms are O(1) and cancel
+ * to D^2, which is tiny for good sets, so every sum here is a double-double. */
+#include "discrepancy_l2_impl.h"
+
+#include <math.h>
+#include <string.h>
+
+static const char *const l2_names[SMP_L2_KIND_COUNT] = {
+    "l2star", "cd", "wd", "md", "sd", "gl2", "ul2", "diaphony",
+};
+
+const char *smp_l2_name(enum smp_l2_kind kind)
+{
+    return (unsigned)kind < SMP_L2_KIND_COUNT ? l2_names[kind] : NULL;
+}
+
+int smp_l2_from_name(const char *name)
+{
+    for (int k = 0; k < SMP_L2_KIND_COUNT; k++)
+        if (name && strcmp(name, l2_names[k]) == 0)
+            return k;
+    return -1;
+}
+
+int smp_l2_sweep_applies(enum smp_l2_kind kind, unsigned d)
+{
+    return d >= 1 && d <= 2 &&
+           (kind == SMP_L2_STAR || kind == SMP_L2_GENERALIZED || kind == SMP_L2_UNANCHORED);
+}
+
+static smp_dd pi_squared(void)
+{
+    const smp_dd pi = {3.141592653589793, 1.2246467991473532e-16};
+    return smp_dd_mul(pi, pi);
+}
+
+/* One-point factor g1(v) = a0 + a1 v + a2 v^2, v = x or |x - 1/2|. */
+struct g1_poly { int centred; double a0p, a0q, a1, a2; };
+
+static const struct g1_poly g1_table[SMP_L2_KIND_COUNT] = {
+    [SMP_L2_STAR]        = {0, 1, 2, 0, -0.5},      /* (1 - x^2)/2 */
+    [SMP_L2_CENTERED]    = {1, 1, 1, 0.5, -0.5},    /* 1 + u/2 - u^2/2 */
+    [SMP_L2_WRAP]        = {0, 4, 3, 0, 0},         /* 4/3 */
+    [SMP_L2_MIXTURE]     = {1, 5, 3, -0.25, -0.25}, /* 5/3 - u/4 - u^2/4 */
+    [SMP_L2_SYMMETRIC]   = {0, 1, 1, 2, -2},        /* 1 + 2x - 2x^2 */
+    [SMP_L2_GENERALIZED] = {0, 3, 2, 0, -0.5},      /* (3 - x^2)/2 */
+    [SMP_L2_UNANCHORED]  = {0, 0, 1, 0.5, -0.5},    /* x(1 - x)/2 */
+    [SMP_L2_DIAPHONY]    = {0, 1, 1, 0, 0},         /* 1 */
+};
+
+/* |x - 1/2| exactly, as a double-double. */
+static smp_dd centred_abs(double x)
+{
+    smp_dd u;
+    u.hi = smp_two_sum(x, -0.5, &u.lo);
+    return u.hi < 0 ? smp_dd_neg(u) : u;
+}
+
+static smp_dd g1_value(const struct g1_poly *g, double x)
+{
+    smp_dd v = g->centred ? centred_abs(x) : smp_dd_make(x);
+    smp_dd r = smp_dd_mul_d(smp_dd_mul(v, v), g->a2);
+    r = smp_dd_add(r, smp_dd_mul_d(v, g->a1));
+    return smp_dd_add(r, smp_dd_ratio(g->a0p, g->a0q));
+}
+
+/* sum_i prod_k g1(x_ik). */
+static smp_dd one_point_sum(enum smp_l2_kind kind, const double *x, size_t n, unsigned d)
+{
+    const struct g1_poly *g = &g1_table[kind];
+    smp_dd s = smp_dd_make(0);
+    for (size_t i = 0; i < n; i++) {
+        smp_dd p = smp_dd_make(1);
+        for (unsigned k = 0; k < d; k++)
+            p = smp_dd_mul(p, g1_value(g, x[i * d + k]));
+        s = smp_dd_add(s, p);
+    }
+    return s;
+}
+
+smp_dd smp_l2_diag_factor(enum smp_l2_kind kind, double a)
+{
+    smp_dd one_minus = {0, 0};
+    one_minus.hi = smp_fast_two_sum(1.0, -a, &one_minus.lo);
+    switch (kind) {
+    case SMP_L2_STAR: return one_minus;
+    case SMP_L2_GENERALIZED: return smp_dd_add_d(one_minus, 1.0);
+    case SMP_L2_UNANCHORED: return smp_dd_mul_d(one_minus, a);
+    case SMP_L2_CENTERED: return smp_dd_add_d(centred_abs(a), 1.0);
+    case SMP_L2_MIXTURE:
+        return smp_dd_add(smp_dd_ratio(15, 8), smp_dd_mul_d(centred_abs(a), -0.5));
+    case SMP_L2_WRAP: return smp_dd_make(1.5);
+    case SMP_L2_SYMMETRIC: return smp_dd_make(2.0);
+    case SMP_L2_DIAPHONY: /* 1 + 2 pi^2 B2(0) = 1 + pi^2/3 */
+        return smp_dd_add_d(smp_dd_div(pi_squared(), smp_dd_make(3)), 1.0);
+    default: return smp_dd_make(0);
+    }
+}
+
+static smp_dd diagonal_sum(enum smp_l2_kind kind, const double *x, size_t n, unsigned d)
+{
+    smp_dd s = smp_dd_make(0);
+    for (size_t i = 0; i < n; i++) {
+        smp_dd p = smp_dd_make(1);
+        for (unsigned k = 0; k < d; k++)
+            p = smp_dd_mul(p, smp_l2_diag_factor(kind, x[i * d + k]));
+        s = smp_dd_add(s, p);
+    }
+    return s;
+}
+
+/* c0 = integral of K over both arguments: the mean of the kernel. */
+static smp_dd constant_term(enum smp_l2_kind kind, unsigned d)
+{
+    static const double ratio[SMP_L2_KIND_COUNT][2] = {
+        [SMP_L2_STAR] = {1, 3}, [SMP_L2_CENTERED] = {13, 12}, [SMP_L2_WRAP] = {4, 3},
+        [SMP_L2_MIXTURE] = {19, 12}, [SMP_L2_SYMMETRIC] = {4, 3},
+        [SMP_L2_GENERALIZED] = {4, 3}, [SMP_L2_UNANCHORED] = {1, 12}, [SMP_L2_DIAPHONY] = {1, 1},
+    };
+    return smp_dd_pow(smp_dd_ratio(ratio[kind][0], ratio[kind][1]), d);
+}
+
+/* Diaphony's normalisation 1 / ((1 + pi^2/3)^d - 1); 1 for the others. */
+static smp_dd scale_factor(enum smp_l2_kind kind, unsigned d)
+{
+    if (kind != SMP_L2_DIAPHONY)
+        return smp_dd_make(1);
+    smp_dd base = smp_dd_add_d(smp_dd_div(pi_squared(), smp_dd_make(3)), 1.0);
+    return smp_dd_div(smp_dd_make(1), smp_dd_add_d(smp_dd_pow(base, d), -1.0));
+}
+
+static int use_sweep(enum smp_l2_kind kind, size_t n, unsigned d, enum smp_l2_algorithm algo)
+{
+    if (algo == SMP_L2_PAIRS)
+        return 0;
+    /* Measured: the sweep wins from a few dozen points on. */
+    return smp_l2_sweep_applies(kind, d) && (algo == SMP_L2_SWEEP || n >= 32);
+}
+
+/* D^2 from the three parts, in double-double. */
+static smp_dd assemble(enum smp_l2_kind kind, const double *x, size_t n, unsigned d, smp_dd off)
+{
+    smp_dd nn = smp_dd_make((double)n);
+    smp_dd pair = smp_dd_add(diagonal_sum(kind, x, n, d), smp_dd_mul_d(off, 2.0));
+    smp_dd pair_mean = smp_dd_div(smp_dd_div(pair, nn), nn);
+    smp_dd one_mean = smp_dd_mul_d(smp_dd_div(one_point_sum(kind, x, n, d), nn), 2.0);
+    smp_dd r = smp_dd_add(smp_dd_add(constant_term(kind, d), smp_dd_neg(one_mean)), pair_mean);
+    return smp_dd_mul(r, scale_factor(kind, d));
+}
+
+/* The pair sum: first with plain double products where that pass exists.
+ * Each term is then off by at most (2d + 2) u relative (u = 2^-53), and the
+ * errors of different pairs are independent and of mean zero, so their sum
+ * has standard deviation at most (2d + 2) u sqrt(sum of squared terms)
+ * (Higham and Mary 2019, "A new approach to probabilistic rounding error
+ * analysis").  The plain result is kept when ten of those deviations are
+ * below 1e-13 of the D^2 it gives; otherwise the pair sum is recomputed with
+ * compensated products, whose error is below 2^-100 per term. */
+static int pair_sum(enum smp_l2_kind kind, const double *x, size_t n, unsigned d,
+                    const struct smp_parallel *par, smp_dd *off)
+{
+    if (smp_l2_pairs_plain_available(kind)) {
+        double sumsq = 0;
+        int rc = smp_l2_pairs_offdiag(kind, x, n, d, par, 0, off, &sumsq);
+        if (rc != SMP_OK)
+            return rc;
+        smp_dd r = assemble(kind, x, n, d, *off);
+        double sd = (2.0 * d + 2) * 0x1p-53 * sqrt(sumsq) * 2 / (double)n / (double)n;
+        if (10 * sd <= 1e-13 * (r.hi + r.lo))
+            return SMP_OK;
+    }
+    return smp_l2_pairs_offdiag(kind, x, n, d, par, 1, off, NULL);
+}
+
+int smp_l2_discrepancy(enum smp_l2_kind kind, const double *x, size_t n, unsigned d,
+                       enum smp_l2_algorithm algo, const struct smp_parallel *par,
+                       double *squared, unsigned *flags)
+{
+    if ((unsigned)kind >= SMP_L2_KIND_COUNT || !x || n == 0 || d == 0 || !squared ||
+        (algo == SMP_L2_SWEEP && !smp_l2_sweep_applies(kind, d)))
+        return SMP_EINVAL;
+    unsigned fl = 0;
+    smp_dd off;
+    int sweep = use_sweep(kind, n, d, algo);
+    int rc = sweep ? smp_l2_sweep_offdiag(kind, x, n, d, &off) : pair_sum(kind, x, n, d, par, &off);
+    if (rc != SMP_OK)
+        return rc;
+    if (sweep)
+        fl |= SMP_L2_USED_SWEEP;
+    smp_dd r = assemble(kind, x, n, d, off);
+    double v = r.hi + r.lo;
+    if (v < 0) {
+        v = 0;
+        fl |= SMP_L2_CLAMPED;
+    }
+    *squared = v;
+    if (flags)
+        *flags = fl;
+    return SMP_OK;
+}

@@ -1,0 +1,53 @@
+/* Internal interface between the L2-discrepancy files: every measure of the
+ * family is D^2 = scale * (c0 - (2/N) sum_i g(x_i) + (1/N^2) sum_ij K(x_i, x_j))
+ * with product forms g = prod_k g1(x_k) and K = prod_k k1(x_k, y_k)
+ * (Hickernell 1998, "A generalized discrepancy and quadrature error bound";
+ * Fang, Li and Sudjianto 2006, ch. 3; Zhou, Fang and Ning 2013). */
+#ifndef SMP_DISCREPANCY_L2_IMPL_H
+#define SMP_DISCREPANCY_L2_IMPL_H
+
+#include <stddef.h>
+
+#include "dd.h"
+#include "sampling.h"
+
+/* The pair sum over i < j (each unordered pair once) as a double-double, by
+ * the blocked O(N^2 d) loop, its blocks spread over par. */
+int smp_l2_pairs_offdiag(enum smp_l2_kind kind, const double *x, size_t n, unsigned d,
+                         const struct smp_parallel *par, int compensated, smp_dd *sum,
+                         double *sumsq);
+/* Whether the uncompensated pass exists (on this CPU, for this kind). */
+int smp_l2_pairs_plain_available(enum smp_l2_kind kind);
+
+/* The same sum by the sort-and-Fenwick sweep (d <= 2, kernels of the form
+ * alpha(min) * beta(max) in each coordinate). */
+int smp_l2_sweep_offdiag(enum smp_l2_kind kind, const double *x, size_t n, unsigned d,
+                         smp_dd *sum);
+
+/* The pair-sum loop's data: coordinate-major copies of x (k * stride + i,
+ * padded with SMP_PAIR_PAD zeros per coordinate), and for the centred kernels
+ * |x - 1/2| as a double-double with the side of 1/2 the point lies on. */
+enum { TILE = 256, ROWS = 64, SMP_PAIR_PAD = 12 };
+struct pair_data {
+    enum smp_l2_kind kind;
+    size_t n, stride;
+    unsigned d;
+    int use_avx2;
+    int compensated;      /* 0: plain double products (AVX2 only) */
+    double *x, *uh, *ul, *side;
+    smp_dd *block_sum;
+    double *block_sq;     /* plain pass: sums of squared terms */
+    smp_dd pi2, diaph0;   /* 2 pi^2 and 1 + pi^2/3, for diaphony */
+};
+
+#if (defined(__GNUC__) || defined(__clang__)) && defined(__x86_64__)
+#define SMP_HAVE_AVX2_PAIRS 1
+/* Rows [r0, r1) of the pair sum with AVX2 + FMA (the CPU must have both). */
+void smp_l2_row_block_avx2(const struct pair_data *c, size_t r0, size_t r1, smp_dd *out,
+                           double *sq);
+#endif
+
+/* The factor k1(a, b) of the diagonal term K(x, x), exact to double-double. */
+smp_dd smp_l2_diag_factor(enum smp_l2_kind kind, double a);
+
+#endif
