@@ -104,6 +104,9 @@ int smp_extreme_discrepancy(const double *x, size_t n, unsigned d, double *value
 int smp_min_distance(const double *x, size_t n, unsigned d, int torus, double *dist);
 /* The mean over points of the distance to the nearest other point. */
 int smp_mean_nn_distance(const double *x, size_t n, unsigned d, int torus, double *mean);
+/* Both at once (one tree, one search per point); either pointer may be NULL.
+ * d <= 255. */
+int smp_nn_stats(const double *x, size_t n, unsigned d, int torus, double *min, double *mean);
 /* The spacing of the densest packing of n points in the unit torus in 2-D
  * (hexagonal): sqrt(2 / (sqrt(3) n)); mindist divided by it is PSA's
  * normalised minimum distance. */

@@ -1,0 +1,329 @@
+/* discrep: how good are the samples -- discrepancies and geometric measures
+ * of point sets, one line "MEASURE VALUE" per set and measure. */
+#include <getopt.h>
+#include <pthread.h>
+#include <stdatomic.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <math.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "sampling.h"
+#include "cli.h"
+#include "pointio.h"
+
+static const char usage_text[] =
+"usage: discrep [-m MEASURE[,MEASURE...]|all] [--squared] [--torus]\n"
+"               [--time-limit SEC] [-j N] [-q] [-h|--help] [--version] [FILE...]\n"
+"Prints 'MEASURE VALUE' for every point set of the FILEs (standard input when\n"
+"none) and every MEASURE, in input order.  Measures: star extreme l2star cd wd\n"
+"md sd gl2 ul2 diaphony mindist nmindist meandist (default: star,l2star).\n"
+"When the exact star discrepancy would take too long, prints\n"
+"'star-bounds LOWER UPPER' instead.  See discrep(1).\n";
+
+enum measure_kind { M_STAR, M_EXTREME, M_L2, M_MINDIST, M_NMINDIST, M_MEANDIST };
+struct measure { const char *name; enum measure_kind kind; int l2; };
+
+static const struct measure measures[] = {
+    {"star", M_STAR, 0}, {"extreme", M_EXTREME, 0},
+    {"l2star", M_L2, SMP_L2_STAR}, {"cd", M_L2, SMP_L2_CENTERED}, {"wd", M_L2, SMP_L2_WRAP},
+    {"md", M_L2, SMP_L2_MIXTURE}, {"sd", M_L2, SMP_L2_SYMMETRIC},
+    {"gl2", M_L2, SMP_L2_GENERALIZED}, {"ul2", M_L2, SMP_L2_UNANCHORED},
+    {"diaphony", M_L2, SMP_L2_DIAPHONY},
+    {"mindist", M_MINDIST, 0}, {"nmindist", M_NMINDIST, 0}, {"meandist", M_MEANDIST, 0},
+};
+enum { MEASURE_COUNT = sizeof measures / sizeof measures[0] };
+
+struct options {
+    int chosen[MEASURE_COUNT + 1];   /* indices into measures, -1 ends */
+    int squared, torus, quiet;
+    double time_limit;               /* seconds, 0 = the default budget */
+    unsigned jobs;
+};
+
+/* ---- Threads: the library's "parallel for" on pthreads ------------------ */
+struct pool_run {
+    size_t count;
+    void (*task)(void *, size_t);
+    void *arg;
+    atomic_size_t next, done;
+};
+
+static void *pool_worker(void *p)
+{
+    struct pool_run *r = p;
+    for (;;) {
+        size_t k = atomic_fetch_add(&r->next, 1);
+        if (k >= r->count)
+            return NULL;
+        r->task(r->arg, k);
+        atomic_fetch_add(&r->done, 1);
+    }
+}
+
+struct pool { unsigned jobs; int progress; const char *what; };
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Runs the tasks on jobs threads (this one included); shows progress on a
+ * terminal once the work has taken a second. */
+static void pool_run(void *ctx, size_t count, void (*task)(void *, size_t), void *arg)
+{
+    struct pool *pl = ctx;
+    struct pool_run r = {.count = count, .task = task, .arg = arg};
+    atomic_init(&r.next, 0);
+    atomic_init(&r.done, 0);
+    unsigned extra = pl->jobs > 1 ? pl->jobs - 1 : 0;
+    pthread_t *th = calloc(extra ? extra : 1, sizeof *th);
+    unsigned started = 0;
+    for (unsigned t = 0; th && t < extra; t++)
+        if (pthread_create(&th[t], NULL, pool_worker, &r) == 0)
+            started++;
+        else
+            break;
+    double t0 = now(), shown = t0;
+    for (;;) {
+        size_t k = atomic_fetch_add(&r.next, 1);
+        if (k >= count)
+            break;
+        task(arg, k);
+        atomic_fetch_add(&r.done, 1);
+        if (pl->progress && now() - shown > 1.0) {
+            shown = now();
+            fprintf(stderr, "\r%s: %s %3.0f%%", cli_progname(), pl->what,
+                    100.0 * (double)atomic_load(&r.done) / (double)count);
+        }
+    }
+    for (unsigned t = 0; t < started; t++)
+        pthread_join(th[t], NULL);
+    if (pl->progress && shown > t0)
+        fprintf(stderr, "\r%*s\r", 40, "");
+    free(th);
+}
+
+/* ---- Star: exact within the time budget, else bounds --------------------- */
+struct star_watch { double start, limit, shown; int progress; };
+
+static int star_report(void *ctx, double fraction)
+{
+    struct star_watch *w = ctx;
+    double t = now();
+    if (w->progress && t - w->shown > 1.0) {
+        w->shown = t;
+        fprintf(stderr, "\r%s: star %3.0f%%", cli_progname(), 100.0 * fraction);
+    }
+    return t - w->start > w->limit;
+}
+
+static void print_value(const char *name, double v)
+{
+    char buf[32];
+    ps_format_double(v, buf);
+    printf("%s %s\n", name, buf);
+}
+
+/* Steps per second the exact algorithm manages (measured, conservative). */
+#define STAR_STEPS_PER_SECOND 5e8
+#define STAR_DEFAULT_LIMIT 60.0
+
+static void star_measure(const struct ps_set *s, const struct options *o, int progress)
+{
+    double limit = o->time_limit > 0 ? o->time_limit : STAR_DEFAULT_LIMIT;
+    double v;
+    if (smp_star_cost(s->n, s->d) / STAR_STEPS_PER_SECOND <= limit) {
+        struct star_watch w = {now(), limit, now(), progress};
+        struct smp_progress pr = {star_report, &w};
+        int rc = smp_star_discrepancy(s->x, s->n, s->d, &pr, &v);
+        if (progress && w.shown > w.start)
+            fprintf(stderr, "\r%*s\r", 40, "");
+        if (rc == SMP_OK) {
+            print_value("star", v);
+            return;
+        }
+        if (rc != SMP_ERANGE)
+            cli_data_error("star: %s", smp_strerror(rc));
+    }
+    /* Bounds: a grid of at most ~2^22 corners, search effort ~1e9 steps. */
+    unsigned cells = (unsigned)floor(pow(4194304.0, 1.0 / s->d)) - 1;
+    cells = cells < 1 ? 1 : cells > 4096 ? 4096 : cells;
+    double per = (double)s->n * s->d;
+    uint64_t iters = (uint64_t)fmax(1000.0, fmin(1e6, 2e9 / per));
+    double lo, hi;
+    int rc = smp_star_bounds(s->x, s->n, s->d, iters, 1, cells, &lo, &hi);
+    if (rc != SMP_OK)
+        cli_data_error("star-bounds: %s", smp_strerror(rc));
+    char a[32], b[32];
+    ps_format_double(lo, a);
+    ps_format_double(hi, b);
+    printf("star-bounds %s %s\n", a, b);
+}
+
+static void l2_measure(const struct measure *m, const struct ps_set *s, const struct options *o,
+                       int progress)
+{
+    struct pool pl = {o->jobs, progress, m->name};
+    struct smp_parallel par = {pool_run, &pl};
+    double sq;
+    unsigned flags = 0;
+    int rc = smp_l2_discrepancy((enum smp_l2_kind)m->l2, s->x, s->n, s->d, SMP_L2_AUTO, &par,
+                                &sq, &flags);
+    if (rc != SMP_OK)
+        cli_data_error("%s: %s", m->name, smp_strerror(rc));
+    if ((flags & SMP_L2_CLAMPED) && !o->quiet)
+        cli_note("%s: the square came out below zero by rounding: clamped to 0", m->name);
+    print_value(m->name, o->squared ? sq : sqrt(sq));
+}
+
+struct nn_cache { int done; double min, mean; };
+
+static void geometric_measure(const struct measure *m, const struct ps_set *s,
+                              const struct options *o, struct nn_cache *c)
+{
+    if (s->n < 2)
+        cli_data_error("%s: needs at least 2 points", m->name);
+    if (!c->done) {
+        int rc = smp_nn_stats(s->x, s->n, s->d, o->torus, &c->min, &c->mean);
+        if (rc != SMP_OK)
+            cli_data_error("%s: %s", m->name, smp_strerror(rc));
+        c->done = 1;
+    }
+    if (m->kind == M_MINDIST) print_value(m->name, c->min);
+    else if (m->kind == M_MEANDIST) print_value(m->name, c->mean);
+    else if (s->d == 2) print_value(m->name, c->min / smp_hex_spacing(s->n));
+    else cli_data_error("nmindist: defined for 2-D sets only (this one has %u)", s->d);
+}
+
+static void measure_set(const struct ps_set *s, const struct options *o)
+{
+    int progress = !o->quiet && isatty(2);
+    struct nn_cache nn = {0};
+    for (int c = 0; o->chosen[c] >= 0; c++) {
+        const struct measure *m = &measures[o->chosen[c]];
+        switch (m->kind) {
+        case M_STAR: star_measure(s, o, progress); break;
+        case M_EXTREME: {
+            double v;
+            int rc = smp_extreme_discrepancy(s->x, s->n, s->d, &v);
+            if (rc == SMP_ENOTSUP)
+                cli_data_error("extreme: exact for d = 1 and 2 only (this set has %u)", s->d);
+            if (rc != SMP_OK)
+                cli_data_error("extreme: %s", smp_strerror(rc));
+            print_value("extreme", v);
+            break;
+        }
+        case M_L2: l2_measure(m, s, o, progress); break;
+        default: geometric_measure(m, s, o, &nn); break;
+        }
+    }
+    if (fflush(stdout) != 0 || ferror(stdout))
+        cli_data_error("<stdout>: write error");
+}
+
+static void parse_measures(const char *arg, struct options *o)
+{
+    size_t k = 0;
+    if (strcmp(arg, "all") == 0) {
+        for (int m = 0; m < MEASURE_COUNT; m++)
+            o->chosen[k++] = m;
+        o->chosen[k] = -1;
+        return;
+    }
+    char *copy = strdup(arg), *save = NULL;
+    if (!copy)
+        cli_data_error("out of memory");
+    for (char *tok = strtok_r(copy, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+        int found = -1;
+        for (int m = 0; m < MEASURE_COUNT; m++)
+            if (strcmp(tok, measures[m].name) == 0)
+                found = m;
+        if (found < 0)
+            cli_usage_error("-m: unknown measure '%s' (see discrep --help)", tok);
+        if (k >= MEASURE_COUNT)
+            cli_usage_error("-m: too many measures");
+        o->chosen[k++] = found;
+    }
+    free(copy);
+    if (k == 0)
+        cli_usage_error("-m: no measure given");
+    o->chosen[k] = -1;
+}
+
+static unsigned default_jobs(void)
+{
+    long c = sysconf(_SC_NPROCESSORS_ONLN);
+    return c > 0 ? (unsigned)c : 1;
+}
+
+enum { OPT_SQUARED = 256, OPT_TORUS, OPT_TIME, OPT_VERSION };
+
+static void parse_options(int argc, char **argv, struct options *o)
+{
+    static const struct option longopts[] = {
+        {"measure", required_argument, 0, 'm'}, {"squared", no_argument, 0, OPT_SQUARED},
+        {"torus", no_argument, 0, OPT_TORUS}, {"time-limit", required_argument, 0, OPT_TIME},
+        {"jobs", required_argument, 0, 'j'}, {"quiet", no_argument, 0, 'q'},
+        {"help", no_argument, 0, 'h'}, {"version", no_argument, 0, OPT_VERSION}, {0, 0, 0, 0}};
+    parse_measures("star,l2star", o);
+    o->jobs = default_jobs();
+    opterr = 0;
+    int c;
+    while ((c = getopt_long(argc, argv, ":m:j:qh", longopts, NULL)) != -1) {
+        switch (c) {
+        case 'm': parse_measures(optarg, o); break;
+        case 'j':
+            o->jobs = cli_opt_unsigned("-j", optarg);
+            if (o->jobs == 0 || o->jobs > 1024)
+                cli_usage_error("-j: N must be in 1..1024");
+            break;
+        case 'q': o->quiet = 1; break;
+        case OPT_SQUARED: o->squared = 1; break;
+        case OPT_TORUS: o->torus = 1; break;
+        case OPT_TIME:
+            o->time_limit = cli_opt_double("--time-limit", optarg);
+            if (!(o->time_limit > 0) || !isfinite(o->time_limit))
+                cli_usage_error("--time-limit: SEC must be a positive number");
+            break;
+        case 'h': fputs(usage_text, stdout); exit(0);
+        case OPT_VERSION: printf("discrep (libsampling) %s\n", SMP_VERSION); exit(0);
+        case ':': cli_usage_error("option '%s' needs a value (see discrep --help)", argv[optind - 1]);
+        default: cli_usage_error("unknown option '%s' (see discrep --help)", argv[optind - 1]);
+        }
+    }
+}
+
+int main(int argc, char **argv)
+{
+    cli_init(argv[0]);
+    struct options o = {0};
+    parse_options(argc, argv, &o);
+    static char stdin_name[] = "-";
+    char *stdin_only[] = {stdin_name};
+    char **files = optind < argc ? argv + optind : stdin_only;
+    int nfiles = optind < argc ? argc - optind : 1;
+    struct ps_read_opts ro = {.lo = 0.0, .hi = 1.0, .hi_open = 0, .check_range = 1};
+    for (int f = 0; f < nfiles; f++) {
+        if (ps_format_of(files[f]) < 0)
+            cli_usage_error("%s: unknown extension (.txt, .dat, .pts, .f64, .bin, .exr)", files[f]);
+        struct ps_list list = {0};
+        char err[512];
+        if (ps_read(files[f], &ro, &list, err, sizeof err) != 0)
+            cli_data_error("%s", err);
+        if (list.count == 0)
+            cli_data_error("%s: no points (an empty point set)",
+                           strcmp(files[f], "-") ? files[f] : "<stdin>");
+        for (size_t k = 0; k < list.count; k++) {
+            if (list.sets[k].n == 0 || list.sets[k].d == 0)
+                cli_data_error("%s: set %zu is empty", files[f], k + 1);
+            measure_set(&list.sets[k], &o);
+        }
+        ps_list_free(&list);
+    }
+    return 0;
+}
