@@ -1,0 +1,341 @@
+/* The L2 family against published values, closed forms, a quad-precision
+ * reference written here from the textbook formulas, numerical integration
+ * of the definitions, and the Fourier definition of diaphony. */
+#include "check.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sampling.h"
+
+static double l2sq(enum smp_l2_kind k, const double *x, size_t n, unsigned d)
+{
+    double sq = -1;
+    unsigned flags;
+    assert_int_equal(smp_l2_discrepancy(k, x, n, d, SMP_L2_AUTO, NULL, &sq, &flags), SMP_OK);
+    return sq;
+}
+
+/* Fang, Li and Sudjianto 2006, "Design and Modeling for Computer
+ * Experiments": two 6-run designs, CD^2 0.0081 and 0.0105 (4 digits); the
+ * same values scipy's test_qmc.py uses. */
+static void fang_2006_designs(void **state)
+{
+    (void)state;
+    static const int d1[6][2] = {{1, 3}, {2, 6}, {3, 2}, {4, 5}, {5, 1}, {6, 4}};
+    static const int d2[6][2] = {{1, 5}, {2, 4}, {3, 3}, {4, 2}, {5, 1}, {6, 6}};
+    double x1[12], x2[12];
+    for (int i = 0; i < 6; i++)
+        for (int k = 0; k < 2; k++) {
+            x1[2 * i + k] = (2.0 * d1[i][k] - 1) / 12.0;
+            x2[2 * i + k] = (2.0 * d2[i][k] - 1) / 12.0;
+        }
+    assert_close(l2sq(SMP_L2_CENTERED, x1, 6, 2), 0.0081, 1e-4);
+    assert_close(l2sq(SMP_L2_CENTERED, x2, 6, 2), 0.0105, 1e-4);
+}
+
+/* Zhou, Fang and Ning 2013, "Mixture discrepancy for quasi-random point
+ * sets", J. Complexity 29, Example 4: a 7-run 6-factor 2-level design with
+ * MD^2 2.5000, WD^2 1.3680, CD^2 0.3172 (as in scipy's test_qmc.py). */
+static void zhou_2013_design(void **state)
+{
+    (void)state;
+    static const int z[7][6] = {{2, 1, 1, 2, 2, 2}, {1, 2, 2, 2, 2, 2}, {2, 1, 1, 1, 1, 1},
+                                {1, 1, 1, 1, 2, 2}, {1, 2, 2, 2, 1, 1}, {2, 2, 2, 2, 1, 1},
+                                {2, 2, 2, 1, 2, 2}};
+    double x[42];
+    for (int i = 0; i < 7; i++)
+        for (int k = 0; k < 6; k++)
+            x[6 * i + k] = (2.0 * z[i][k] - 1) / 4.0;
+    assert_close(l2sq(SMP_L2_MIXTURE, x, 7, 6), 2.5000, 1e-4);
+    assert_close(l2sq(SMP_L2_WRAP, x, 7, 6), 1.3680, 1e-4);
+    assert_close(l2sq(SMP_L2_CENTERED, x, 7, 6), 0.3172, 1e-4);
+}
+
+/* A single point: L2-star^2 = 3^-d - 2^(1-d) prod(1 - x^2) + prod(1 - x);
+ * at x = (1, ..., 1) that is 3^-d (Pillards, Vandewoestyne and Cools 2005,
+ * Table 1, which scipy also checks). */
+static void single_point_l2star(void **state)
+{
+    (void)state;
+    for (unsigned d = 1; d <= 64; d *= 2) {
+        double one[64], x[64];
+        long double a = 1, b = 1;
+        for (unsigned k = 0; k < d; k++) {
+            one[k] = 1.0;
+            x[k] = (k + 1.0) / (d + 2.0);
+            a *= 1 - (long double)x[k] * x[k];
+            b *= 1 - (long double)x[k];
+        }
+        assert_rel(l2sq(SMP_L2_STAR, one, 1, d), pow(3.0, -(double)d), 1e-14);
+        long double ref = powl(3.0L, -(long double)d) - 2 * a / powl(2.0L, d) + b;
+        assert_rel(l2sq(SMP_L2_STAR, x, 1, d), (double)ref, 1e-12);
+    }
+}
+
+/* 1-D closed forms: the centred grid (2i-1)/(2N) has L2-star^2 = 1/(12 N^2)
+ * (Niederreiter 1992, (2.2)); one point has ul2^2 = 1/12 wherever it is. */
+static void one_dimensional_closed_forms(void **state)
+{
+    (void)state;
+    static double x[4096];
+    for (size_t n = 1; n <= 4096; n *= 4) {
+        for (size_t i = 0; i < n; i++)
+            x[i] = (2.0 * i + 1) / (2.0 * n);
+        double ref = 1.0 / (12.0 * n * n);
+        assert_rel(l2sq(SMP_L2_STAR, x, n, 1), ref, 1e-13);
+        double sq;
+        assert_int_equal(smp_l2_discrepancy(SMP_L2_STAR, x, n, 1, SMP_L2_PAIRS, NULL, &sq, NULL), 0);
+        assert_rel(sq, ref, 1e-13);
+    }
+    double p = 0.3;
+    assert_rel(l2sq(SMP_L2_UNANCHORED, &p, 1, 1), 1.0 / 12, 1e-15);
+}
+
+/* ---- The quad-precision reference ---------------------------------------- */
+/* __float128 arithmetic is in libgcc; no libquadmath needed. */
+typedef __float128 Q;
+static const Q PI_Q = 3.14159265358979323846264338327950288Q;
+
+static const double PI_D = 3.14159265358979323846;
+
+static Q fabsq_(Q v) { return v < 0 ? -v : v; }
+
+static Q powq_(Q b, unsigned e)
+{
+    Q r = 1;
+    while (e--)
+        r *= b;
+    return r;
+}
+
+static Q qk1(enum smp_l2_kind kind, Q a, Q b)
+{
+    Q t = fabsq_(a - b), mx = a > b ? a : b, mn = a > b ? b : a;
+    Q ua = fabsq_(a - 0.5Q), ub = fabsq_(b - 0.5Q), pi = PI_Q;
+    switch (kind) {
+    case SMP_L2_STAR: return 1 - mx;
+    case SMP_L2_CENTERED: return 1 + ua / 2 + ub / 2 - t / 2;
+    case SMP_L2_WRAP: return 1.5Q - t * (1 - t);
+    case SMP_L2_MIXTURE: return 15.0Q / 8 - ua / 4 - ub / 4 - 3 * t / 4 + t * t / 2;
+    case SMP_L2_SYMMETRIC: return 2 * (1 - t);
+    case SMP_L2_GENERALIZED: return 2 - mx;
+    case SMP_L2_UNANCHORED: return mn * (1 - mx);
+    default: return 1 + 2 * pi * pi * (t * t - t + 1.0Q / 6);
+    }
+}
+
+static Q qg1(enum smp_l2_kind kind, Q x)
+{
+    Q u = fabsq_(x - 0.5Q);
+    switch (kind) {
+    case SMP_L2_STAR: return (1 - x * x) / 2;
+    case SMP_L2_CENTERED: return 1 + u / 2 - u * u / 2;
+    case SMP_L2_WRAP: return 4.0Q / 3;
+    case SMP_L2_MIXTURE: return 5.0Q / 3 - u / 4 - u * u / 4;
+    case SMP_L2_SYMMETRIC: return 1 + 2 * x - 2 * x * x;
+    case SMP_L2_GENERALIZED: return (3 - x * x) / 2;
+    case SMP_L2_UNANCHORED: return x * (1 - x) / 2;
+    default: return 1;
+    }
+}
+
+static double reference(enum smp_l2_kind kind, const double *x, size_t n, unsigned d)
+{
+    static const int c0q[][2] = {{1, 3}, {13, 12}, {4, 3}, {19, 12}, {4, 3}, {4, 3}, {1, 12}, {1, 1}};
+    Q s = 0, g = 0, c = powq_((Q)c0q[kind][0] / c0q[kind][1], d), pi = PI_Q;
+    for (size_t i = 0; i < n; i++) {
+        Q p = 1;
+        for (unsigned k = 0; k < d; k++)
+            p *= qg1(kind, x[i * d + k]);
+        g += p;
+        for (size_t j = 0; j < n; j++) {
+            Q r = 1;
+            for (unsigned k = 0; k < d; k++)
+                r *= qk1(kind, x[i * d + k], x[j * d + k]);
+            s += r;
+        }
+    }
+    Q d2 = c - 2 * g / n + s / ((Q)n * n);
+    if (kind == SMP_L2_DIAPHONY)
+        d2 /= powq_(1 + pi * pi / 3, d) - 1;
+    return (double)d2;
+}
+
+/* A Hammersley set written here: i/n, then radical inverses in 2, 3, 5. */
+static double radical(unsigned base, size_t i)
+{
+    double r = 0, f = 1.0 / base;
+    for (; i; i /= base, f /= base)
+        r += f * (double)(i % base);
+    return r;
+}
+
+static void make_set(double *x, size_t n, unsigned d, int low_discrepancy, unsigned seed)
+{
+    static const unsigned primes[] = {2, 3, 5, 7};
+    srand(seed);
+    for (size_t i = 0; i < n; i++)
+        for (unsigned k = 0; k < d; k++)
+            x[i * d + k] = !low_discrepancy ? rand() / (RAND_MAX + 1.0)
+                           : k == 0 ? (i + 0.5) / n : radical(primes[k - 1], i);
+}
+
+/* Every measure, every path, within 1e-13 (relative, of D^2) of quad precision. */
+static void matches_quad_reference(void **state)
+{
+    (void)state;
+    static double x[400 * 4];
+    static const size_t sizes[] = {7, 64, 300};
+    for (unsigned d = 1; d <= 4; d++)
+        for (size_t si = 0; si < 3; si++)
+            for (int ld = 0; ld <= 1; ld++) {
+                size_t n = sizes[si] / (d >= 3 ? 2 : 1);
+                make_set(x, n, d, ld, (unsigned)(d * 10 + si));
+                for (int k = 0; k < SMP_L2_KIND_COUNT; k++) {
+                    double ref = reference((enum smp_l2_kind)k, x, n, d), sq;
+                    assert_rel(l2sq((enum smp_l2_kind)k, x, n, d), ref, 1e-13);
+                    assert_int_equal(smp_l2_discrepancy((enum smp_l2_kind)k, x, n, d, SMP_L2_PAIRS,
+                                                        NULL, &sq, NULL), SMP_OK);
+                    assert_rel(sq, ref, 1e-13);
+                }
+            }
+}
+
+/* The sweep and the pair sum agree closely on a big low-discrepancy set,
+ * where the terms cancel to 1e-9 of their size. */
+static void sweep_agrees_with_pairs(void **state)
+{
+    (void)state;
+    size_t n = 4096;
+    double *x = malloc(n * 2 * sizeof *x);
+    make_set(x, n, 2, 1, 0);
+    for (int k = 0; k < SMP_L2_KIND_COUNT; k++) {
+        if (!smp_l2_sweep_applies((enum smp_l2_kind)k, 2))
+            continue;
+        double a, b;
+        unsigned fa, fb;
+        assert_int_equal(smp_l2_discrepancy((enum smp_l2_kind)k, x, n, 2, SMP_L2_SWEEP, NULL, &a, &fa), 0);
+        assert_int_equal(smp_l2_discrepancy((enum smp_l2_kind)k, x, n, 2, SMP_L2_PAIRS, NULL, &b, &fb), 0);
+        assert_true(fa & SMP_L2_USED_SWEEP);
+        assert_false(fb & SMP_L2_USED_SWEEP);
+        assert_rel(a, b, 1e-13);
+    }
+    free(x);
+}
+
+/* A "parallel for" that runs the tasks backwards: the same bits. */
+static void run_backwards(void *ctx, size_t count, void (*task)(void *, size_t), void *arg)
+{
+    (void)ctx;
+    for (size_t k = count; k-- > 0;)
+        task(arg, k);
+}
+
+static void same_bits_in_any_task_order(void **state)
+{
+    (void)state;
+    size_t n = 1000;
+    double *x = malloc(n * 3 * sizeof *x);
+    make_set(x, n, 3, 0, 5);
+    struct smp_parallel back = {run_backwards, NULL};
+    for (int k = 0; k < SMP_L2_KIND_COUNT; k++) {
+        double a, b;
+        assert_int_equal(smp_l2_discrepancy((enum smp_l2_kind)k, x, n, 3, SMP_L2_AUTO, NULL, &a, NULL), 0);
+        assert_int_equal(smp_l2_discrepancy((enum smp_l2_kind)k, x, n, 3, SMP_L2_AUTO, &back, &b, NULL), 0);
+        assert_double_eq(a, b);
+    }
+    free(x);
+}
+
+/* ul2 and L2-star from their definitions, by numerical integration in 1-D:
+ * ul2^2 = int_{a<b} ((b - a) - F[a,b))^2, star^2 = int_0^1 (q - F[0,q))^2. */
+static void definitions_by_integration(void **state)
+{
+    (void)state;
+    static const double x[3] = {0.1, 0.45, 0.8};
+    const int m = 1500;
+    double ul = 0, star = 0;
+    for (int i = 0; i < m; i++) {
+        double a = (i + 0.5) / m;
+        double fa = 0;
+        for (int p = 0; p < 3; p++) fa += x[p] < a;
+        star += pow(a - fa / 3, 2) / m;
+        for (int j = i + 1; j < m; j++) {
+            double b = (j + 0.5) / m, f = 0;
+            for (int p = 0; p < 3; p++) f += x[p] >= a && x[p] < b;
+            ul += pow((b - a) - f / 3, 2) / ((double)m * m);
+        }
+    }
+    assert_close(l2sq(SMP_L2_UNANCHORED, x, 3, 1), ul, 2e-3 * ul + 1e-5);
+    assert_close(l2sq(SMP_L2_STAR, x, 3, 1), star, 1e-3 * star + 1e-6);
+    /* The modified L2 (Hickernell 1998) sums the L2-star^2 of every projection
+     * (the empty one contributes 0), so in 1-D it is L2-star^2 itself. */
+    assert_rel(l2sq(SMP_L2_GENERALIZED, x, 3, 1), l2sq(SMP_L2_STAR, x, 3, 1), 1e-13);
+}
+
+/* Diaphony from its Fourier definition (Zinterhof 1976):
+ * F^2 = sum_{h != 0} r(h)^-2 |(1/N) sum_i e^{2 pi i h.x_i}|^2 / ((1 + pi^2/3)^d - 1),
+ * r(h) = prod max(1, |h_k|), truncated at |h_k| <= H. */
+static double diaphony_truncated(const double (*x)[2], int n, int H)
+{
+    double f2 = 0;
+    for (int h1 = -H; h1 <= H; h1++)
+        for (int h2 = -H; h2 <= H; h2++) {
+            if (!h1 && !h2) continue;
+            double re = 0, im = 0;
+            for (int i = 0; i < n; i++) {
+                double ph = 2 * PI_D * (h1 * x[i][0] + h2 * x[i][1]);
+                re += cos(ph) / n;
+                im += sin(ph) / n;
+            }
+            double r = fmax(1, abs(h1)) * fmax(1, abs(h2));
+            f2 += (re * re + im * im) / (r * r);
+        }
+    return f2 / (pow(1 + PI_D * PI_D / 3, 2) - 1);
+}
+
+/* The truncation error falls as 1/H: Richardson's extrapolation from H and 2H. */
+static void diaphony_fourier(void **state)
+{
+    (void)state;
+    static const double x[5][2] = {{0.1, 0.7}, {0.3, 0.2}, {0.55, 0.9}, {0.8, 0.4}, {0.95, 0.05}};
+    double f = 2 * diaphony_truncated(x, 5, 300) - diaphony_truncated(x, 5, 150);
+    assert_close(l2sq(SMP_L2_DIAPHONY, &x[0][0], 5, 2), f, 3e-4 * f);
+}
+
+/* The corners of the cube are accepted, and every value is finite. */
+static void extremes_of_the_cube(void **state)
+{
+    (void)state;
+    static const double x[8] = {0, 0, 1, 1, 0, 1, 1, 0};
+    for (int k = 0; k < SMP_L2_KIND_COUNT; k++) {
+        double v = l2sq((enum smp_l2_kind)k, x, 4, 2);
+        assert_true(isfinite(v) && v >= 0);
+        assert_rel(v, reference((enum smp_l2_kind)k, x, 4, 2), 1e-13);
+    }
+    double sq;
+    assert_int_equal(smp_l2_discrepancy(SMP_L2_STAR, x, 0, 2, SMP_L2_AUTO, NULL, &sq, NULL), SMP_EINVAL);
+    assert_int_equal(smp_l2_discrepancy(SMP_L2_CENTERED, x, 4, 2, SMP_L2_SWEEP, NULL, &sq, NULL), SMP_EINVAL);
+    assert_string_equal(smp_l2_name(SMP_L2_MIXTURE), "md");
+    assert_int_equal(smp_l2_from_name("diaphony"), SMP_L2_DIAPHONY);
+    assert_int_equal(smp_l2_from_name("nosuch"), -1);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(fang_2006_designs),
+        cmocka_unit_test(zhou_2013_design),
+        cmocka_unit_test(single_point_l2star),
+        cmocka_unit_test(one_dimensional_closed_forms),
+        cmocka_unit_test(matches_quad_reference),
+        cmocka_unit_test(sweep_agrees_with_pairs),
+        cmocka_unit_test(same_bits_in_any_task_order),
+        cmocka_unit_test(definitions_by_integration),
+        cmocka_unit_test(diaphony_fourier),
+        cmocka_unit_test(extremes_of_the_cube),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
