@@ -160,11 +160,13 @@ static smp_dd assemble(enum smp_l2_kind kind, const double *x, size_t n, unsigne
  * (Higham and Mary 2019, "A new approach to probabilistic rounding error
  * analysis").  The plain result is kept when ten of those deviations are
  * below 1e-13 of the D^2 it gives; otherwise the pair sum is recomputed with
- * compensated products, whose error is below 2^-100 per term. */
+ * compensated products, whose error is below 2^-100 per term.  In d <= 3 the
+ * plain pass rarely passes for good sets (D^2 is far below the terms), so
+ * the compensated one runs at once. */
 static int pair_sum(enum smp_l2_kind kind, const double *x, size_t n, unsigned d,
                     const struct smp_parallel *par, smp_dd *off)
 {
-    if (smp_l2_pairs_plain_available(kind)) {
+    if (d >= 4 && smp_l2_pairs_plain_available(kind)) {
         double sumsq = 0;
         int rc = smp_l2_pairs_offdiag(kind, x, n, d, par, 0, off, &sumsq);
         if (rc != SMP_OK)
