@@ -246,6 +246,7 @@ struct star_ctx {
     struct keyed *keys;
     struct star2 two;
     const struct smp_progress *progress;
+    double done;            /* fraction of the top-level sweep finished */
     int stopped;
 };
 
@@ -274,8 +275,11 @@ static double star_rec(struct star_ctx *c, const double *p, size_t m, unsigned d
         if (i == m || v == 1.0)
             break;
         i = e;
-        if (dc == c->d && c->progress && c->progress->report &&
-            c->progress->report(c->progress->ctx, (open ? 0.0 : 0.5) + 0.5 * i / (double)m))
+        if (dc == c->d)
+            c->done = (open ? 0.0 : 0.5) + 0.5 * (double)i / (double)m;
+        /* Asked at every level, so that a time limit is kept even when one
+         * subproblem is large. */
+        if (c->progress && c->progress->report && c->progress->report(c->progress->ctx, c->done))
             c->stopped = 1;
     }
     return best;
