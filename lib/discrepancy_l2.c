@@ -27,10 +27,16 @@ int smp_l2_from_name(const char *name)
     return -1;
 }
 
+/* alpha(min) beta(max) kernels: discrepancy_l2_sweep.c; the others are
+ * polynomials in |a - b|: discrepancy_l2_sweep_poly.c. */
+static int minmax_kernel(enum smp_l2_kind kind)
+{
+    return kind == SMP_L2_STAR || kind == SMP_L2_GENERALIZED || kind == SMP_L2_UNANCHORED;
+}
+
 int smp_l2_sweep_applies(enum smp_l2_kind kind, unsigned d)
 {
-    return d >= 1 && d <= 2 &&
-           (kind == SMP_L2_STAR || kind == SMP_L2_GENERALIZED || kind == SMP_L2_UNANCHORED);
+    return d >= 1 && d <= 2 && (unsigned)kind < SMP_L2_KIND_COUNT;
 }
 
 static smp_dd pi_squared(void)
@@ -138,8 +144,10 @@ static int use_sweep(enum smp_l2_kind kind, size_t n, unsigned d, enum smp_l2_al
 {
     if (algo == SMP_L2_PAIRS)
         return 0;
-    /* Measured: the sweep wins from a few dozen points on. */
-    return smp_l2_sweep_applies(kind, d) && (algo == SMP_L2_SWEEP || n >= 32);
+    /* Measured: the min/max sweep wins from a few dozen points on, the
+     * polynomial one (nine moments per tree node) from a few hundred. */
+    return smp_l2_sweep_applies(kind, d) &&
+           (algo == SMP_L2_SWEEP || n >= (minmax_kernel(kind) ? 32u : 256u));
 }
 
 /* D^2 from the three parts, in double-double. */
@@ -189,7 +197,9 @@ int smp_l2_discrepancy(enum smp_l2_kind kind, const double *x, size_t n, unsigne
     unsigned fl = 0;
     smp_dd off;
     int sweep = use_sweep(kind, n, d, algo);
-    int rc = sweep ? smp_l2_sweep_offdiag(kind, x, n, d, &off) : pair_sum(kind, x, n, d, par, &off);
+    int rc = !sweep ? pair_sum(kind, x, n, d, par, &off)
+             : minmax_kernel(kind) ? smp_l2_sweep_offdiag(kind, x, n, d, &off)
+             : smp_l2_poly_sweep_offdiag(kind, x, n, d, &off);
     if (rc != SMP_OK)
         return rc;
     if (sweep)

@@ -47,6 +47,11 @@ void smp_l2_row_block_avx2(const struct pair_data *c, size_t r0, size_t r1, smp_
                            double *sq);
 #endif
 
+/* The same for the kernels polynomial in |a - b| and |b - 1/2| (centred,
+ * wrap-around, mixture, symmetric, diaphony), d <= 2. */
+int smp_l2_poly_sweep_offdiag(enum smp_l2_kind kind, const double *x, size_t n, unsigned d,
+                              smp_dd *sum);
+
 /* The factor k1(a, b) of the diagonal term K(x, x), exact to double-double. */
 smp_dd smp_l2_diag_factor(enum smp_l2_kind kind, double a);
 

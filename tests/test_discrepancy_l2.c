@@ -317,7 +317,7 @@ static void extremes_of_the_cube(void **state)
     }
     double sq;
     assert_int_equal(smp_l2_discrepancy(SMP_L2_STAR, x, 0, 2, SMP_L2_AUTO, NULL, &sq, NULL), SMP_EINVAL);
-    assert_int_equal(smp_l2_discrepancy(SMP_L2_CENTERED, x, 4, 2, SMP_L2_SWEEP, NULL, &sq, NULL), SMP_EINVAL);
+    assert_int_equal(smp_l2_discrepancy(SMP_L2_CENTERED, x, 2, 4, SMP_L2_SWEEP, NULL, &sq, NULL), SMP_EINVAL);
     assert_string_equal(smp_l2_name(SMP_L2_MIXTURE), "md");
     assert_int_equal(smp_l2_from_name("diaphony"), SMP_L2_DIAPHONY);
     assert_int_equal(smp_l2_from_name("nosuch"), -1);
