@@ -137,6 +137,36 @@ static void bounds_when_too_slow(void **state)
     free(s);
 }
 
+/* Every format sampgen writes gives the same lines (.exr stores 32-bit
+ * floats, so only its measure names are compared). */
+static void every_format(void **state)
+{
+    (void)state;
+    static const char *const ext[] = {"txt", "bin", "exr", "f64"};
+    char *first = NULL;
+    for (size_t k = 0; k < 4; k++) {
+        assert_int_equal(run_tool(NULL, err, "sampgen -s halton -n 300 -d 2 -o %s/p.%s", dir, ext[k]), 0);
+        assert_int_equal(run_tool(out, err, "discrep -m star,l2star,cd,mindist %s/p.%s", dir, ext[k]), 0);
+        char *s = stdout_text();
+        if (!first) {
+            first = s;
+            continue;
+        }
+        if (strcmp(ext[k], "exr") == 0) {
+            double v[4], w[4];
+            const char *f = "star %lf\nl2star %lf\ncd %lf\nmindist %lf\n";
+            assert_int_equal(sscanf(s, f, &v[0], &v[1], &v[2], &v[3]), 4);
+            assert_int_equal(sscanf(first, f, &w[0], &w[1], &w[2], &w[3]), 4);
+            for (int m = 0; m < 4; m++)
+                assert_rel(v[m], w[m], 1e-5);
+        } else {
+            assert_string_equal(s, first);
+        }
+        free(s);
+    }
+    free(first);
+}
+
 static void bad_data_one_line_exit_1(void **state)
 {
     (void)state;
@@ -183,6 +213,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(several_sets_and_files, setup, teardown),
         cmocka_unit_test_setup_teardown(same_bytes_for_any_thread_count, setup, teardown),
         cmocka_unit_test_setup_teardown(bounds_when_too_slow, setup, teardown),
+        cmocka_unit_test_setup_teardown(every_format, setup, teardown),
         cmocka_unit_test_setup_teardown(bad_data_one_line_exit_1, setup, teardown),
         cmocka_unit_test_setup_teardown(usage_errors_exit_2, setup, teardown),
     };
