@@ -161,16 +161,24 @@ static smp_dd assemble(enum smp_l2_kind kind, const double *x, size_t n, unsigne
     return smp_dd_mul(r, scale_factor(kind, d));
 }
 
+/* Roundings in the plain-double factor k1 of each kernel (discrepancy_l2_pairs_avx2.c,
+ * vfactor_plain), counted generously; the product over k adds one each. */
+static const unsigned plain_roundings[SMP_L2_KIND_COUNT] = {
+    [SMP_L2_STAR] = 1, [SMP_L2_CENTERED] = 3, [SMP_L2_WRAP] = 4, [SMP_L2_MIXTURE] = 6,
+    [SMP_L2_SYMMETRIC] = 3, [SMP_L2_GENERALIZED] = 1, [SMP_L2_UNANCHORED] = 3,
+    [SMP_L2_DIAPHONY] = 8,
+};
+
 /* The pair sum: first with plain double products where that pass exists.
- * Each term is then off by at most (2d + 2) u relative (u = 2^-53), and the
- * errors of different pairs are independent and of mean zero, so their sum
- * has standard deviation at most (2d + 2) u sqrt(sum of squared terms)
- * (Higham and Mary 2019, "A new approach to probabilistic rounding error
- * analysis").  The plain result is kept when ten of those deviations are
- * below 1e-13 of the D^2 it gives; otherwise the pair sum is recomputed with
- * compensated products, whose error is below 2^-100 per term.  In d <= 3 the
- * plain pass rarely passes for good sets (D^2 is far below the terms), so
- * the compensated one runs at once. */
+ * Each term is then off by at most e = (r + 1) d u relative (r roundings per
+ * factor, u = 2^-53), and the errors of different pairs are independent and
+ * of mean zero, so their sum has standard deviation at most
+ * e sqrt(sum of squared terms) (Higham and Mary 2019, "A new approach to
+ * probabilistic rounding error analysis").  The plain result is kept when ten
+ * of those deviations are below 1e-12 of the D^2 it gives (5e-13 of D);
+ * otherwise the pair sum is recomputed with compensated products, whose error
+ * is below 2^-100 per term.  In d <= 3 the plain pass rarely passes for good
+ * sets (D^2 is far below the terms), so the compensated one runs at once. */
 static int pair_sum(enum smp_l2_kind kind, const double *x, size_t n, unsigned d,
                     const struct smp_parallel *par, smp_dd *off)
 {
@@ -180,8 +188,9 @@ static int pair_sum(enum smp_l2_kind kind, const double *x, size_t n, unsigned d
         if (rc != SMP_OK)
             return rc;
         smp_dd r = assemble(kind, x, n, d, *off);
-        double sd = (2.0 * d + 2) * 0x1p-53 * sqrt(sumsq) * 2 / (double)n / (double)n;
-        if (10 * sd <= 1e-13 * (r.hi + r.lo))
+        double e = (plain_roundings[kind] + 1.0) * d * 0x1p-53;
+        double sd = e * sqrt(sumsq) * 2 / (double)n / (double)n;
+        if (10 * sd <= 1e-12 * (r.hi + r.lo))
             return SMP_OK;
     }
     return smp_l2_pairs_offdiag(kind, x, n, d, par, 1, off, NULL);
