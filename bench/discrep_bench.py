@@ -30,7 +30,6 @@ JOBS = os.cpu_count() or 1
 
 SCIPY_NAME = {"l2star": "L2-star", "cd": "CD", "wd": "WD", "md": "MD"}
 PAIR = ["l2star", "cd", "wd", "md", "sd", "gl2", "ul2", "diaphony"]
-SWEEP = ["l2star", "gl2", "ul2"]
 
 
 def points(n, d):
@@ -90,7 +89,7 @@ def main():
             path = points(n, d)
             x = np.fromfile(path, dtype="<f8").reshape(n, d)
             for m in PAIR:
-                fast = d == 2 and m in SWEEP
+                fast = d <= 2   # every L2 measure has the O(N log N) sweep in 2-D
                 if not fast and e > 15:
                     continue   # O(N^2): 2^16 and up take minutes on this shared machine
                 want_ref = (d == 2 and m == "l2star") or e == 10
