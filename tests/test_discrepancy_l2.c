@@ -225,6 +225,31 @@ static void sweep_agrees_with_pairs(void **state)
     free(x);
 }
 
+/* Ties, zeros, ones and points at exactly 1/2 (the sides of the centred
+ * kernels) through both sweeps and the pair sum, against quad precision. */
+static void sweeps_on_a_coarse_grid(void **state)
+{
+    (void)state;
+    static double x[2 * 300];
+    srand(41);
+    for (unsigned d = 1; d <= 2; d++) {
+        for (size_t i = 0; i < 300 * d; i++)
+            x[i] = (rand() % 9) / 8.0;
+        for (int k = 0; k < SMP_L2_KIND_COUNT; k++) {
+            double ref = reference((enum smp_l2_kind)k, x, 300, d), a, b;
+            assert_int_equal(smp_l2_discrepancy((enum smp_l2_kind)k, x, 300, d, SMP_L2_SWEEP, NULL, &a, NULL), 0);
+            assert_int_equal(smp_l2_discrepancy((enum smp_l2_kind)k, x, 300, d, SMP_L2_PAIRS, NULL, &b, NULL), 0);
+            assert_rel(a, ref, 1e-13);
+            assert_rel(b, ref, 1e-13);
+        }
+        double one = 0.5, sq;   /* a single point through the sweep */
+        for (int k = 0; k < SMP_L2_KIND_COUNT; k++) {
+            assert_int_equal(smp_l2_discrepancy((enum smp_l2_kind)k, &one, 1, 1, SMP_L2_SWEEP, NULL, &sq, NULL), 0);
+            assert_rel(sq, reference((enum smp_l2_kind)k, &one, 1, 1), 1e-14);
+        }
+    }
+}
+
 /* A "parallel for" that runs the tasks backwards: the same bits. */
 static void run_backwards(void *ctx, size_t count, void (*task)(void *, size_t), void *arg)
 {
@@ -332,6 +357,7 @@ int main(void)
         cmocka_unit_test(one_dimensional_closed_forms),
         cmocka_unit_test(matches_quad_reference),
         cmocka_unit_test(sweep_agrees_with_pairs),
+        cmocka_unit_test(sweeps_on_a_coarse_grid),
         cmocka_unit_test(same_bits_in_any_task_order),
         cmocka_unit_test(definitions_by_integration),
         cmocka_unit_test(diaphony_fourier),
