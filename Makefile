@@ -97,7 +97,8 @@ $(BUILD)/tests/test_%: $(BUILD)/tests/test_%.o $(TEST_SUPPORT_OBJ) $(COMMON_OBJ)
 
 # Tests: every cmocka binary, then the man pages; a summary line closes the run.
 test check: deps $(TEST_BIN) $(TOOL_BIN)
-	$(Q)SAMPLING_BIN=$(abspath $(BINDIR_B)) sh tests/run-all.sh $(TEST_BIN)
+	$(Q)SAMPLING_BIN=$(abspath $(BINDIR_B)) $(if $(filter 1,$(SANITIZE)),SAMPLING_SANITIZE=1) \
+	  sh tests/run-all.sh $(TEST_BIN)
 	$(Q)$(MAKE) --no-print-directory man-lint
 	$(Q)$(if $(filter 1,$(SANITIZE)),echo "install-check: skipped in the sanitized build",MAKE=$(MAKE) sh tests/install-check.sh)
 
@@ -182,6 +183,7 @@ bench-bin: $(BENCH_BIN)
 
 FORCE:
 
+comma := ,
 # Fuzzing (libFuzzer, clang): make fuzz [FUZZ_SECONDS=60] runs every harness
 # tests/fuzz/fuzz_*.c for that long, from its seed corpus tests/fuzz/corpus/NAME.
 FUZZ_CC      ?= clang
@@ -197,7 +199,7 @@ $(FUZZ_BUILD)/%.o: %.c
 	$(Q)$(FUZZ_CC) $(ALL_CPPFLAGS) -Itools/common $(EXR_CFLAGS) $(PNG_CFLAGS) $(FUZZ_CFLAGS) -fsanitize=fuzzer-no-link $(DEPFLAGS) -c $< -o $@
 $(FUZZ_BUILD)/fuzz_%: $(FUZZ_BUILD)/tests/fuzz/fuzz_%.o $(FUZZ_OBJ)
 	$(say) LD $@
-	$(Q)$(FUZZ_CC) $(FUZZ_CFLAGS) -fsanitize=fuzzer $^ $(TOOL_LIBS) -Wl,--wrap=exit -o $@
+	$(Q)$(FUZZ_CC) $(FUZZ_CFLAGS) -fsanitize=fuzzer $^ $(TOOL_LIBS) $(if $(findstring opts_,$*),-Wl$(comma)--wrap=exit) -o $@
 fuzz-bin: $(FUZZ_BIN)
 fuzz: fuzz-bin
 	$(Q)command -v $(FUZZ_CC) >/dev/null || { echo "make fuzz: $(FUZZ_CC) not installed (apt-get install clang)"; exit 1; }

@@ -111,6 +111,8 @@ int smp_sampler_fill(const smp_sampler *s, uint64_t start, uint64_t count, doubl
 #endif
 
 #include "sampling/sequence.h"
+#include "sampling/stratified.h"
+#include "sampling/filter.h"
 #include "sampling/discrepancy.h"
 
 #endif

@@ -126,6 +126,46 @@ static void nets_under_every_scramble(void **state)
     free(buf);
 }
 
+/* n = 2^m points of two coordinates form a (t,m,2)-net: every box of
+ * 2^-a by 2^-(m-t-a) holds exactly 2^t. */
+static void assert_tnet(const double *x, const double *y, unsigned stride, unsigned m, unsigned t)
+{
+    uint64_t n = UINT64_C(1) << m, cells = n >> t;
+    unsigned *count = malloc(cells * sizeof *count);
+    for (unsigned a = 0; a <= m - t; a++) {
+        memset(count, 0, cells * sizeof *count);
+        for (uint64_t i = 0; i < n; i++) {
+            uint64_t cx = (uint64_t)(x[i * stride] * (double)(UINT64_C(1) << a));
+            uint64_t cy = (uint64_t)(y[i * stride] * (double)(UINT64_C(1) << (m - t - a)));
+            count[cx << (m - t - a) | cy]++;
+        }
+        for (uint64_t c = 0; c < cells; c++)
+            assert_int_equal(count[c], 1u << t);
+    }
+    free(count);
+}
+
+/* Sobol' (1967): dimensions of primitive polynomials of degrees s_j, s_k
+ * project to a (t,2)-sequence with t = (s_j - 1) + (s_k - 1); the degrees
+ * of dimensions 0..7 are 1 (x, van der Corput) and, from the file's lines
+ * d = 2..8, 1 2 3 3 4 4 5.  Owen scrambling keeps every such net. */
+static void pairs_are_nets(void **state)
+{
+    (void)state;
+    enum { M = 12, N = 1 << M, D = 8 };
+    static const unsigned degree[D] = { 1, 1, 2, 3, 3, 4, 4, 5 };
+    double *buf = malloc(N * D * sizeof *buf);
+    for (int s = SMP_SCRAMBLE_NONE; s <= SMP_SCRAMBLE_OWEN; s += SMP_SCRAMBLE_OWEN) {
+        smp_sampler *smp = make("sobol", D, 0, (enum smp_scramble)s, 21);
+        assert_int_equal(smp_sampler_fill(smp, 0, N, buf), SMP_OK);
+        for (unsigned j = 0; j < D; j++)
+            for (unsigned k = j + 1; k < D; k++)
+                assert_tnet(buf + j, buf + k, D, M, degree[j] - 1 + degree[k] - 1);
+        smp_sampler_free(smp);
+    }
+    free(buf);
+}
+
 /* Every dimension alone is a (0,1)-sequence; spot-check dimensions at both
  * ends of the table, scrambled by Owen and fastowen too. */
 static void every_dimension_stratifies(void **state)
@@ -197,6 +237,52 @@ static void owen_scrambles_are_nested(void **state)
     assert_true(smp_reverse_bits32(1u) == 0x80000000u);
 }
 
+/* SplitMix64's finalizer (Steele, Lea, Flood 2014), the documented coin hash. */
+static uint64_t splitmix_final(uint64_t x)
+{
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9u;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebu;
+    return x ^ (x >> 31);
+}
+
+/* smp_owen_scramble64 from its definition, one bit at a time: the node of
+ * bit k (from the top, k = 0 .. 63) is the prefix of k bits; strip its
+ * trailing zeros to q (|q| bits) and z zeros; the coin is bit 63 - |q| - z of
+ * the hash of (q marked by a leading 1) ^ key, key = hash(seed + golden). */
+static uint64_t owen_reference(uint64_t v, uint64_t seed)
+{
+    uint64_t key = splitmix_final(seed + 0x9e3779b97f4a7c15u), out = v;
+    for (unsigned k = 0; k < 64; k++) {
+        uint64_t prefix = k ? v >> (64 - k) : 0;
+        unsigned len = k;
+        while (len > 0 && !(prefix & 1)) {
+            prefix >>= 1;
+            len--;
+        }
+        unsigned z = k - len;
+        uint64_t node = prefix | (UINT64_C(1) << len);
+        uint64_t coin = (splitmix_final(node ^ key) >> (63 - len - z)) & 1;
+        out ^= coin << (63 - k);
+    }
+    return out;
+}
+
+static void owen_matches_its_definition(void **state)
+{
+    (void)state;
+    uint64_t r = 12345;
+    for (int t = 0; t < 3000; t++) {
+        r = r * 6364136223846793005u + 1442695040888963407u;
+        uint64_t v = t < 1000 ? r : t < 2000 ? r & (~UINT64_C(0) << (t % 64)) : r >> (t % 64);
+        assert_true(smp_owen_scramble64(v, (uint64_t)t) == owen_reference(v, (uint64_t)t));
+    }
+    assert_true(smp_owen_scramble64(0, 3) == owen_reference(0, 3));
+    /* the 32-bit form is the top half of the 64-bit one (documented) */
+    for (uint32_t v = 0; v < 4000000000u; v += 999983u)
+        assert_true(smp_owen_scramble32(v, 77) == (uint32_t)(owen_reference((uint64_t)v << 32, 77) >> 32));
+    assert_true(smp_owen_scramble64(UINT64_MAX, 3) == owen_reference(UINT64_MAX, 3));
+}
+
 /* Owen's coins are fair: over many seeds each of the first levels' bits of
  * scrambled 0 is set about half the time (4000 seeds: sd 32). */
 static void owen_coins_are_fair(void **state)
@@ -212,20 +298,27 @@ static void owen_coins_are_fair(void **state)
         assert_true(ones[k] > 1800 && ones[k] < 2200);
 }
 
-/* The Owen cache (16 levels for 2 dimensions, fewer for many) is only a
- * cache: two samplers with the same seed agree in their common dimensions. */
+/* The Owen cache (16 levels for 2 dimensions, fewer for many dimensions or
+ * a small N) is only a cache: samplers with the same seed agree in their
+ * common dimensions. */
 static void owen_cache_is_transparent(void **state)
 {
     (void)state;
     smp_sampler *few = make("sobol", 2, 0, SMP_SCRAMBLE_OWEN, 5);
     smp_sampler *many = make("sobol", 600, 0, SMP_SCRAMBLE_OWEN, 5);
+    smp_sampler *small = make("sobol", 2, 100, SMP_SCRAMBLE_OWEN, 5);  /* n: a 7-level cache */
     static const uint64_t idx[] = { 0, 1, 77, 65535, 65536, 123456789, UINT64_C(1) << 32,
                                     UINT64_C(1) << 52, UINT64_MAX - 1, UINT64_MAX };
     for (size_t t = 0; t < sizeof idx / sizeof idx[0]; t++)
-        for (unsigned j = 0; j < 2; j++)
+        for (unsigned j = 0; j < 2; j++) {
             assert_double_eq(smp_sampler_value(few, idx[t], j), smp_sampler_value(many, idx[t], j));
+            assert_double_eq(smp_sampler_value(few, idx[t], j), smp_sampler_value(small, idx[t], j));
+        }
+    for (uint64_t i = 0; i < 70000; i += 3)
+        assert_double_eq(smp_sampler_value(few, i, 1), smp_sampler_value(small, i, 1));
     smp_sampler_free(few);
     smp_sampler_free(many);
+    smp_sampler_free(small);
 }
 
 /* Values in [0,1) at the extremes and fill == value across carries, for
@@ -290,8 +383,10 @@ int main(void)
         cmocka_unit_test(first_points_by_hand),
         cmocka_unit_test(last_dimension),
         cmocka_unit_test(nets_under_every_scramble),
+        cmocka_unit_test(pairs_are_nets),
         cmocka_unit_test(every_dimension_stratifies),
         cmocka_unit_test(owen_scrambles_are_nested),
+        cmocka_unit_test(owen_matches_its_definition),
         cmocka_unit_test(owen_coins_are_fair),
         cmocka_unit_test(owen_cache_is_transparent),
         cmocka_unit_test(extremes_fill_and_seeds),

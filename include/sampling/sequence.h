@@ -32,7 +32,7 @@ double smp_radical_inverse(unsigned base, uint64_t i);
 /* Phi_b with digit k (k = 1 is the most significant after the point, the
  * least significant of i) replaced by perm[(k - 1) * base + digit]; perm holds
  * smp_radical_inverse_digits(base) permutations of 0 .. base-1 (random digit
- * permutations, Faure-Tezuka / Owen's "random linear scrambling" family). */
+ * scrambling, one permutation per digit position: Matousek 1998). */
 double smp_scrambled_radical_inverse(unsigned base, uint64_t i, const uint16_t *perm);
 
 /* The folded radical inverse (Zaremba; Halton-Zaremba):
@@ -40,12 +40,12 @@ double smp_scrambled_radical_inverse(unsigned base, uint64_t i, const uint16_t *
 double smp_folded_radical_inverse(unsigned base, uint64_t i);
 
 /* Nested uniform (Owen) scrambling of Phi_b(i): digit k goes through a
- * permutation chosen by (seed, k, digits 1 .. k-1), a keyed bijection of
- * 0 .. b-1 (hashed, cycle-walking); exactly uniform flips in base 2. */
+ * permutation chosen by a hash of (seed, k, digits 1 .. k-1): a hashed
+ * Fisher-Yates shuffle for b <= 64, a Feistel bijection above. */
 double smp_owen_radical_inverse(unsigned base, uint64_t i, uint64_t seed);
 
-/* A uniform random permutation of 0 .. base-1 (Fisher-Yates driven by a
- * counter-based generator on (seed, stream)) into perm[0 .. base-1]. */
+/* A uniform random permutation of 0 .. base-1 (Fisher-Yates driven by PCG32
+ * seeded with (seed, stream)) into perm[0 .. base-1]. */
 void smp_digit_permutation(unsigned base, uint64_t seed, uint64_t stream, uint16_t *perm);
 
 /* ---- Base-2 scrambles of fixed-point fractions --------------------------

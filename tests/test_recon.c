@@ -1,0 +1,150 @@
+/* recon's parts: the splatting sum against a brute-force one written here,
+ * exact reconstruction of a constant, the edge scene's exact pixel
+ * averages.  The tool end to end is in test_recon_cli.c. */
+#include "check.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "film.h"
+#include "imageio.h"
+#include "sampling.h"
+#include "scene.h"
+
+static char dir[400], out[512], err[512];
+
+static int setup(void **state)
+{
+    (void)state;
+    snprintf(dir, sizeof dir, "%s", make_tmpdir());
+    snprintf(out, sizeof out, "%s/stdout", dir);
+    snprintf(err, sizeof err, "%s/stderr", dir);
+    return 0;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    cleanup_tmpdir();
+    return 0;
+}
+
+static uint64_t rng = 0x9e3779b97f4a7c15ULL;
+static double uniform(void)
+{
+    rng ^= rng << 13; rng ^= rng >> 7; rng ^= rng << 17;
+    return (double)(rng >> 11) * 0x1p-53;
+}
+
+/* Brute force: every pixel against every sample, the filter at the offset
+ * of the pixel centre, no support bookkeeping; the documented guard: where
+ * sum(w) <= sum(|w|)/10, the |w|-weighted mean. */
+static void brute_force(const struct smp_filter *f, int w, int h, int n, const double *xy,
+                        const double *v, double *img)
+{
+    for (int py = 0; py < h; py++)
+        for (int px = 0; px < w; px++) {
+            long double s = 0, ws = 0, as = 0, aws = 0;
+            for (int i = 0; i < n; i++) {
+                double dx = px + 0.5 - xy[2 * i] * w, dy = py + 0.5 - xy[2 * i + 1] * h;
+                double k = f->shape == SMP_FILTER_RADIAL ? smp_filter_eval(f, hypot(dx, dy))
+                                                         : smp_filter_eval(f, dx) * smp_filter_eval(f, dy);
+                s += k * v[i];
+                ws += k;
+                as += fabsl(k) * v[i];
+                aws += fabsl(k);
+            }
+            img[py * w + px] = aws > 0 && ws <= aws / 10 ? (double)(as / aws)
+                             : ws != 0 ? (double)(s / ws) : 0.0;
+        }
+}
+
+static void splatting_matches_brute_force(void **state)
+{
+    (void)state;
+    const char *names[] = { "box", "tent", "gaussian", "mitchell", "lanczos", "blackman-harris" };
+    enum { W = 7, H = 5, N = 400 };
+    double xy[2 * N], v[N], ref[W * H];
+    for (int i = 0; i < N; i++) {
+        xy[2 * i] = uniform();
+        xy[2 * i + 1] = uniform();
+        v[i] = uniform();
+    }
+    for (int shape = 0; shape < 2; shape++)
+        for (size_t k = 0; k < sizeof names / sizeof *names; k++) {
+            struct smp_filter f;
+            smp_filter_init(&f, names[k]);
+            f.shape = shape ? SMP_FILTER_RADIAL : SMP_FILTER_SEPARABLE;
+            smp_filter_prepare(&f);
+            struct film fm;
+            struct image im;
+            assert_int_equal(film_init(&fm, W, H, 1, &f, NULL), 0);
+            for (int i = 0; i < N; i++)
+                film_splat(&fm, xy[2 * i] * W, xy[2 * i + 1] * H, &v[i]);
+            assert_int_equal(image_alloc(&im, W, H, 1), 0);
+            assert_true(film_resolve(&fm, &im) <= 2);
+            brute_force(&f, W, H, N, xy, v, ref);
+            for (int p = 0; p < W * H; p++)
+                assert_close(im.px[p], ref[p], 1e-6);
+            image_free(&im);
+            film_free(&fm);
+        }
+}
+
+/* A constant comes back exactly (to float rounding), negative lobes
+ * included, from few and uneven samples. */
+static void constant_is_exact(void **state)
+{
+    (void)state;
+    const char *names[] = { "box", "mitchell", "catmull-rom", "lanczos", "sinc", "gaussian" };
+    for (size_t k = 0; k < sizeof names / sizeof *names; k++) {
+        struct smp_filter f;
+        smp_filter_init(&f, names[k]);
+        struct film fm;
+        struct image im;
+        assert_int_equal(film_init(&fm, 16, 9, 1, &f, NULL), 0);
+        double c = 0.3;
+        for (int i = 0; i < 16 * 9 * 30; i++)
+            film_splat(&fm, uniform() * 16, uniform() * 9, &c);
+        assert_int_equal(image_alloc(&im, 16, 9, 1), 0);
+        film_resolve(&fm, &im);
+        for (int p = 0; p < 16 * 9; p++)
+            assert_close(im.px[p], (float)0.3, 1e-7);
+        image_free(&im);
+        film_free(&fm);
+    }
+}
+
+/* The edge scene's exact pixel average against 512 x 512 point sampling. */
+static void edge_box_average_is_exact(void **state)
+{
+    (void)state;
+    struct scene s;
+    char e[256];
+    assert_int_equal(scene_create("edge:angle=17", 8, 8, &s, e, sizeof e), 0);
+    for (int py = 2; py < 6; py++)
+        for (int px = 2; px < 6; px++) {
+            double sum = 0, u[2];
+            for (int j = 0; j < 512; j++)
+                for (int i = 0; i < 512; i++) {
+                    u[0] = (px + (i + 0.5) / 512) / 8;
+                    u[1] = (py + (j + 0.5) / 512) / 8;
+                    sum += scene_eval(&s, u);
+                }
+            assert_close(s.kind->box(&s, px, py), sum / (512.0 * 512.0), 4e-3);
+        }
+    scene_free(&s);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(splatting_matches_brute_force),
+        cmocka_unit_test(constant_is_exact),
+        cmocka_unit_test(edge_box_average_is_exact),
+    };
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
