@@ -14,45 +14,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
-
-#include "sampling.h"
+#include "bench_util.h"
 #include "integrands.h"
 
 #define NINT (sizeof integrands / sizeof integrands[0])
 #define MAXLOG 20
-
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-/* One point set; returns the seconds it took, or -1 if the sampler refused. */
-static double make_set(const char *name, unsigned d, uint64_t n, enum smp_scramble sc,
-                       uint64_t seed, double *pts)
-{
-    struct smp_params p;
-    smp_params_default(&p);
-    p.dims = d;
-    p.n = n;
-    p.seed = seed;
-    p.scramble = sc;
-    double t0 = now();
-    smp_sampler *s;
-    if (smp_sampler_create(name, &p, &s) != SMP_OK)
-        return -1;
-    int rc = smp_sampler_fill(s, 0, n, pts);
-    smp_sampler_free(s);
-    return rc == SMP_OK ? now() - t0 : -1;
-}
 
 /* The slope the theory gives for RMSE against N, or NAN where it is not clear.
  * Random and Latin hypercube: N^-1/2.  Jittered: N^-(1/2 + 1/d) for smooth
@@ -70,23 +36,6 @@ static double theory_slope(const char *name, enum smp_scramble sc, unsigned d, i
         (sc == SMP_SCRAMBLE_OWEN || sc == SMP_SCRAMBLE_FASTOWEN) && d == 2)
         return smooth ? -1.5 : -0.75;
     return NAN;
-}
-
-/* Least-squares slope of log y against log x over points with x >= 16. */
-static double fit_slope(const double *logn, const double *y, int k)
-{
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    int m = 0;
-    for (int i = 0; i < k; i++) {
-        if (logn[i] < log(16.0) || !(y[i] > 0))
-            continue;
-        double ly = log(y[i]);
-        sx += logn[i]; sy += ly; sxx += logn[i] * logn[i]; sxy += logn[i] * ly;
-        m++;
-    }
-    if (m < 3)
-        return NAN;
-    return (m * sxy - sx * sy) / (m * sxx - sx * sx);
 }
 
 int main(int argc, char **argv)
@@ -121,11 +70,8 @@ int main(int argc, char **argv)
             if (in->max_dims < d) continue;
             for (int sc = 0; sc < SMP_SCRAMBLE_COUNT; sc++) {
                 if (!(in->scrambles & SMP_SCRAMBLE_BIT(sc))) continue;
-                /* Deterministic when two seeds give the same set. */
-                double a[32], b[32];
-                if (make_set(in->name, d, 4, (enum smp_scramble)sc, 1, a) < 0) continue;
-                make_set(in->name, d, 4, (enum smp_scramble)sc, 2, b);
-                int R = memcmp(a, b, 4 * d * sizeof *a) ? reps : 1;
+                if (bench_make_set(in->name, d, 4, (enum smp_scramble)sc, 1, pts) < 0) continue;
+                int R = bench_is_randomized(in->name, d, (enum smp_scramble)sc) ? reps : 1;
                 double logn[MAXLOG + 1], rmse[NINT][MAXLOG + 1], last_t = 0;
                 int kmax = 0;
                 for (int lg = 2; lg <= maxlog; lg++) {
@@ -133,7 +79,7 @@ int main(int argc, char **argv)
                     double err2[NINT] = {0}, times[64];
                     int ok = 1;
                     for (int r = 0; r < R && ok; r++) {
-                        times[r] = make_set(in->name, d, n, (enum smp_scramble)sc, (uint64_t)r + 1, pts);
+                        times[r] = bench_make_set(in->name, d, n, (enum smp_scramble)sc, (uint64_t)r + 1, pts);
                         if (times[r] < 0) { ok = 0; break; }
                         for (size_t f = 0; f < NINT; f++) {
                             double s = 0, c = 0;  /* Kahan-Babuska sum of f */
@@ -147,8 +93,7 @@ int main(int argc, char **argv)
                         }
                     }
                     if (!ok) break;
-                    qsort(times, (size_t)R, sizeof *times, cmp_double);
-                    last_t = times[R / 2];
+                    last_t = bench_median(times, R);
                     logn[kmax] = log((double)n);
                     for (size_t f = 0; f < NINT; f++) {
                         rmse[f][kmax] = sqrt(err2[f] / R);
@@ -163,7 +108,7 @@ int main(int argc, char **argv)
                 printf("| %u | %s | %s | %.3g |", d, in->name,
                        smp_scramble_name((enum smp_scramble)sc), last_t);
                 for (size_t f = 0; f < NINT; f++) {
-                    double sl = fit_slope(logn, rmse[f], kmax);
+                    double sl = bench_slope(logn, rmse[f], kmax, 16);
                     double th = theory_slope(in->name, (enum smp_scramble)sc, d, integrands[f].smooth);
                     if (isnan(th)) printf(" %.2f |", sl);
                     else printf(" %.2f [%.2f %s] |", sl, th, fabs(sl - th) <= 0.25 ? "ok" : "differs");

@@ -1,0 +1,79 @@
+/* Shared by the convergence benchmarks: clocks, point sets from the registry,
+ * medians and log-log slopes. */
+#ifndef BENCH_UTIL_H
+#define BENCH_UTIL_H
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "sampling.h"
+
+static inline double bench_now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static inline int bench_cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static inline double bench_median(double *v, int n)
+{
+    qsort(v, (size_t)n, sizeof *v, bench_cmp_double);
+    return v[n / 2];
+}
+
+/* One point set of n points in d dimensions; the seconds it took, or -1 if
+ * the sampler refused. */
+static inline double bench_make_set(const char *name, unsigned d, uint64_t n,
+                                    enum smp_scramble sc, uint64_t seed, double *pts)
+{
+    struct smp_params p;
+    smp_params_default(&p);
+    p.dims = d;
+    p.n = n;
+    p.seed = seed;
+    p.scramble = sc;
+    double t0 = bench_now();
+    smp_sampler *s;
+    if (smp_sampler_create(name, &p, &s) != SMP_OK)
+        return -1;
+    int rc = smp_sampler_fill(s, 0, n, pts);
+    smp_sampler_free(s);
+    return rc == SMP_OK ? bench_now() - t0 : -1;
+}
+
+/* Whether a sampler gives a different set for another seed (1 = randomized). */
+static inline int bench_is_randomized(const char *name, unsigned d, enum smp_scramble sc)
+{
+    double a[64], b[64];
+    if (d > 16 || bench_make_set(name, d, 4, sc, 1, a) < 0 || bench_make_set(name, d, 4, sc, 2, b) < 0)
+        return 0;
+    return memcmp(a, b, 4 * d * sizeof *a) != 0;
+}
+
+/* Least-squares slope of log y against log x, over the points with x >= xmin
+ * and y > 0; NAN with fewer than 3 such points. */
+static inline double bench_slope(const double *logx, const double *y, int k, double xmin)
+{
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    int m = 0;
+    for (int i = 0; i < k; i++) {
+        if (logx[i] < log(xmin) || !(y[i] > 0))
+            continue;
+        double ly = log(y[i]);
+        sx += logx[i]; sy += ly; sxx += logx[i] * logx[i]; sxy += logx[i] * ly;
+        m++;
+    }
+    if (m < 3)
+        return NAN;
+    return (m * sxy - sx * sy) / (m * sxx - sx * sx);
+}
+
+#endif
