@@ -14,7 +14,7 @@ struct sobol_dim {
     uint64_t rstep[SMP_SOBOL_COLUMNS];/* the same bit-reversed, for fastowen */
     uint64_t key;                     /* shift, xor mask, or scramble seed */
     uint64_t mul;                     /* fastowen's odd multiplier */
-    uint64_t *owen_top;               /* Owen flips given the top owen_levels bits */
+    uint64_t *owen_top;               /* Owen flips by the top owen_levels bits, reversed */
 };
 
 struct sobol_state {
@@ -38,6 +38,18 @@ static unsigned owen_levels_for(unsigned dims, uint64_t n)
     return levels;
 }
 
+/*
+ * The cache is indexed by the top L bits of a value mirrored (the low L bits
+ * of the reversed value): consecutive Sobol' indices vary the top bits of
+ * the value first, so an aligned run of 2^k points reads 2^k adjacent
+ * entries instead of one per cache line (the batch keeps the reversed
+ * value as well, so the slot costs one XOR a point).
+ */
+static inline size_t owen_slot(uint64_t x, unsigned levels)
+{
+    return (size_t)(smp_reverse64_inline(x) & ((UINT64_C(1) << levels) - 1));
+}
+
 static int build_owen_top(struct sobol_dim *sd, unsigned levels)
 {
     size_t n = (size_t)1 << levels;
@@ -46,7 +58,7 @@ static int build_owen_top(struct sobol_dim *sd, unsigned levels)
         return SMP_ENOMEM;
     for (size_t t = 0; t < n; t++) {
         uint64_t v = (uint64_t)t << (64 - levels);
-        sd->owen_top[t] = smp_owen_flips64(v, sd->key, 0);
+        sd->owen_top[owen_slot(v, levels)] = smp_owen_flips64(v, sd->key, 0);
     }
     return SMP_OK;
 }
@@ -101,7 +113,7 @@ static inline uint64_t owen_cached(const struct sobol_dim *sd, unsigned levels, 
 {
     if (levels == 0)
         return x ^ smp_owen_flips64(x, sd->key, 0);
-    uint64_t flips = sd->owen_top[x >> (64 - levels)];
+    uint64_t flips = sd->owen_top[owen_slot(x, levels)];
     uint64_t rest = x & (~UINT64_C(0) >> levels);
     if (rest) {
         unsigned b = smp_top_bit64(rest);
@@ -174,6 +186,82 @@ static void fill_dim_fastowen(const struct sobol_state *st, const struct sobol_d
 /* Points in chunks, every dimension of a chunk while it is in cache. */
 enum { FILL_CHUNK = 512 };
 
+/*
+ * Owen's flips over an aligned block of 2^L consecutive indices.  Sobol'
+ * matrices are upper triangular (index bit k moves output bits 0 .. k from
+ * the top), so within such a block the bits below the top L are one
+ * constant, rest: its set bits, hence the runs that smp_owen_flips64
+ * hashes, are the same for every point, and only the top L bits differ.
+ * The cached entry covers the runs down to the first set bit of rest; each
+ * later run is the node (top L bits, rest's bits above it), hashed for all
+ * points of the block in one branch-free loop.  The same bits as
+ * owen_cached.  x[k] are the values, slot[k] their cache slots.
+ */
+static void owen_block(const struct sobol_dim *sd, unsigned levels, uint64_t rest /* != 0 */,
+                       uint64_t *x, const uint32_t *slot, size_t m)
+{
+    uint64_t t[FILL_CHUNK], flips[FILL_CHUNK];
+    unsigned b = smp_top_bit64(rest);
+    uint64_t keep = ~((UINT64_C(1) << b) - 1);
+    for (size_t k = 0; k < m; k++) {
+        t[k] = x[k] >> (64 - levels);
+        flips[k] = sd->owen_top[slot[k]] & keep;
+    }
+    for (unsigned len = 64 - b; len < 64;) {
+        uint64_t open = ~UINT64_C(0) >> len, below = rest & open, mask = open;
+        unsigned next = below ? smp_top_bit64(below) : 0;
+        if (below)
+            mask &= ~((UINT64_C(1) << next) - 1);
+        /* the node's prefix: t, then rest's bits above the run, marked */
+        uint64_t tail = (rest >> (64 - len)) | (UINT64_C(1) << len), key = sd->key;
+        unsigned shift = len - levels;
+        for (size_t k = 0; k < m; k++)
+            flips[k] |= smp_owen_coins(((t[k] << shift) | tail) ^ key) & mask;
+        if (!below)
+            break;
+        len = 64 - next;
+    }
+    for (size_t k = 0; k < m; k++)
+        x[k] ^= flips[k];
+}
+
+/* Owen with the cache, block by block (a chunk of at most FILL_CHUNK
+ * points spans few blocks); the walk keeps the value v and its mirror vr,
+ * whose low L bits are the cache slot.  Where rest is zero (every point
+ * below 2^L) the flips are the cached entry alone. */
+static void fill_dim_owen(const struct sobol_state *st, const struct sobol_dim *sd,
+                          uint64_t i, uint64_t count, double *o)
+{
+    uint64_t x[FILL_CHUNK];
+    uint32_t slot[FILL_CHUNK];
+    unsigned levels = st->owen_levels;
+    uint64_t v = smp_sobol_bits(sd->col, i), vr = smp_reverse64_inline(v);
+    uint64_t low = ~UINT64_C(0) >> levels, smask = (UINT64_C(1) << levels) - 1;
+    for (uint64_t n = 0; n < count;) {
+        uint64_t left = (UINT64_C(1) << levels) - (i & smask);
+        uint64_t m = count - n < left ? count - n : left, rest = v & low;
+        for (uint64_t k = 0; k < m; k++) {
+            if (rest) {
+                x[k] = v;
+                slot[k] = (uint32_t)(vr & smask);
+            } else {
+                o[(n + k) * st->dims] = smp_bits_to_unit_inline(v ^ sd->owen_top[vr & smask]);
+            }
+            if (++i) {
+                unsigned c = smp_low_bit64(i);
+                v ^= sd->step[c];
+                vr ^= sd->rstep[c];
+            }
+        }
+        if (rest) {
+            owen_block(sd, levels, rest, x, slot, (size_t)m);
+            for (uint64_t k = 0; k < m; k++)
+                o[(n + k) * st->dims] = smp_bits_to_unit_inline(x[k]);
+        }
+        n += m;
+    }
+}
+
 static void fill_chunk(const struct sobol_state *st, uint64_t start, uint64_t count, double *out)
 {
     for (unsigned j = 0; j < st->dims; j++) {
@@ -181,7 +269,12 @@ static void fill_chunk(const struct sobol_state *st, uint64_t start, uint64_t co
         switch (st->scramble) {
         case SMP_SCRAMBLE_SHIFT: fill_dim(st, sd, SMP_SCRAMBLE_SHIFT, start, count, out + j); break;
         case SMP_SCRAMBLE_XOR: fill_dim(st, sd, SMP_SCRAMBLE_XOR, start, count, out + j); break;
-        case SMP_SCRAMBLE_OWEN: fill_dim(st, sd, SMP_SCRAMBLE_OWEN, start, count, out + j); break;
+        case SMP_SCRAMBLE_OWEN:
+            if (st->owen_levels > 0)
+                fill_dim_owen(st, sd, start, count, out + j);
+            else
+                fill_dim(st, sd, SMP_SCRAMBLE_OWEN, start, count, out + j);
+            break;
         case SMP_SCRAMBLE_FASTOWEN: fill_dim_fastowen(st, sd, start, count, out + j); break;
         default: fill_dim(st, sd, SMP_SCRAMBLE_NONE, start, count, out + j); break;
         }
