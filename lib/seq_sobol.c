@@ -2,7 +2,11 @@
  * are built at creation for the dimensions asked only; every randomization is
  * a base-2 digital one applied to the 64-bit fraction, so the value is its top
  * 53 bits (exact) and scrambled 2^m-point nets stay nets. */
+#include <stdbool.h>
 #include <stdlib.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "hash.h"
 #include "owen.h"
@@ -170,21 +174,69 @@ static inline void fill_dim(const struct sobol_state *st, const struct sobol_dim
     }
 }
 
-/* fastowen hashes the bit-reversed value: keep the reversed value instead. */
+/* Points in chunks, every dimension of a chunk while it is in cache. */
+enum { FILL_CHUNK = 512 };
+
+#if defined(__SSE2__)
+/* Two 64-bit lanes mirrored: word order by shuffles, then bytes, nibbles,
+ * pairs and bits by masked shifts (SSE2 has no byte shuffle). */
+static inline __m128i mirror2(__m128i v)
+{
+    const __m128i m4 = _mm_set1_epi8(0x0f), m2 = _mm_set1_epi8(0x33), m1 = _mm_set1_epi8(0x55);
+    v = _mm_shufflehi_epi16(_mm_shufflelo_epi16(v, _MM_SHUFFLE(0, 1, 2, 3)), _MM_SHUFFLE(0, 1, 2, 3));
+    v = _mm_or_si128(_mm_slli_epi16(v, 8), _mm_srli_epi16(v, 8));
+    v = _mm_or_si128(_mm_and_si128(_mm_srli_epi16(v, 4), m4), _mm_slli_epi16(_mm_and_si128(v, m4), 4));
+    v = _mm_or_si128(_mm_and_si128(_mm_srli_epi16(v, 2), m2), _mm_slli_epi16(_mm_and_si128(v, m2), 2));
+    return _mm_or_si128(_mm_and_si128(_mm_srli_epi16(v, 1), m1), _mm_slli_epi16(_mm_and_si128(v, m1), 1));
+}
+
+/* smp_bits_to_unit_inline on two lanes, exact: the top 53 bits split into
+ * 21 + 32, each made a double by the 2^52 exponent trick, then summed (the
+ * sum has 53 bits: one exact result, the same as the scalar conversion). */
+static inline __m128d units2(__m128i v)
+{
+    const __m128i exp52 = _mm_set1_epi64x(0x4330000000000000);
+    const __m128d two52 = _mm_set1_pd(0x1p52);
+    __m128i q = _mm_srli_epi64(v, 11);
+    __m128i hi = _mm_or_si128(_mm_srli_epi64(q, 32), exp52);
+    __m128i lo = _mm_or_si128(_mm_srli_epi64(_mm_slli_epi64(q, 32), 32), exp52);
+    __m128d dhi = _mm_sub_pd(_mm_castsi128_pd(hi), two52);
+    __m128d dlo = _mm_sub_pd(_mm_castsi128_pd(lo), two52);
+    return _mm_add_pd(_mm_mul_pd(dhi, _mm_set1_pd(0x1p-21)), _mm_mul_pd(dlo, _mm_set1_pd(0x1p-53)));
+}
+#endif
+
+/* y[0 .. count-1] (mirrored first if asked) to units at o, o + stride, ... */
+static void units_from_bits(const uint64_t *y, uint64_t count, bool mirror, double *o,
+                            unsigned stride)
+{
+    uint64_t n = 0;
+#if defined(__SSE2__)
+    for (; n + 2 <= count; n += 2, o += 2 * (size_t)stride) {
+        __m128i v = _mm_loadu_si128((const __m128i *)(const void *)(y + n));
+        __m128d d = units2(mirror ? mirror2(v) : v);
+        _mm_storel_pd(o, d);
+        _mm_storeh_pd(o + stride, d);
+    }
+#endif
+    for (; n < count; n++, o += stride)
+        *o = smp_bits_to_unit_inline(mirror ? smp_reverse64_inline(y[n]) : y[n]);
+}
+
+/* fastowen hashes the bit-reversed value: keep the reversed value instead;
+ * the hashes go to a buffer, mirrored back and converted two at a time. */
 static void fill_dim_fastowen(const struct sobol_state *st, const struct sobol_dim *sd,
                               uint64_t i, uint64_t count, double *o)
 {
+    uint64_t y[FILL_CHUNK];
     uint64_t xr = smp_reverse_bits64(smp_sobol_bits(sd->col, i));
-    for (uint64_t n = 0; n < count; n++, o += st->dims) {
-        uint64_t y = smp_reverse64_inline(smp_fastowen_reversed64(xr, sd->key, sd->mul));
-        *o = smp_bits_to_unit_inline(y);
+    for (uint64_t n = 0; n < count; n++) {
+        y[n] = smp_fastowen_reversed64(xr, sd->key, sd->mul);
         if (++i)
             xr ^= sd->rstep[smp_low_bit64(i)];
     }
+    units_from_bits(y, count, true, o, st->dims);
 }
-
-/* Points in chunks, every dimension of a chunk while it is in cache. */
-enum { FILL_CHUNK = 512 };
 
 /*
  * Owen's flips over an aligned block of 2^L consecutive indices.  Sobol'
@@ -200,29 +252,24 @@ enum { FILL_CHUNK = 512 };
 static void owen_block(const struct sobol_dim *sd, unsigned levels, uint64_t rest /* != 0 */,
                        uint64_t *x, const uint32_t *slot, size_t m)
 {
-    uint64_t t[FILL_CHUNK], flips[FILL_CHUNK];
-    unsigned b = smp_top_bit64(rest);
-    uint64_t keep = ~((UINT64_C(1) << b) - 1);
-    for (size_t k = 0; k < m; k++) {
-        t[k] = x[k] >> (64 - levels);
-        flips[k] = sd->owen_top[slot[k]] & keep;
-    }
-    for (unsigned len = 64 - b; len < 64;) {
-        uint64_t open = ~UINT64_C(0) >> len, below = rest & open, mask = open;
+    /* the runs below the cache: at most 64 - L of them */
+    unsigned shift[64], runs = 0, b = smp_top_bit64(rest);
+    uint64_t tail[64], mask[64], keep = ~((UINT64_C(1) << b) - 1);
+    for (unsigned len = 64 - b; len < 64; runs++) {
+        uint64_t open = ~UINT64_C(0) >> len, below = rest & open;
         unsigned next = below ? smp_top_bit64(below) : 0;
-        if (below)
-            mask &= ~((UINT64_C(1) << next) - 1);
-        /* the node's prefix: t, then rest's bits above the run, marked */
-        uint64_t tail = (rest >> (64 - len)) | (UINT64_C(1) << len), key = sd->key;
-        unsigned shift = len - levels;
-        for (size_t k = 0; k < m; k++)
-            flips[k] |= smp_owen_coins(((t[k] << shift) | tail) ^ key) & mask;
-        if (!below)
-            break;
-        len = 64 - next;
+        mask[runs] = below ? open & ~((UINT64_C(1) << next) - 1) : open;
+        /* the node's prefix: the top L bits, then rest's bits above the run, marked */
+        tail[runs] = ((rest >> (64 - len)) | (UINT64_C(1) << len)) ^ sd->key;
+        shift[runs] = len - levels;
+        len = below ? 64 - next : 64;
     }
-    for (size_t k = 0; k < m; k++)
-        x[k] ^= flips[k];
+    for (size_t k = 0; k < m; k++) {
+        uint64_t t = x[k] >> (64 - levels), flips = sd->owen_top[slot[k]] & keep;
+        for (unsigned r = 0; r < runs; r++)
+            flips |= smp_owen_coins((t << shift[r]) ^ tail[r]) & mask[r];
+        x[k] ^= flips;
+    }
 }
 
 /* Owen with the cache, block by block (a chunk of at most FILL_CHUNK
@@ -255,8 +302,7 @@ static void fill_dim_owen(const struct sobol_state *st, const struct sobol_dim *
         }
         if (rest) {
             owen_block(sd, levels, rest, x, slot, (size_t)m);
-            for (uint64_t k = 0; k < m; k++)
-                o[(n + k) * st->dims] = smp_bits_to_unit_inline(x[k]);
+            units_from_bits(x, m, false, o + n * st->dims, st->dims);
         }
         n += m;
     }
