@@ -377,6 +377,36 @@ static void zerotwo_pairs_are_nets(void **state)
     }
 }
 
+/* The batch path (blocks of 2^L indices sharing their bits below the cache,
+ * chunks, two lanes at a time) against random access, at odd starts and
+ * lengths, across block boundaries where the bits below the cache are not
+ * zero, for several cache depths (the n hint) and near 2^32, 2^52, 2^63. */
+static void fill_matches_value_at_odd_starts(void **state)
+{
+    (void)state;
+    static const uint64_t starts[] = { 0, 1, 12345, (UINT64_C(1) << 32) - 777,
+                                       (UINT64_C(1) << 52) - 1001, (UINT64_C(1) << 63) + 5,
+                                       UINT64_MAX - 1004 };
+    static const uint64_t hints[] = { 0, 100, 3 };   /* cache of 16, 7, 2 levels */
+    static const uint64_t lengths[] = { 1003, 1, 2, 513 };
+    enum { MAXN = 1003, D = 3 };
+    double *buf = malloc(MAXN * D * sizeof *buf);
+    assert_non_null(buf);
+    for (int sc = SMP_SCRAMBLE_OWEN; sc <= SMP_SCRAMBLE_FASTOWEN; sc++)
+        for (size_t h = 0; h < sizeof hints / sizeof hints[0]; h++) {
+            smp_sampler *a = make("sobol", D, hints[h], (enum smp_scramble)sc, 77);
+            for (size_t t = 0; t < sizeof starts / sizeof starts[0]; t++)
+                for (size_t l = 0; l < sizeof lengths / sizeof lengths[0]; l++) {
+                    uint64_t n = lengths[l];
+                    assert_int_equal(smp_sampler_fill(a, starts[t], n, buf), SMP_OK);
+                    for (uint64_t k = 0; k < n * D; k++)
+                        assert_double_eq(buf[k], smp_sampler_value(a, starts[t] + k / D, (unsigned)(k % D)));
+                }
+            smp_sampler_free(a);
+        }
+    free(buf);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -390,6 +420,7 @@ int main(void)
         cmocka_unit_test(owen_coins_are_fair),
         cmocka_unit_test(owen_cache_is_transparent),
         cmocka_unit_test(extremes_fill_and_seeds),
+        cmocka_unit_test(fill_matches_value_at_odd_starts),
         cmocka_unit_test(zerotwo_pairs_are_nets),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
