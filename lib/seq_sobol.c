@@ -54,15 +54,21 @@ static inline size_t owen_slot(uint64_t x, unsigned levels)
     return (size_t)(smp_reverse64_inline(x) & ((UINT64_C(1) << levels) - 1));
 }
 
+/* Slot s > 0 is the slot of its highest set bit cleared, that is, the value
+ * without its last set bit b, with one more run after b: one hash an entry
+ * (smp_owen_flips64 would take popcount + 1). */
 static int build_owen_top(struct sobol_dim *sd, unsigned levels)
 {
     size_t n = (size_t)1 << levels;
-    sd->owen_top = malloc(n * sizeof *sd->owen_top);
-    if (!sd->owen_top)
+    uint64_t *top = sd->owen_top = malloc(n * sizeof *sd->owen_top);
+    if (!top)
         return SMP_ENOMEM;
-    for (size_t t = 0; t < n; t++) {
-        uint64_t v = (uint64_t)t << (64 - levels);
-        sd->owen_top[owen_slot(v, levels)] = smp_owen_flips64(v, sd->key, 0);
+    top[0] = smp_owen_flips64(0, sd->key, 0);
+    for (size_t s = 1; s < n; s++) {
+        unsigned hb = smp_top_bit64(s), b = 63 - hb, len = hb + 1;
+        uint64_t v = smp_reverse64_inline(s), below = (UINT64_C(1) << b) - 1;
+        uint64_t q = (v >> (64 - len)) | (UINT64_C(1) << len);
+        top[s] = (top[s ^ ((size_t)1 << hb)] & ~below) | (smp_owen_coins(q ^ sd->key) & below);
     }
     return SMP_OK;
 }
