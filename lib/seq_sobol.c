@@ -18,7 +18,7 @@ struct sobol_dim {
     uint64_t rstep[SMP_SOBOL_COLUMNS];/* the same bit-reversed, for fastowen */
     uint64_t key;                     /* shift, xor mask, or scramble seed */
     uint64_t mul;                     /* fastowen's odd multiplier */
-    uint64_t *owen_top;               /* Owen flips by the top owen_levels bits, reversed */
+    uint64_t *owen_top;               /* scrambled values of the top L bits, by slot */
 };
 
 struct sobol_state {
@@ -54,9 +54,10 @@ static inline size_t owen_slot(uint64_t x, unsigned levels)
     return (size_t)(smp_reverse64_inline(x) & ((UINT64_C(1) << levels) - 1));
 }
 
-/* Slot s > 0 is the slot of its highest set bit cleared, that is, the value
- * without its last set bit b, with one more run after b: one hash an entry
- * (smp_owen_flips64 would take popcount + 1). */
+/* Entry s is the scrambled value v ^ flips(v) of v = the slot mirrored, so
+ * that a point below 2^L is one look-up.  Slot s > 0 is the slot of its
+ * highest set bit cleared, that is, v without its last set bit b, with one
+ * more run after b: one hash an entry (smp_owen_flips64 takes popcount + 1). */
 static int build_owen_top(struct sobol_dim *sd, unsigned levels)
 {
     size_t n = (size_t)1 << levels;
@@ -68,7 +69,8 @@ static int build_owen_top(struct sobol_dim *sd, unsigned levels)
         unsigned hb = smp_top_bit64(s), b = 63 - hb, len = hb + 1;
         uint64_t v = smp_reverse64_inline(s), below = (UINT64_C(1) << b) - 1;
         uint64_t q = (v >> (64 - len)) | (UINT64_C(1) << len);
-        top[s] = (top[s ^ ((size_t)1 << hb)] & ~below) | (smp_owen_coins(q ^ sd->key) & below);
+        uint64_t parent = top[s ^ ((size_t)1 << hb)] ^ (v ^ (UINT64_C(1) << b));
+        top[s] = ((parent & ~below) | (smp_owen_coins(q ^ sd->key) & below)) ^ v;
     }
     return SMP_OK;
 }
@@ -123,7 +125,7 @@ static inline uint64_t owen_cached(const struct sobol_dim *sd, unsigned levels, 
 {
     if (levels == 0)
         return x ^ smp_owen_flips64(x, sd->key, 0);
-    uint64_t flips = sd->owen_top[owen_slot(x, levels)];
+    uint64_t flips = sd->owen_top[owen_slot(x, levels)] ^ (x & ~(~UINT64_C(0) >> levels));
     uint64_t rest = x & (~UINT64_C(0) >> levels);
     if (rest) {
         unsigned b = smp_top_bit64(rest);
@@ -271,7 +273,8 @@ static void owen_block(const struct sobol_dim *sd, unsigned levels, uint64_t res
         len = below ? 64 - next : 64;
     }
     for (size_t k = 0; k < m; k++) {
-        uint64_t t = x[k] >> (64 - levels), flips = sd->owen_top[slot[k]] & keep;
+        uint64_t t = x[k] >> (64 - levels);
+        uint64_t flips = (sd->owen_top[slot[k]] ^ (t << (64 - levels))) & keep;
         for (unsigned r = 0; r < runs; r++)
             flips |= smp_owen_coins((t << shift[r]) ^ tail[r]) & mask[r];
         x[k] ^= flips;
@@ -279,36 +282,39 @@ static void owen_block(const struct sobol_dim *sd, unsigned levels, uint64_t res
 }
 
 /* Owen with the cache, block by block (a chunk of at most FILL_CHUNK
- * points spans few blocks); the walk keeps the value v and its mirror vr,
- * whose low L bits are the cache slot.  Where rest is zero (every point
- * below 2^L) the flips are the cached entry alone. */
+ * points spans few blocks).  Where rest is zero (every block below 2^L) a
+ * point is its cached scrambled value: the walk keeps only the mirror vr,
+ * whose low L bits are the slot.  Elsewhere it keeps the value v as well. */
 static void fill_dim_owen(const struct sobol_state *st, const struct sobol_dim *sd,
                           uint64_t i, uint64_t count, double *o)
 {
     uint64_t x[FILL_CHUNK];
     uint32_t slot[FILL_CHUNK];
     unsigned levels = st->owen_levels;
-    uint64_t v = smp_sobol_bits(sd->col, i), vr = smp_reverse64_inline(v);
     uint64_t low = ~UINT64_C(0) >> levels, smask = (UINT64_C(1) << levels) - 1;
     for (uint64_t n = 0; n < count;) {
         uint64_t left = (UINT64_C(1) << levels) - (i & smask);
-        uint64_t m = count - n < left ? count - n : left, rest = v & low;
-        for (uint64_t k = 0; k < m; k++) {
-            if (rest) {
+        uint64_t m = count - n < left ? count - n : left;
+        uint64_t v = smp_sobol_bits(sd->col, i), vr = smp_reverse64_inline(v), rest = v & low;
+        double *out = o + n * st->dims;
+        if (!rest) {
+            for (uint64_t k = 0; k < m; k++, out += st->dims) {
+                *out = smp_bits_to_unit_inline(sd->owen_top[vr & smask]);
+                if (++i)
+                    vr ^= sd->rstep[smp_low_bit64(i)];
+            }
+        } else {
+            for (uint64_t k = 0; k < m; k++) {
                 x[k] = v;
                 slot[k] = (uint32_t)(vr & smask);
-            } else {
-                o[(n + k) * st->dims] = smp_bits_to_unit_inline(v ^ sd->owen_top[vr & smask]);
+                if (++i) {
+                    unsigned c = smp_low_bit64(i);
+                    v ^= sd->step[c];
+                    vr ^= sd->rstep[c];
+                }
             }
-            if (++i) {
-                unsigned c = smp_low_bit64(i);
-                v ^= sd->step[c];
-                vr ^= sd->rstep[c];
-            }
-        }
-        if (rest) {
             owen_block(sd, levels, rest, x, slot, (size_t)m);
-            units_from_bits(x, m, false, o + n * st->dims, st->dims);
+            units_from_bits(x, m, false, out, st->dims);
         }
         n += m;
     }
