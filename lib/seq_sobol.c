@@ -214,10 +214,62 @@ static inline __m128d units2(__m128i v)
 }
 #endif
 
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(SMP_NO_AVX2)
+#include <immintrin.h>
+#define SMP_HAVE_AVX2_PATH 1
+
+/* Four lanes with AVX2, chosen at run time: bits mirrored within each byte
+ * by two nibble look-ups, bytes by one shuffle; then units2's conversion. */
+__attribute__((target("avx2")))
+static void units_from_bits_avx2(const uint64_t *y, uint64_t count, bool mirror, double *o,
+                                 unsigned stride)
+{
+    const __m256i nib = _mm256_set1_epi8(0x0f);
+    const __m256i rev_lo = _mm256_setr_epi8(0x0, 0x8, 0x4, 0xc, 0x2, 0xa, 0x6, 0xe,
+                                            0x1, 0x9, 0x5, 0xd, 0x3, 0xb, 0x7, 0xf,
+                                            0x0, 0x8, 0x4, 0xc, 0x2, 0xa, 0x6, 0xe,
+                                            0x1, 0x9, 0x5, 0xd, 0x3, 0xb, 0x7, 0xf);
+    const __m256i rev_hi = _mm256_slli_epi16(rev_lo, 4);
+    const __m256i bytes = _mm256_setr_epi8(7, 6, 5, 4, 3, 2, 1, 0, 15, 14, 13, 12, 11, 10, 9, 8,
+                                           7, 6, 5, 4, 3, 2, 1, 0, 15, 14, 13, 12, 11, 10, 9, 8);
+    const __m256i exp52 = _mm256_set1_epi64x(0x4330000000000000);
+    const __m256d two52 = _mm256_set1_pd(0x1p52);
+    uint64_t n = 0;
+    for (; n + 4 <= count; n += 4, o += 4 * (size_t)stride) {
+        __m256i v = _mm256_loadu_si256((const __m256i *)(const void *)(y + n));
+        if (mirror) {
+            __m256i lo = _mm256_shuffle_epi8(rev_hi, _mm256_and_si256(v, nib));
+            __m256i hi = _mm256_shuffle_epi8(rev_lo, _mm256_and_si256(_mm256_srli_epi16(v, 4), nib));
+            v = _mm256_shuffle_epi8(_mm256_or_si256(lo, hi), bytes);
+        }
+        __m256i q = _mm256_srli_epi64(v, 11);
+        __m256i hi = _mm256_or_si256(_mm256_srli_epi64(q, 32), exp52);
+        __m256i lo = _mm256_or_si256(_mm256_srli_epi64(_mm256_slli_epi64(q, 32), 32), exp52);
+        __m256d d = _mm256_add_pd(_mm256_mul_pd(_mm256_sub_pd(_mm256_castsi256_pd(hi), two52),
+                                                _mm256_set1_pd(0x1p-21)),
+                                  _mm256_mul_pd(_mm256_sub_pd(_mm256_castsi256_pd(lo), two52),
+                                                _mm256_set1_pd(0x1p-53)));
+        __m128d d01 = _mm256_castpd256_pd128(d), d23 = _mm256_extractf128_pd(d, 1);
+        _mm_storel_pd(o, d01);
+        _mm_storeh_pd(o + stride, d01);
+        _mm_storel_pd(o + 2 * (size_t)stride, d23);
+        _mm_storeh_pd(o + 3 * (size_t)stride, d23);
+    }
+    for (; n < count; n++, o += stride)
+        *o = smp_bits_to_unit_inline(mirror ? smp_reverse64_inline(y[n]) : y[n]);
+}
+#endif
+
 /* y[0 .. count-1] (mirrored first if asked) to units at o, o + stride, ... */
 static void units_from_bits(const uint64_t *y, uint64_t count, bool mirror, double *o,
                             unsigned stride)
 {
+#if defined(SMP_HAVE_AVX2_PATH)
+    if (__builtin_cpu_supports("avx2")) {
+        units_from_bits_avx2(y, count, mirror, o, stride);
+        return;
+    }
+#endif
     uint64_t n = 0;
 #if defined(__SSE2__)
     for (; n + 2 <= count; n += 2, o += 2 * (size_t)stride) {
