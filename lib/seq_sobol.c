@@ -27,14 +27,14 @@ struct sobol_state {
     struct sobol_dim d[];
 };
 
-/* Owen's flips of every value whose set bits lie in its top L bits are
- * cached per dimension: 2^L words, L <= 16, within 2 MiB in all (a cache of
+/* Owen-scrambled values of every value whose set bits lie in its top L bits are
+ * cached per dimension: 2^L words, L <= 17, within 2 MiB in all (a cache of
  * smp_owen_scramble64: the same bits). */
 static unsigned owen_levels_for(unsigned dims, uint64_t n)
 {
     /* p.n, when given, says how many points to expect: 2^L >= n suffices
      * (a smaller table stays in a nearer cache) */
-    unsigned levels = 16;
+    unsigned levels = 17;
     while (n && levels > 1 && (UINT64_C(1) << (levels - 1)) >= n)
         levels--;
     while (levels > 0 && (uint64_t)dims << (levels + 3) > (UINT64_C(2) << 20))

@@ -298,7 +298,7 @@ static void owen_coins_are_fair(void **state)
         assert_true(ones[k] > 1800 && ones[k] < 2200);
 }
 
-/* The Owen cache (16 levels for 2 dimensions, fewer for many dimensions or
+/* The Owen cache (17 levels for 1 or 2 dimensions, fewer for many dimensions or
  * a small N) is only a cache: samplers with the same seed agree in their
  * common dimensions. */
 static void owen_cache_is_transparent(void **state)
@@ -387,7 +387,7 @@ static void fill_matches_value_at_odd_starts(void **state)
     static const uint64_t starts[] = { 0, 1, 12345, (UINT64_C(1) << 32) - 777,
                                        (UINT64_C(1) << 52) - 1001, (UINT64_C(1) << 63) + 5,
                                        UINT64_MAX - 1004 };
-    static const uint64_t hints[] = { 0, 100, 3 };   /* cache of 16, 7, 2 levels */
+    static const uint64_t hints[] = { 0, 100, 3 };   /* cache of 17, 7, 2 levels */
     static const uint64_t lengths[] = { 1003, 1, 2, 513 };
     enum { MAXN = 1003, D = 3 };
     double *buf = malloc(MAXN * D * sizeof *buf);
