@@ -76,8 +76,11 @@ int main(int argc, char **argv)
     for (int k = 0; k < 5; k++)
         row("sobol", sobol_scr[k], 2, 1 << 16, 0);
     row("sobol", "owen", 2, 1 << 12, 0);
+    row("sobol", "owen", 2, 1 << 17, 0);
     row("sobol", "owen", 2, 1 << 20, 0);
     row("sobol", "fastowen", 2, 1 << 20, 0);
+    row("sobol", "owen", 2, 1 << 24, 0);
+    row("sobol", "fastowen", 2, 1 << 24, 0);
     row("sobol", "owen", 16, 1 << 16, 0);
     row("sobol", "fastowen", 16, 1 << 16, 0);
     row("sobol", "owen", 2, 1 << 16, 1);

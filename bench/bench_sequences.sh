@@ -3,6 +3,7 @@
 # scipy.stats.qmc side by side when scipy is importable.  Not a test.
 #   sh bench/bench_sequences.sh BIN_DIR BENCH_BIN_DIR
 # The machine may be shared: figures are noisy; each is the best of 5 runs.
+BIN=${1:-bin}
 BENCHBIN=${2:-build/rel/bench}
 B=$BENCHBIN/bench_sequences
 [ -x "$B" ] || { echo "bench_sequences.sh: $B not built (make bench-bin)" >&2; exit 1; }
@@ -42,4 +43,29 @@ PY
     name="$1 --scramble $2 vs qmc.$5(scramble=True)"
     ratio=$(awk -v a="$lib" -v b="$sp" 'BEGIN { printf "%.1fx", b / a }')
     printf '%-52s %5s %8s %10s %10s %8s\n' "$name" "$3" "$4" "$lib" "$sp" "$ratio"
+done
+
+# The whole tool against scipy writing the same 2^24 2-D points to a file,
+# as the issue states it: median of 5 runs of each, wall clock, in a
+# scratch directory on the working directory's file system.
+echo
+echo "## sampgen -n 16777216 (2-D) -o x.f64 against scipy's .random(2**24).tofile, median of 5 (s)"
+[ -x "$BIN/sampgen" ] || { echo "bench_sequences.sh: $BIN/sampgen not built (make tools)" >&2; exit 1; }
+SG=$(cd "$BIN" && pwd)/sampgen
+T=$(mktemp -d ./bench_seq.XXXXXX) || exit 1
+trap 'rm -rf "$T"' EXIT
+median5() {   # median of 5 wall-clock runs of "$@", in seconds
+    for run in 1 2 3 4 5; do
+        t0=$(date +%s.%N); "$@" >/dev/null || return 1; t1=$(date +%s.%N)
+        echo "$t0 $t1" | awk '{ printf "%.3f\n", $2 - $1 }'
+    done | sort -n | sed -n 3p
+}
+sp=$(median5 python3 -c "import scipy.stats.qmc as q; q.Sobol(2, scramble=True, seed=1).random(2**24).tofile('$T/z.f64')")
+printf '%-40s %8s %8s\n' "command" "s" "scipy/x"
+printf '%-40s %8s %8s\n' "scipy qmc.Sobol(2, scramble=True)" "$sp" "1.0x"
+for sc in none xor owen fastowen; do
+    t=$(median5 "$SG" -n 16777216 --scramble $sc -o "$T/x.f64")
+    printf '%-40s %8s %8s\n' "sampgen -n 16777216 --scramble $sc" "$t" \
+        "$(awk -v a="$t" -v b="$sp" 'BEGIN { printf "%.1fx", b / a }')"
+    rm -f "$T/x.f64" "$T/x.f64.dims"
 done
