@@ -7,6 +7,12 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+/* An AVX2 conversion, chosen at run time (GCC and Clang on x86-64; build
+ * with -DSMP_NO_AVX2 to leave it out and exercise the SSE2 one). */
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(SMP_NO_AVX2)
+#include <immintrin.h>
+#define SOBOL_AVX2_PATH 1
+#endif
 
 #include "hash.h"
 #include "owen.h"
@@ -214,9 +220,7 @@ static inline __m128d units2(__m128i v)
 }
 #endif
 
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(SMP_NO_AVX2)
-#include <immintrin.h>
-#define SMP_HAVE_AVX2_PATH 1
+#if defined(SOBOL_AVX2_PATH)
 
 /* Four lanes with AVX2, chosen at run time: bits mirrored within each byte
  * by two nibble look-ups, bytes by one shuffle; then units2's conversion. */
@@ -264,7 +268,7 @@ static void units_from_bits_avx2(const uint64_t *y, uint64_t count, bool mirror,
 static void units_from_bits(const uint64_t *y, uint64_t count, bool mirror, double *o,
                             unsigned stride)
 {
-#if defined(SMP_HAVE_AVX2_PATH)
+#if defined(SOBOL_AVX2_PATH)
     if (__builtin_cpu_supports("avx2")) {
         units_from_bits_avx2(y, count, mirror, o, stride);
         return;
