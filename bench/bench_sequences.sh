@@ -47,15 +47,19 @@ done
 
 # The whole tool against scipy writing the same 2^24 2-D points to a file,
 # as the issue states it: median of 5 runs of each, wall clock, in a
-# scratch directory on the working directory's file system.
+# scratch directory on the working directory's file system.  Each run
+# writes a new file (the last one removed first): replacing an existing
+# 256 MiB file costs sampgen (whose output is renamed into place) about
+# 0.3 s more on ext4, which flushes a file renamed over another.
 echo
 echo "## sampgen -n 16777216 (2-D) -o x.f64 against scipy's .random(2**24).tofile, median of 5 (s)"
 [ -x "$BIN/sampgen" ] || { echo "bench_sequences.sh: $BIN/sampgen not built (make tools)" >&2; exit 1; }
 SG=$(cd "$BIN" && pwd)/sampgen
 T=$(mktemp -d ./bench_seq.XXXXXX) || exit 1
 trap 'rm -rf "$T"' EXIT
-median5() {   # median of 5 wall-clock runs of "$@", in seconds
+median5() {   # median of 5 wall-clock runs of "$@", in seconds, on new files
     for run in 1 2 3 4 5; do
+        rm -f "$T/x.f64" "$T/x.f64.dims" "$T/z.f64"
         t0=$(date +%s.%N); "$@" >/dev/null || return 1; t1=$(date +%s.%N)
         echo "$t0 $t1" | awk '{ printf "%.3f\n", $2 - $1 }'
     done | sort -n | sed -n 3p
@@ -67,5 +71,4 @@ for sc in none xor owen fastowen; do
     t=$(median5 "$SG" -n 16777216 --scramble $sc -o "$T/x.f64")
     printf '%-40s %8s %8s\n' "sampgen -n 16777216 --scramble $sc" "$t" \
         "$(awk -v a="$t" -v b="$sp" 'BEGIN { printf "%.1fx", b / a }')"
-    rm -f "$T/x.f64" "$T/x.f64.dims"
 done
