@@ -34,8 +34,11 @@ struct sobol_state {
 };
 
 /* Owen-scrambled values of every value whose set bits lie in its top L bits are
- * cached per dimension: 2^L words, L <= 17, within 2 MiB in all (a cache of
- * smp_owen_scramble64: the same bits). */
+ * cached per dimension: 2^L words (a cache of smp_owen_scramble64: the same
+ * bits).  L <= 17 within 2 MiB in all; when p.n asks for more than 2^21
+ * points, up to L = 20 while the cache stays within 16 MiB in all and
+ * 1/16 of the n * dims doubles asked for (each level more saves half a
+ * hash a point at or beyond 2^L). */
 static unsigned owen_levels_for(unsigned dims, uint64_t n)
 {
     /* p.n, when given, says how many points to expect: 2^L >= n suffices
@@ -45,6 +48,9 @@ static unsigned owen_levels_for(unsigned dims, uint64_t n)
         levels--;
     while (levels > 0 && (uint64_t)dims << (levels + 3) > (UINT64_C(2) << 20))
         levels--;
+    while (n > (UINT64_C(1) << 21) && levels < 20 && (UINT64_C(1) << (levels + 1)) <= n / 16 &&
+           (uint64_t)dims << (levels + 4) <= (UINT64_C(16) << 20))
+        levels++;
     return levels;
 }
 

@@ -298,27 +298,32 @@ static void owen_coins_are_fair(void **state)
         assert_true(ones[k] > 1800 && ones[k] < 2200);
 }
 
-/* The Owen cache (17 levels for 1 or 2 dimensions, fewer for many dimensions or
- * a small N) is only a cache: samplers with the same seed agree in their
- * common dimensions. */
+/* The Owen cache (17 levels for 1 or 2 dimensions, fewer for many dimensions
+ * or a small N, 20 for 2 dimensions and N = 2^24) is only a cache: samplers
+ * with the same seed agree in their common dimensions. */
 static void owen_cache_is_transparent(void **state)
 {
     (void)state;
     smp_sampler *few = make("sobol", 2, 0, SMP_SCRAMBLE_OWEN, 5);
     smp_sampler *many = make("sobol", 600, 0, SMP_SCRAMBLE_OWEN, 5);
     smp_sampler *small = make("sobol", 2, 100, SMP_SCRAMBLE_OWEN, 5);  /* n: a 7-level cache */
+    smp_sampler *big = make("sobol", 2, UINT64_C(1) << 24, SMP_SCRAMBLE_OWEN, 5);  /* 20 levels */
     static const uint64_t idx[] = { 0, 1, 77, 65535, 65536, 123456789, UINT64_C(1) << 32,
                                     UINT64_C(1) << 52, UINT64_MAX - 1, UINT64_MAX };
     for (size_t t = 0; t < sizeof idx / sizeof idx[0]; t++)
         for (unsigned j = 0; j < 2; j++) {
             assert_double_eq(smp_sampler_value(few, idx[t], j), smp_sampler_value(many, idx[t], j));
             assert_double_eq(smp_sampler_value(few, idx[t], j), smp_sampler_value(small, idx[t], j));
+            assert_double_eq(smp_sampler_value(few, idx[t], j), smp_sampler_value(big, idx[t], j));
         }
-    for (uint64_t i = 0; i < 70000; i += 3)
+    for (uint64_t i = 0; i < 70000; i += 3) {
         assert_double_eq(smp_sampler_value(few, i, 1), smp_sampler_value(small, i, 1));
+        assert_double_eq(smp_sampler_value(few, i, 1), smp_sampler_value(big, i, 1));
+    }
     smp_sampler_free(few);
     smp_sampler_free(many);
     smp_sampler_free(small);
+    smp_sampler_free(big);
 }
 
 /* Values in [0,1) at the extremes and fill == value across carries, for
@@ -387,7 +392,7 @@ static void fill_matches_value_at_odd_starts(void **state)
     static const uint64_t starts[] = { 0, 1, 12345, (UINT64_C(1) << 32) - 777,
                                        (UINT64_C(1) << 52) - 1001, (UINT64_C(1) << 63) + 5,
                                        UINT64_MAX - 1004 };
-    static const uint64_t hints[] = { 0, 100, 3 };   /* cache of 17, 7, 2 levels */
+    static const uint64_t hints[] = { 0, 100, 3, UINT64_C(1) << 24 };   /* 17, 7, 2, 19 levels */
     static const uint64_t lengths[] = { 1003, 1, 2, 513 };
     enum { MAXN = 1003, D = 3 };
     double *buf = malloc(MAXN * D * sizeof *buf);
