@@ -2,7 +2,17 @@
  * are built at creation for the dimensions asked only; every randomization is
  * a base-2 digital one applied to the 64-bit fraction, so the value is its top
  * 53 bits (exact) and scrambled 2^m-point nets stay nets. */
+#include <stdbool.h>
 #include <stdlib.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+/* An AVX2 conversion, chosen at run time (GCC and Clang on x86-64; build
+ * with -DSMP_NO_AVX2 to leave it out and exercise the SSE2 one). */
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(SMP_NO_AVX2)
+#include <immintrin.h>
+#define SOBOL_AVX2_PATH 1
+#endif
 
 #include "hash.h"
 #include "owen.h"
@@ -14,7 +24,7 @@ struct sobol_dim {
     uint64_t rstep[SMP_SOBOL_COLUMNS];/* the same bit-reversed, for fastowen */
     uint64_t key;                     /* shift, xor mask, or scramble seed */
     uint64_t mul;                     /* fastowen's odd multiplier */
-    uint64_t *owen_top;               /* Owen flips given the top owen_levels bits */
+    uint64_t *owen_top;               /* scrambled values of the top L bits, by slot */
 };
 
 struct sobol_state {
@@ -23,30 +33,56 @@ struct sobol_state {
     struct sobol_dim d[];
 };
 
-/* Owen's flips of every value whose set bits lie in its top L bits are
- * cached per dimension: 2^L words, L <= 16, within 2 MiB in all (a cache of
- * smp_owen_scramble64: the same bits). */
+/* Owen-scrambled values of every value whose set bits lie in its top L bits are
+ * cached per dimension: 2^L words (a cache of smp_owen_scramble64: the same
+ * bits).  L <= 17 within 2 MiB in all; when p.n asks for more than 2^21
+ * points, up to L = 20 while the cache stays within 16 MiB in all and
+ * 1/16 of the n * dims doubles asked for (each level more saves half a
+ * hash a point at or beyond 2^L). */
 static unsigned owen_levels_for(unsigned dims, uint64_t n)
 {
     /* p.n, when given, says how many points to expect: 2^L >= n suffices
      * (a smaller table stays in a nearer cache) */
-    unsigned levels = 16;
+    unsigned levels = 17;
     while (n && levels > 1 && (UINT64_C(1) << (levels - 1)) >= n)
         levels--;
     while (levels > 0 && (uint64_t)dims << (levels + 3) > (UINT64_C(2) << 20))
         levels--;
+    while (n > (UINT64_C(1) << 21) && levels < 20 && (UINT64_C(1) << (levels + 1)) <= n / 16 &&
+           (uint64_t)dims << (levels + 4) <= (UINT64_C(16) << 20))
+        levels++;
     return levels;
 }
 
+/*
+ * The cache is indexed by the top L bits of a value mirrored (the low L bits
+ * of the reversed value): consecutive Sobol' indices vary the top bits of
+ * the value first, so an aligned run of 2^k points reads 2^k adjacent
+ * entries instead of one per cache line (the batch keeps the reversed
+ * value as well, so the slot costs one XOR a point).
+ */
+static inline size_t owen_slot(uint64_t x, unsigned levels)
+{
+    return (size_t)(smp_reverse64_inline(x) & ((UINT64_C(1) << levels) - 1));
+}
+
+/* Entry s is the scrambled value v ^ flips(v) of v = the slot mirrored, so
+ * that a point below 2^L is one look-up.  Slot s > 0 is the slot of its
+ * highest set bit cleared, that is, v without its last set bit b, with one
+ * more run after b: one hash an entry (smp_owen_flips64 takes popcount + 1). */
 static int build_owen_top(struct sobol_dim *sd, unsigned levels)
 {
     size_t n = (size_t)1 << levels;
-    sd->owen_top = malloc(n * sizeof *sd->owen_top);
-    if (!sd->owen_top)
+    uint64_t *top = sd->owen_top = malloc(n * sizeof *sd->owen_top);
+    if (!top)
         return SMP_ENOMEM;
-    for (size_t t = 0; t < n; t++) {
-        uint64_t v = (uint64_t)t << (64 - levels);
-        sd->owen_top[t] = smp_owen_flips64(v, sd->key, 0);
+    top[0] = smp_owen_flips64(0, sd->key, 0);
+    for (size_t s = 1; s < n; s++) {
+        unsigned hb = smp_top_bit64(s), b = 63 - hb, len = hb + 1;
+        uint64_t v = smp_reverse64_inline(s), below = (UINT64_C(1) << b) - 1;
+        uint64_t q = (v >> (64 - len)) | (UINT64_C(1) << len);
+        uint64_t parent = top[s ^ ((size_t)1 << hb)] ^ (v ^ (UINT64_C(1) << b));
+        top[s] = ((parent & ~below) | (smp_owen_coins(q ^ sd->key) & below)) ^ v;
     }
     return SMP_OK;
 }
@@ -101,7 +137,7 @@ static inline uint64_t owen_cached(const struct sobol_dim *sd, unsigned levels, 
 {
     if (levels == 0)
         return x ^ smp_owen_flips64(x, sd->key, 0);
-    uint64_t flips = sd->owen_top[x >> (64 - levels)];
+    uint64_t flips = sd->owen_top[owen_slot(x, levels)] ^ (x & ~(~UINT64_C(0) >> levels));
     uint64_t rest = x & (~UINT64_C(0) >> levels);
     if (rest) {
         unsigned b = smp_top_bit64(rest);
@@ -158,21 +194,193 @@ static inline void fill_dim(const struct sobol_state *st, const struct sobol_dim
     }
 }
 
-/* fastowen hashes the bit-reversed value: keep the reversed value instead. */
+/* Points in chunks, every dimension of a chunk while it is in cache. */
+enum { FILL_CHUNK = 512 };
+
+#if defined(__SSE2__)
+/* Two 64-bit lanes mirrored: word order by shuffles, then bytes, nibbles,
+ * pairs and bits by masked shifts (SSE2 has no byte shuffle). */
+static inline __m128i mirror2(__m128i v)
+{
+    const __m128i m4 = _mm_set1_epi8(0x0f), m2 = _mm_set1_epi8(0x33), m1 = _mm_set1_epi8(0x55);
+    v = _mm_shufflehi_epi16(_mm_shufflelo_epi16(v, _MM_SHUFFLE(0, 1, 2, 3)), _MM_SHUFFLE(0, 1, 2, 3));
+    v = _mm_or_si128(_mm_slli_epi16(v, 8), _mm_srli_epi16(v, 8));
+    v = _mm_or_si128(_mm_and_si128(_mm_srli_epi16(v, 4), m4), _mm_slli_epi16(_mm_and_si128(v, m4), 4));
+    v = _mm_or_si128(_mm_and_si128(_mm_srli_epi16(v, 2), m2), _mm_slli_epi16(_mm_and_si128(v, m2), 2));
+    return _mm_or_si128(_mm_and_si128(_mm_srli_epi16(v, 1), m1), _mm_slli_epi16(_mm_and_si128(v, m1), 1));
+}
+
+/* smp_bits_to_unit_inline on two lanes, exact: the top 53 bits split into
+ * 21 + 32, each made a double by the 2^52 exponent trick, then summed (the
+ * sum has 53 bits: one exact result, the same as the scalar conversion). */
+static inline __m128d units2(__m128i v)
+{
+    const __m128i exp52 = _mm_set1_epi64x(0x4330000000000000);
+    const __m128d two52 = _mm_set1_pd(0x1p52);
+    __m128i q = _mm_srli_epi64(v, 11);
+    __m128i hi = _mm_or_si128(_mm_srli_epi64(q, 32), exp52);
+    __m128i lo = _mm_or_si128(_mm_srli_epi64(_mm_slli_epi64(q, 32), 32), exp52);
+    __m128d dhi = _mm_sub_pd(_mm_castsi128_pd(hi), two52);
+    __m128d dlo = _mm_sub_pd(_mm_castsi128_pd(lo), two52);
+    return _mm_add_pd(_mm_mul_pd(dhi, _mm_set1_pd(0x1p-21)), _mm_mul_pd(dlo, _mm_set1_pd(0x1p-53)));
+}
+#endif
+
+#if defined(SOBOL_AVX2_PATH)
+
+/* Four lanes with AVX2, chosen at run time: bits mirrored within each byte
+ * by two nibble look-ups, bytes by one shuffle; then units2's conversion. */
+__attribute__((target("avx2")))
+static void units_from_bits_avx2(const uint64_t *y, uint64_t count, bool mirror, double *o,
+                                 unsigned stride)
+{
+    const __m256i nib = _mm256_set1_epi8(0x0f);
+    const __m256i rev_lo = _mm256_setr_epi8(0x0, 0x8, 0x4, 0xc, 0x2, 0xa, 0x6, 0xe,
+                                            0x1, 0x9, 0x5, 0xd, 0x3, 0xb, 0x7, 0xf,
+                                            0x0, 0x8, 0x4, 0xc, 0x2, 0xa, 0x6, 0xe,
+                                            0x1, 0x9, 0x5, 0xd, 0x3, 0xb, 0x7, 0xf);
+    const __m256i rev_hi = _mm256_slli_epi16(rev_lo, 4);
+    const __m256i bytes = _mm256_setr_epi8(7, 6, 5, 4, 3, 2, 1, 0, 15, 14, 13, 12, 11, 10, 9, 8,
+                                           7, 6, 5, 4, 3, 2, 1, 0, 15, 14, 13, 12, 11, 10, 9, 8);
+    const __m256i exp52 = _mm256_set1_epi64x(0x4330000000000000);
+    const __m256d two52 = _mm256_set1_pd(0x1p52);
+    uint64_t n = 0;
+    for (; n + 4 <= count; n += 4, o += 4 * (size_t)stride) {
+        __m256i v = _mm256_loadu_si256((const __m256i *)(const void *)(y + n));
+        if (mirror) {
+            __m256i lo = _mm256_shuffle_epi8(rev_hi, _mm256_and_si256(v, nib));
+            __m256i hi = _mm256_shuffle_epi8(rev_lo, _mm256_and_si256(_mm256_srli_epi16(v, 4), nib));
+            v = _mm256_shuffle_epi8(_mm256_or_si256(lo, hi), bytes);
+        }
+        __m256i q = _mm256_srli_epi64(v, 11);
+        __m256i hi = _mm256_or_si256(_mm256_srli_epi64(q, 32), exp52);
+        __m256i lo = _mm256_or_si256(_mm256_srli_epi64(_mm256_slli_epi64(q, 32), 32), exp52);
+        __m256d d = _mm256_add_pd(_mm256_mul_pd(_mm256_sub_pd(_mm256_castsi256_pd(hi), two52),
+                                                _mm256_set1_pd(0x1p-21)),
+                                  _mm256_mul_pd(_mm256_sub_pd(_mm256_castsi256_pd(lo), two52),
+                                                _mm256_set1_pd(0x1p-53)));
+        __m128d d01 = _mm256_castpd256_pd128(d), d23 = _mm256_extractf128_pd(d, 1);
+        _mm_storel_pd(o, d01);
+        _mm_storeh_pd(o + stride, d01);
+        _mm_storel_pd(o + 2 * (size_t)stride, d23);
+        _mm_storeh_pd(o + 3 * (size_t)stride, d23);
+    }
+    for (; n < count; n++, o += stride)
+        *o = smp_bits_to_unit_inline(mirror ? smp_reverse64_inline(y[n]) : y[n]);
+}
+#endif
+
+/* y[0 .. count-1] (mirrored first if asked) to units at o, o + stride, ... */
+static void units_from_bits(const uint64_t *y, uint64_t count, bool mirror, double *o,
+                            unsigned stride)
+{
+#if defined(SOBOL_AVX2_PATH)
+    if (__builtin_cpu_supports("avx2")) {
+        units_from_bits_avx2(y, count, mirror, o, stride);
+        return;
+    }
+#endif
+    uint64_t n = 0;
+#if defined(__SSE2__)
+    for (; n + 2 <= count; n += 2, o += 2 * (size_t)stride) {
+        __m128i v = _mm_loadu_si128((const __m128i *)(const void *)(y + n));
+        __m128d d = units2(mirror ? mirror2(v) : v);
+        _mm_storel_pd(o, d);
+        _mm_storeh_pd(o + stride, d);
+    }
+#endif
+    for (; n < count; n++, o += stride)
+        *o = smp_bits_to_unit_inline(mirror ? smp_reverse64_inline(y[n]) : y[n]);
+}
+
+/* fastowen hashes the bit-reversed value: keep the reversed value instead;
+ * the hashes go to a buffer, mirrored back and converted two at a time. */
 static void fill_dim_fastowen(const struct sobol_state *st, const struct sobol_dim *sd,
                               uint64_t i, uint64_t count, double *o)
 {
+    uint64_t y[FILL_CHUNK];
     uint64_t xr = smp_reverse_bits64(smp_sobol_bits(sd->col, i));
-    for (uint64_t n = 0; n < count; n++, o += st->dims) {
-        uint64_t y = smp_reverse64_inline(smp_fastowen_reversed64(xr, sd->key, sd->mul));
-        *o = smp_bits_to_unit_inline(y);
+    for (uint64_t n = 0; n < count; n++) {
+        y[n] = smp_fastowen_reversed64(xr, sd->key, sd->mul);
         if (++i)
             xr ^= sd->rstep[smp_low_bit64(i)];
     }
+    units_from_bits(y, count, true, o, st->dims);
 }
 
-/* Points in chunks, every dimension of a chunk while it is in cache. */
-enum { FILL_CHUNK = 512 };
+/*
+ * Owen's flips over an aligned block of 2^L consecutive indices.  Sobol'
+ * matrices are upper triangular (index bit k moves output bits 0 .. k from
+ * the top), so within such a block the bits below the top L are one
+ * constant, rest: its set bits, hence the runs that smp_owen_flips64
+ * hashes, are the same for every point, and only the top L bits differ.
+ * The cached entry covers the runs down to the first set bit of rest; each
+ * later run is the node (top L bits, rest's bits above it), hashed for all
+ * points of the block in one branch-free loop.  The same bits as
+ * owen_cached.  x[k] are the values, slot[k] their cache slots.
+ */
+static void owen_block(const struct sobol_dim *sd, unsigned levels, uint64_t rest /* != 0 */,
+                       uint64_t *x, const uint32_t *slot, size_t m)
+{
+    /* the runs below the cache: at most 64 - L of them */
+    unsigned shift[64], runs = 0, b = smp_top_bit64(rest);
+    uint64_t tail[64], mask[64], keep = ~((UINT64_C(1) << b) - 1);
+    for (unsigned len = 64 - b; len < 64; runs++) {
+        uint64_t open = ~UINT64_C(0) >> len, below = rest & open;
+        unsigned next = below ? smp_top_bit64(below) : 0;
+        mask[runs] = below ? open & ~((UINT64_C(1) << next) - 1) : open;
+        /* the node's prefix: the top L bits, then rest's bits above the run, marked */
+        tail[runs] = ((rest >> (64 - len)) | (UINT64_C(1) << len)) ^ sd->key;
+        shift[runs] = len - levels;
+        len = below ? 64 - next : 64;
+    }
+    for (size_t k = 0; k < m; k++) {
+        uint64_t t = x[k] >> (64 - levels);
+        uint64_t flips = (sd->owen_top[slot[k]] ^ (t << (64 - levels))) & keep;
+        for (unsigned r = 0; r < runs; r++)
+            flips |= smp_owen_coins((t << shift[r]) ^ tail[r]) & mask[r];
+        x[k] ^= flips;
+    }
+}
+
+/* Owen with the cache, block by block (a chunk of at most FILL_CHUNK
+ * points spans few blocks).  Where rest is zero (every block below 2^L) a
+ * point is its cached scrambled value: the walk keeps only the mirror vr,
+ * whose low L bits are the slot.  Elsewhere it keeps the value v as well. */
+static void fill_dim_owen(const struct sobol_state *st, const struct sobol_dim *sd,
+                          uint64_t i, uint64_t count, double *o)
+{
+    uint64_t x[FILL_CHUNK];
+    uint32_t slot[FILL_CHUNK];
+    unsigned levels = st->owen_levels;
+    uint64_t low = ~UINT64_C(0) >> levels, smask = (UINT64_C(1) << levels) - 1;
+    for (uint64_t n = 0; n < count;) {
+        uint64_t left = (UINT64_C(1) << levels) - (i & smask);
+        uint64_t m = count - n < left ? count - n : left;
+        uint64_t v = smp_sobol_bits(sd->col, i), vr = smp_reverse64_inline(v), rest = v & low;
+        double *out = o + n * st->dims;
+        if (!rest) {
+            for (uint64_t k = 0; k < m; k++, out += st->dims) {
+                *out = smp_bits_to_unit_inline(sd->owen_top[vr & smask]);
+                if (++i)
+                    vr ^= sd->rstep[smp_low_bit64(i)];
+            }
+        } else {
+            for (uint64_t k = 0; k < m; k++) {
+                x[k] = v;
+                slot[k] = (uint32_t)(vr & smask);
+                if (++i) {
+                    unsigned c = smp_low_bit64(i);
+                    v ^= sd->step[c];
+                    vr ^= sd->rstep[c];
+                }
+            }
+            owen_block(sd, levels, rest, x, slot, (size_t)m);
+            units_from_bits(x, m, false, out, st->dims);
+        }
+        n += m;
+    }
+}
 
 static void fill_chunk(const struct sobol_state *st, uint64_t start, uint64_t count, double *out)
 {
@@ -181,7 +389,12 @@ static void fill_chunk(const struct sobol_state *st, uint64_t start, uint64_t co
         switch (st->scramble) {
         case SMP_SCRAMBLE_SHIFT: fill_dim(st, sd, SMP_SCRAMBLE_SHIFT, start, count, out + j); break;
         case SMP_SCRAMBLE_XOR: fill_dim(st, sd, SMP_SCRAMBLE_XOR, start, count, out + j); break;
-        case SMP_SCRAMBLE_OWEN: fill_dim(st, sd, SMP_SCRAMBLE_OWEN, start, count, out + j); break;
+        case SMP_SCRAMBLE_OWEN:
+            if (st->owen_levels > 0)
+                fill_dim_owen(st, sd, start, count, out + j);
+            else
+                fill_dim(st, sd, SMP_SCRAMBLE_OWEN, start, count, out + j);
+            break;
         case SMP_SCRAMBLE_FASTOWEN: fill_dim_fastowen(st, sd, start, count, out + j); break;
         default: fill_dim(st, sd, SMP_SCRAMBLE_NONE, start, count, out + j); break;
         }
