@@ -6,4 +6,6 @@ if ! command -v python3 >/dev/null 2>&1 || ! python3 -c 'import numpy' 2>/dev/nu
     echo "bench_discrep: python3 with numpy not found: skipped"
     exit 0
 fi
-python3 bench/discrep_bench.py "$BIN" "$BENCHBIN" $3
+# make bench: the quick sweep (N to 2^14); FULL=1: N to 2^20.
+quick=${3:-$([ "${FULL:-0}" = 1 ] || echo quick)}
+python3 bench/discrep_bench.py "$BIN" "$BENCHBIN" $quick

@@ -4,7 +4,7 @@
 # (BIN_DIR unused: the benchmark links the tools' common code directly).
 set -e
 BENCHBIN=$2
-N=${3:-2000000}
+N=${3:-$([ "${FULL:-0}" = 1 ] && echo 2000000 || echo 300000)}   # make bench: 3e5; FULL=1: 2e6
 TMPD=${TMPDIR:-/tmp}
 echo "bench_format: $N numbers per kind; best of 3 runs; shared machine: timings are noisy"
 "$BENCHBIN/bench_format" "$N" "$TMPD"

@@ -25,10 +25,12 @@ run() {   # label, recon args...
     echo "| filter | options | user s | wall s | samples/s | rmse vs 64 spp (480x270) |"
     echo "|---|---|---|---|---|---|"
     run "mitchell r=2, table 1e-6" -f mitchell --table 1e-6
-    run "mitchell r=2, exact" -f mitchell
     run "box r=0.5, table" -f box --table 1e-6
-    run "gaussian r=1.5, table" -f gaussian --table 1e-6
-    run "lanczos r=3, table" -f lanczos --table 1e-6
+    if [ "${FULL:-0}" = 1 ]; then   # the whole sweep only: a minute more
+        run "mitchell r=2, exact" -f mitchell
+        run "gaussian r=1.5, table" -f gaussian --table 1e-6
+        run "lanczos r=3, table" -f lanczos --table 1e-6
+    fi
     echo
     echo "The target of the issue is the first row under 3 s on one core; compare its user time with that (the machine's speed at the time is the calibration line below).  In recon the splat keeps two sums per pixel (every pixel has 16 stratified samples of its own, see recon(1)); the splat line below keeps the four of the guarded path."
     echo
