@@ -32,8 +32,9 @@ static double theory_slope(const char *name, enum smp_scramble sc, unsigned d, i
         return -0.5;
     if (!strcmp(name, "jitter"))
         return d == 2 ? (smooth ? -1.0 : -0.75) : NAN;
-    if ((!strcmp(name, "sobol") || !strcmp(name, "zerotwo") || !strcmp(name, "pmj02")) &&
-        (sc == SMP_SCRAMBLE_OWEN || sc == SMP_SCRAMBLE_FASTOWEN) && d == 2)
+    /* pmj02 is an Owen-scrambled (0,2)-sequence by construction */
+    int owen = sc == SMP_SCRAMBLE_OWEN || sc == SMP_SCRAMBLE_FASTOWEN || !strcmp(name, "pmj02");
+    if ((!strcmp(name, "sobol") || !strcmp(name, "zerotwo") || !strcmp(name, "pmj02")) && owen && d == 2)
         return smooth ? -1.5 : -0.75;
     return NAN;
 }
@@ -118,6 +119,14 @@ int main(int argc, char **argv)
             }
         }
     }
+    printf("\nHow to read it: the slope is fitted over N >= 16; the theory is the asymptotic rate\n"
+           "of the RMSE, given where it is clear (random and Latin hypercube N^-1/2; jittered\n"
+           "N^-1 smooth and N^-3/4 discontinuous in 2-D; Owen-scrambled (0,2)-sequences N^-3/2\n"
+           "smooth and at most N^-3/4 for indicators in 2-D).  A 'differs' has one of three\n"
+           "causes: log factors that keep scrambled nets short of N^-3/2 at small N (the slope\n"
+           "steepens with FULL=1); a discontinuous integrand whose boundary happens to align\n"
+           "with the strata (the N^-3/4 is a bound, faster is possible); or a deterministic\n"
+           "construction (R = 1), whose error is not an RMSE and oscillates with N.\n");
     free(pts);
     if (tsv) fclose(tsv);
     return 0;
