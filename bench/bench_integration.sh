@@ -30,7 +30,12 @@ awk -F'\t' -v dir="$series" 'NR > 1 {
     f = dir "/" $1 "_" $4 "_" $2 "-" $3 ".dat"; print $5, $8, $7 > f }' "$tsv"
 for d in 2 4 8; do
   for f in gaussian disk; do
-    files=$(ls "$series"/${d}_${f}_*.dat 2>/dev/null || true)
+    # The plots show one line for each family (every series is in the TSV and the table).
+    files=""
+    for s in random-none jitter-none nrooks-none cmj-none halton-xor hammersley-xor \
+             sobol-none sobol-owen sobol-fastowen pmj02-none bridson-none bestcandidate-none; do
+        [ -f "$series/${d}_${f}_$s.dat" ] && files="$files $series/${d}_${f}_$s.dat"
+    done
     [ -n "$files" ] || continue
     for axis in N time; do
       out=bench/plots/integration-d$d-$f-$axis.png
@@ -41,7 +46,7 @@ for d in 2 4 8; do
         plots="$plots${plots:+, }'$s' using $col:2 with linespoints title '$t'"
       done
       gnuplot <<GP
-set terminal pngcairo size 900,600 noenhanced
+set terminal pngcairo size 1000,650 noenhanced
 set output '$out'
 set logscale xy
 set format x '%g'
