@@ -5,4 +5,6 @@ for s in random jitter nrooks cmj hexjitter pmj02 poisson bridson bestcandidate;
     sampgen -s "$s" -n 1024 -o "$OUT/$s.txt"
     echo "   $s: $(wc -l < "$OUT/$s.txt") points -> $OUT/$s.txt"
 done
+echo "   a radius too large for N is refused (exit 1, and no file is written):"
 sampgen -s bridson -n 1000 -r 0.1 -o "$OUT/never.txt" 2>&1 | sed 's/^/   /' || true
+[ ! -e "$OUT/never.txt" ] && echo "   ($OUT/never.txt does not exist)"
