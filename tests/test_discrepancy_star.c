@@ -85,7 +85,7 @@ static double radical(unsigned base, size_t i)
 /* kind 0: random; 1: on a coarse grid (ties, zeros and ones); 2: Hammersley. */
 static void make_set(double *x, size_t n, unsigned d, int kind)
 {
-    static const unsigned primes[] = {2, 3, 5};
+    static const unsigned primes[] = {2, 3, 5, 7, 11};
     for (size_t i = 0; i < n; i++)
         for (unsigned k = 0; k < d; k++)
             x[i * d + k] = kind == 0 ? rand() / (RAND_MAX + 1.0)
@@ -111,6 +111,31 @@ static void exact_equals_brute_force(void **state)
 
 /* d = 1: D* = 1/(2N) + max |x_(i) - (2i - 1)/(2N)| (Niederreiter 1992, Thm 2.6);
  * the centred grid reaches the minimum 1/(2N). */
+/* d = 5, 6 on small sets (the brute force costs (N+1)^d N d), and
+ * mid-sized 3-D and 4-D sets, where the cell decomposition goes deep. */
+static void higher_dimensions_equal_brute_force(void **state)
+{
+    (void)state;
+    static double x[6 * 60];
+    srand(41);
+    for (int trial = 0; trial < 24; trial++) {
+        unsigned d = 5 + (unsigned)trial % 2;
+        size_t n = 1 + (size_t)rand() % (d == 5 ? 9 : 6);
+        make_set(x, n, d, trial / 2 % 2);
+        double v;
+        assert_int_equal(smp_star_discrepancy(x, n, d, NULL, &v), SMP_OK);
+        assert_close(v, brute_star(x, n, d), 1e-14);
+    }
+    for (int trial = 0; trial < 6; trial++) {
+        unsigned d = 3 + (unsigned)trial % 2;
+        size_t n = d == 3 ? 60 : 22;
+        make_set(x, n, d, trial / 2 % 3);
+        double v;
+        assert_int_equal(smp_star_discrepancy(x, n, d, NULL, &v), SMP_OK);
+        assert_close(v, brute_star(x, n, d), 1e-14);
+    }
+}
+
 static void one_dimensional_closed_form(void **state)
 {
     (void)state;
@@ -194,6 +219,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(exact_equals_brute_force),
+        cmocka_unit_test(higher_dimensions_equal_brute_force),
         cmocka_unit_test(one_dimensional_closed_form),
         cmocka_unit_test(two_dimensional_mid_size),
         cmocka_unit_test(bounds_bracket_the_exact_value),

@@ -1,0 +1,265 @@
+/* The exact star discrepancy for d >= 3 by decomposing the space of upper
+ * corners into cells, after Dobkin, Eppstein and Mitchell ("Computing the
+ * discrepancy with applications to supersampling patterns", ACM TOG 15(4),
+ * 1996, sec. 5).
+ *
+ * The sup over anchored boxes is attained at a "critical" corner q, every q_k
+ * a point's k-th coordinate or 1 (open boxes: raise q_k to the next such
+ * value without changing the count; closed boxes: lower it).  A cell is a box
+ * of such corners, index ranges [a_k, b_k] on the sorted critical values g_k
+ * of each axis.  For every corner of the cell, each point is either counted
+ * (inside every box of the cell), never counted, or cuts the cell (inside
+ * some boxes only).  The counted points give one number; only the cutting
+ * points go down the recursion, which splits the cell at the median cutting
+ * coordinate of an axis in which points cut it, cycling through the axes as
+ * DEM's decomposition does.  A cell nobody cuts is solved outright (the count
+ * is constant on it, so the best corner is the largest (open) or smallest
+ * (closed) one).  Open boxes [0,q) and closed [0,q] are separate passes:
+ *   open:   max vol(q) - #{x < q}/N,   a point counted iff x_k < g_k[a_k] all k,
+ *                                       possible iff x_k < g_k[b_k] all k;
+ *   closed: max #{x <= q}/N - vol(q),  counted iff x_k <= g_k[a_k] all k,
+ *                                       possible iff x_k <= g_k[b_k] all k.
+ * Beyond DEM, a cell whose best possible value (largest volume less the
+ * counted points, or all possible points less the smallest volume) cannot
+ * beat the best corner seen so far is dropped (branch and bound): for point
+ * sets of low discrepancy this prunes most of the N^(1+d/2) cells.  Exact:
+ * only provably worse cells are dropped, and each corner value is the same
+ * product of coordinates the definition gives. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sampling.h"
+#include "star_cells.h"
+
+struct cells {
+    unsigned d;
+    size_t n;
+    double inv_n;
+    int open;
+    const double *const *g;  /* per axis, sorted distinct critical values */
+    const uint32_t *rank;   /* rank[i*d + k]: index of point i's x_k in g[k] */
+    uint32_t *lo, *hi;      /* the current cell, d index ranges */
+    uint32_t *arena;        /* stacked lists of cutting point indices */
+    size_t arena_cap, arena_top;
+    double best, total, done;
+    uint64_t nodes;
+    const struct smp_progress *progress;
+    int stopped, nomem;
+};
+
+static double corner_volume(const struct cells *c, const uint32_t *idx)
+{
+    double v = 1;
+    for (unsigned k = 0; k < c->d; k++)
+        v *= c->g[k][idx[k]];
+    return v;
+}
+
+/* Whether point p is counted in every box of the cell. */
+static int counted(const struct cells *c, const uint32_t *r)
+{
+    for (unsigned k = 0; k < c->d; k++)
+        if (c->open ? r[k] >= c->lo[k] : r[k] > c->lo[k])
+            return 0;
+    return 1;
+}
+
+/* Whether point p can be in some box of the cell. */
+static int possible(const struct cells *c, const uint32_t *r)
+{
+    for (unsigned k = 0; k < c->d; k++)
+        if (c->open ? r[k] >= c->hi[k] : r[k] > c->hi[k])
+            return 0;
+    return 1;
+}
+
+static double cell_share(const struct cells *c)
+{
+    double s = 1;
+    for (unsigned k = 0; k < c->d; k++)
+        s *= (double)(c->hi[k] - c->lo[k] + 1);
+    return s / c->total;
+}
+
+static int reserve(struct cells *c, size_t m)
+{
+    if (c->arena_top + m <= c->arena_cap)
+        return 1;
+    size_t cap = 2 * (c->arena_top + m);
+    uint32_t *a = realloc(c->arena, cap * sizeof *a);
+    if (!a) {
+        c->nomem = 1;
+        return 0;
+    }
+    c->arena = a;
+    c->arena_cap = cap;
+    return 1;
+}
+
+/* The k-th smallest of v[0..m) (quickselect, three-way partition). */
+static uint32_t select_nth(uint32_t *v, size_t m, size_t k)
+{
+    size_t l = 0, h = m;
+    while (h - l > 1) {
+        uint32_t piv = v[l + (h - l) / 2];
+        size_t lt = l, i = l, gt = h;
+        while (i < gt) {
+            uint32_t t = v[i];
+            if (t < piv) {
+                v[i++] = v[lt];
+                v[lt++] = t;
+            } else if (t > piv) {
+                v[i] = v[--gt];
+                v[gt] = t;
+            } else {
+                i++;
+            }
+        }
+        if (k < lt)
+            h = lt;
+        else if (k >= gt)
+            l = gt;
+        else
+            return piv;
+    }
+    return v[l];
+}
+
+/* The axis to split (the first from `from` on in which some point cuts) and
+ * the median of the cutting ranks in it; 0 when nobody cuts. */
+static int choose_split(struct cells *c, size_t list, size_t m, unsigned from, unsigned *axis,
+                        uint32_t *rank, uint32_t *scratch)
+{
+    for (unsigned t = 0; t < c->d; t++) {
+        unsigned k = (from + t) % c->d;
+        size_t cnt = 0;
+        for (size_t i = 0; i < m; i++) {
+            uint32_t r = c->rank[(size_t)c->arena[list + i] * c->d + k];
+            if (c->open ? r >= c->lo[k] : r > c->lo[k])
+                scratch[cnt++] = r;
+        }
+        if (cnt == 0)
+            continue;
+        *axis = k;
+        *rank = select_nth(scratch, cnt, cnt / 2);
+        return 1;
+    }
+    return 0;
+}
+static void solve_cell(struct cells *c, size_t list, size_t m, size_t count, unsigned from,
+                       uint32_t *scratch);
+
+/* Filters the parent's cutting list into a new one for the current cell
+ * (counting the newly counted points), then solves it. */
+static void child(struct cells *c, size_t list, size_t m, size_t count, unsigned next,
+                  uint32_t *scratch)
+{
+    if (!reserve(c, m))
+        return;
+    size_t mine = c->arena_top, cm = 0;
+    for (size_t i = 0; i < m; i++) {
+        uint32_t p = c->arena[list + i];
+        const uint32_t *r = c->rank + (size_t)p * c->d;
+        if (!possible(c, r))
+            continue;
+        if (counted(c, r))
+            count++;
+        else
+            c->arena[mine + cm++] = p;
+    }
+    c->arena_top += cm;
+    solve_cell(c, mine, cm, count, next, scratch);
+    c->arena_top = mine;
+}
+
+static void note_progress(struct cells *c)
+{
+    if (!c->progress || !c->progress->report || (++c->nodes & 1023))
+        return;
+    double f = (c->open ? 0.0 : 0.5) + 0.5 * fmin(c->done, 1.0);
+    if (c->progress->report(c->progress->ctx, f))
+        c->stopped = 1;
+}
+
+/* The cell c->lo..c->hi, with `count` points counted and the m points at
+ * arena[list] cutting it. */
+static void solve_cell(struct cells *c, size_t list, size_t m, size_t count, unsigned from,
+                       uint32_t *scratch)
+{
+    if (c->stopped || c->nomem)
+        return;
+    double vlo = corner_volume(c, c->lo), vhi = corner_volume(c, c->hi);
+    double fc = (double)count * c->inv_n, fp = (double)(count + m) * c->inv_n;
+    /* Two corners whose values are known exactly. */
+    double here = c->open ? fmax(vhi - fp, vlo - fc) : fmax(fc - vlo, fp - vhi);
+    if (here > c->best)
+        c->best = here;
+    double bound = c->open ? vhi - fc : fp - vlo;
+    unsigned axis;
+    uint32_t r;
+    if (m == 0 || bound <= c->best || !choose_split(c, list, m, from, &axis, &r, scratch)) {
+        c->done += cell_share(c);
+        note_progress(c);
+        return;
+    }
+    note_progress(c);
+    /* open: [lo, r] (the median point leaves) and [r+1, hi] (it stops cutting
+     * in this axis); closed: [lo, r-1] and [r, hi]. */
+    uint32_t lo = c->lo[axis], hi = c->hi[axis], cut = c->open ? r : r - 1;
+    unsigned next = (axis + 1) % c->d;
+    /* the half with the larger volume first for open boxes, the smaller for
+     * closed ones: the likelier home of a good corner raises best sooner */
+    int upper_first = c->open;
+    for (int t = 0; t < 2; t++) {
+        int upper = t == 0 ? upper_first : !upper_first;
+        c->lo[axis] = upper ? cut + 1 : lo;
+        c->hi[axis] = upper ? hi : cut;
+        child(c, list, m, count, next, scratch);
+    }
+    c->lo[axis] = lo;
+    c->hi[axis] = hi;
+}
+
+int smp_star_cells(const double *x, size_t n, unsigned d, int open, double best,
+                   const struct smp_star_grid *grid, const struct smp_progress *progress,
+                   double *value, int *stopped)
+{
+    struct cells c = {.d = d, .n = n, .inv_n = 1.0 / (double)n, .open = open, .g = grid->g,
+                      .rank = grid->rank, .best = best, .progress = progress, .total = 1};
+    (void)x;
+    c.lo = calloc(2 * (size_t)d, sizeof *c.lo);
+    uint32_t *scratch = malloc((n + 1) * sizeof *scratch);
+    c.arena_cap = 4 * n + 16;
+    c.arena = malloc(c.arena_cap * sizeof *c.arena);
+    int rc = SMP_ENOMEM;
+    if (c.lo && scratch && c.arena) {
+        c.hi = c.lo + d;
+        for (unsigned k = 0; k < d; k++) {
+            c.hi[k] = (uint32_t)(grid->count[k] - 1);
+            c.total *= (double)grid->count[k];
+        }
+        for (size_t i = 0; i < n; i++)
+            c.arena[i] = (uint32_t)i;
+        c.arena_top = n;
+        /* at the whole grid no point is counted for open boxes: lo is the
+         * smallest value; closed: those at the smallest corner are */
+        size_t count = 0, m = 0;
+        for (size_t i = 0; i < n; i++) {
+            const uint32_t *r = c.rank + i * d;
+            if (counted(&c, r))
+                count++;
+            else
+                c.arena[m++] = (uint32_t)i;
+        }
+        c.arena_top = m;
+        solve_cell(&c, 0, m, count, 0, scratch);
+        rc = c.nomem ? SMP_ENOMEM : SMP_OK;
+        *value = c.best;
+        *stopped = c.stopped;
+    }
+    free(c.lo);
+    free(scratch);
+    free(c.arena);
+    return rc;
+}

@@ -1,0 +1,27 @@
+/* Internal: the cell decomposition for the exact star discrepancy, d >= 3
+ * (discrepancy_star_cells.c), called from discrepancy_star.c. */
+#ifndef SMP_STAR_CELLS_H
+#define SMP_STAR_CELLS_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "sampling.h"
+
+/* The critical corner values: per axis k, count[k] sorted distinct values
+ * g[k][0..count[k]) (the points' k-th coordinates and 1), and rank[i*d + k]
+ * the index of point i's x_k in g[k]. */
+struct smp_star_grid {
+    const double *const *g;
+    const size_t *count;
+    const uint32_t *rank;
+};
+
+/* The largest open (open != 0) or closed local discrepancy over critical
+ * corners, at least `best` (a value already known to be reached).  *stopped
+ * is set when progress asked to stop (then *value is only a lower bound). */
+int smp_star_cells(const double *x, size_t n, unsigned d, int open, double best,
+                   const struct smp_star_grid *grid, const struct smp_progress *progress,
+                   double *value, int *stopped);
+
+#endif
