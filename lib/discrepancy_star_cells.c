@@ -126,27 +126,51 @@ static uint32_t select_nth(uint32_t *v, size_t m, size_t k)
     return v[l];
 }
 
-/* The axis to split (the first from `from` on in which some point cuts) and
- * the median of the cutting ranks in it; 0 when nobody cuts. */
-static int choose_split(struct cells *c, size_t list, size_t m, unsigned from, unsigned *axis,
-                        uint32_t *rank, uint32_t *scratch)
+/* Whether some point of the list cuts the cell in axis k. */
+static int cut_in(const struct cells *c, size_t list, size_t m, unsigned k)
 {
-    for (unsigned t = 0; t < c->d; t++) {
-        unsigned k = (from + t) % c->d;
-        size_t cnt = 0;
-        for (size_t i = 0; i < m; i++) {
-            uint32_t r = c->rank[(size_t)c->arena[list + i] * c->d + k];
-            if (c->open ? r >= c->lo[k] : r > c->lo[k])
-                scratch[cnt++] = r;
-        }
-        if (cnt == 0)
-            continue;
-        *axis = k;
-        *rank = select_nth(scratch, cnt, cnt / 2);
-        return 1;
+    for (size_t i = 0; i < m; i++) {
+        uint32_t r = c->rank[(size_t)c->arena[list + i] * c->d + k];
+        if (c->open ? r >= c->lo[k] : r > c->lo[k])
+            return 1;
     }
     return 0;
 }
+
+/* The axis to split and the median of the cutting ranks in it; 0 when
+ * nobody cuts.  The axis is the one cut whose range spans the largest
+ * volume ratio g[hi]/g[lo]: the cell's bound is its volume gap plus the
+ * cutting points, and halving the widest ratio shrinks the gap most (DEM
+ * cycle through the axes; this prunes sooner). */
+static int choose_split(struct cells *c, size_t list, size_t m, unsigned from, unsigned *axis,
+                        uint32_t *rank, uint32_t *scratch)
+{
+    double widest = -1;
+    unsigned best_k = c->d;
+    for (unsigned t = 0; t < c->d; t++) {
+        unsigned k = (from + t) % c->d;
+        if (c->hi[k] == c->lo[k])
+            continue;
+        double lo = c->g[k][c->lo[k]], hi = c->g[k][c->hi[k]];
+        double ratio = lo > 0 ? hi / lo : INFINITY;
+        if (ratio > widest && cut_in(c, list, m, k)) {
+            widest = ratio;
+            best_k = k;
+        }
+    }
+    if (best_k == c->d)
+        return 0;
+    size_t cnt = 0;
+    for (size_t i = 0; i < m; i++) {
+        uint32_t r = c->rank[(size_t)c->arena[list + i] * c->d + best_k];
+        if (c->open ? r >= c->lo[best_k] : r > c->lo[best_k])
+            scratch[cnt++] = r;
+    }
+    *axis = best_k;
+    *rank = select_nth(scratch, cnt, cnt / 2);
+    return 1;
+}
+
 static void solve_cell(struct cells *c, size_t list, size_t m, size_t count, unsigned from,
                        uint32_t *scratch);
 
