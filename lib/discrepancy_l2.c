@@ -169,28 +169,54 @@ static const unsigned plain_roundings[SMP_L2_KIND_COUNT] = {
     [SMP_L2_DIAPHONY] = 8,
 };
 
-/* The pair sum: first with plain double products where that pass exists.
- * Each term is then off by at most e = (r + 1) d u relative (r roundings per
- * factor, u = 2^-53), and the errors of different pairs are independent and
- * of mean zero, so their sum has standard deviation at most
- * e sqrt(sum of squared terms) (Higham and Mary 2019, "A new approach to
- * probabilistic rounding error analysis").  The plain result is kept when ten
- * of those deviations are below 1e-12 of the D^2 it gives (5e-13 of D);
- * otherwise the pair sum is recomputed with compensated products, whose error
- * is below 2^-100 per term.  In d <= 3 the plain pass rarely passes for good
- * sets (D^2 is far below the terms), so the compensated one runs at once. */
+/* The plain pass on the first m points, and whether its error test passes
+ * (with its threshold scaled by `slack`), in *ok.
+ * Each term is then off by (r + 1) d roundings relative (r per factor, one
+ * per product step), each at most u = 2^-53, of mean zero and independent
+ * (the model of Higham and Mary 2019, "A new approach to probabilistic
+ * rounding error analysis"); summed over the terms, weighted by the terms,
+ * they form a martingale, so by Azuma-Hoeffding the error of the pair sum
+ * exceeds lambda u sqrt((r + 1) d sum of squared terms) with probability at
+ * most 2 exp(-lambda^2 / 2): below 1e-21 for lambda = 10.  The plain result
+ * is kept when that error is below 2e-12 of the D^2 it gives (1e-12 of D);
+ * otherwise the pair sum is recomputed with compensated products, whose
+ * error is below 2^-100 per term. */
+static int plain_pass(enum smp_l2_kind kind, const double *x, size_t m, unsigned d,
+                      const struct smp_parallel *par, double slack, smp_dd *off, int *ok)
+{
+    double sumsq = 0;
+    int rc = smp_l2_pairs_offdiag(kind, x, m, d, par, 0, off, &sumsq);
+    if (rc != SMP_OK)
+        return rc;
+    smp_dd r = assemble(kind, x, m, d, *off);
+    double e = sqrt((plain_roundings[kind] + 1.0) * d) * 0x1p-53;
+    double sd = e * sqrt(sumsq) * 2 / (double)m / (double)m;
+    *ok = slack * 10 * sd <= 2e-12 * (r.hi + r.lo);
+    return SMP_OK;
+}
+
+/* The pair sum: with plain double products where that pass exists and may
+ * pass its test.  That is tried first on the first N/8 points (1/64 of the
+ * work): the deviation shrinks like 1/N and D^2 at most like 1/N (random
+ * sets; sets of low discrepancy faster), so a prefix that fails (with a
+ * factor of 2 to spare) foretells a failure at N, and the compensated pass
+ * then runs alone.  The probe changes only the time: the result either passed
+ * the full test or is the compensated one.  In d <= 3 the plain pass rarely
+ * passes for good sets (D^2 is far below the terms): compensated at once. */
+#define PLAIN_PROBE_MIN 512
+
 static int pair_sum(enum smp_l2_kind kind, const double *x, size_t n, unsigned d,
                     const struct smp_parallel *par, smp_dd *off)
 {
     if (d >= 4 && smp_l2_pairs_plain_available(kind)) {
-        double sumsq = 0;
-        int rc = smp_l2_pairs_offdiag(kind, x, n, d, par, 0, off, &sumsq);
+        int ok = 1, rc = SMP_OK;
+        if (n / 8 >= PLAIN_PROBE_MIN)
+            rc = plain_pass(kind, x, n / 8, d, par, 0.5, off, &ok);
+        if (rc == SMP_OK && ok)
+            rc = plain_pass(kind, x, n, d, par, 1.0, off, &ok);
         if (rc != SMP_OK)
             return rc;
-        smp_dd r = assemble(kind, x, n, d, *off);
-        double e = (plain_roundings[kind] + 1.0) * d * 0x1p-53;
-        double sd = e * sqrt(sumsq) * 2 / (double)n / (double)n;
-        if (10 * sd <= 1e-12 * (r.hi + r.lo))
+        if (ok)
             return SMP_OK;
     }
     return smp_l2_pairs_offdiag(kind, x, n, d, par, 1, off, NULL);

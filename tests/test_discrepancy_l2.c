@@ -174,7 +174,7 @@ static double radical(unsigned base, size_t i)
 
 static void make_set(double *x, size_t n, unsigned d, int low_discrepancy, unsigned seed)
 {
-    static const unsigned primes[] = {2, 3, 5, 7};
+    static const unsigned primes[] = {2, 3, 5, 7, 11, 13, 17};
     srand(seed);
     for (size_t i = 0; i < n; i++)
         for (unsigned k = 0; k < d; k++)
@@ -201,6 +201,26 @@ static void matches_quad_reference(void **state)
                     assert_rel(sq, ref, 1e-13);
                 }
             }
+}
+
+/* d = 6 and 8, where the plain-double pass may be kept after its error test:
+ * every measure within 1e-12 of the discrepancy (2e-12 of D^2), the promise
+ * of smp_discrepancy(3), on low-discrepancy and random sets. */
+static void high_dimensions_match_quad_reference(void **state)
+{
+    (void)state;
+    static double x[500 * 8];
+    for (unsigned d = 6; d <= 8; d += 2)
+        for (int ld = 0; ld <= 1; ld++) {
+            size_t n = d == 6 ? 500 : 350;
+            make_set(x, n, d, ld, d + 3u * (unsigned)ld);
+            for (int k = 0; k < SMP_L2_KIND_COUNT; k++) {
+                if (k != SMP_L2_STAR && k != SMP_L2_CENTERED && k != SMP_L2_WRAP && k != SMP_L2_MIXTURE)
+                    continue;   /* the others: covered above, and time */
+                assert_rel(l2sq((enum smp_l2_kind)k, x, n, d),
+                           reference((enum smp_l2_kind)k, x, n, d), 2e-12);
+            }
+        }
 }
 
 /* The sweep and the pair sum agree closely on a big low-discrepancy set,
@@ -356,6 +376,7 @@ int main(void)
         cmocka_unit_test(single_point_l2star),
         cmocka_unit_test(one_dimensional_closed_forms),
         cmocka_unit_test(matches_quad_reference),
+        cmocka_unit_test(high_dimensions_match_quad_reference),
         cmocka_unit_test(sweep_agrees_with_pairs),
         cmocka_unit_test(sweeps_on_a_coarse_grid),
         cmocka_unit_test(same_bits_in_any_task_order),
