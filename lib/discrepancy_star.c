@@ -312,58 +312,15 @@ double smp_star_cost(size_t n, unsigned d)
     return 25.0 * pow((double)n, 1.0 + d / 2.0);
 }
 
-/* The sorted distinct critical values of every axis and each point's rank
- * in them, for the cell decomposition. */
-struct grid_store {
-    double *vals;
-    const double **g;
-    size_t *count;
-    uint32_t *rank;
-};
-
-static void grid_free(struct grid_store *s)
-{
-    free(s->vals);
-    free(s->g);
-    free(s->count);
-    free(s->rank);
-}
-
-static int grid_build(struct grid_store *s, const double *x, size_t n, unsigned d)
-{
-    s->vals = malloc((size_t)d * (n + 1) * sizeof *s->vals);
-    s->g = malloc(d * sizeof *s->g);
-    s->count = malloc(d * sizeof *s->count);
-    s->rank = malloc(n * d * sizeof *s->rank);
-    if (!s->vals || !s->g || !s->count || !s->rank)
-        return SMP_ENOMEM;
-    for (unsigned k = 0; k < d; k++) {
-        double *v = s->vals + (size_t)k * (n + 1);
-        for (size_t i = 0; i < n; i++)
-            v[i] = x[i * d + k];
-        v[n] = 1.0;
-        qsort(v, n + 1, sizeof *v, cmp_double);
-        size_t u = 0;
-        for (size_t i = 0; i <= n; i++)
-            if (u == 0 || v[i] != v[u - 1])
-                v[u++] = v[i];
-        s->g[k] = v;
-        s->count[k] = u;
-        for (size_t i = 0; i < n; i++)
-            s->rank[i * d + k] = (uint32_t)first_above(v, u, x[i * d + k], 0);
-    }
-    return SMP_OK;
-}
-
 #define STAR_SEED_STEPS 2000
 
 static int star_by_cells(const double *x, size_t n, unsigned d,
                          const struct smp_progress *progress, double *value)
 {
-    struct grid_store s = {0};
-    int rc = grid_build(&s, x, n, d), stopped = 0;
+    struct smp_star_grid_store s;
+    int rc = smp_star_grid_build(&s, x, n, d), stopped = 0;
     double open = 0, closed = 0;
-    struct smp_star_grid grid = {s.g, s.count, s.rank};
+    const struct smp_star_grid grid = s.grid;
     /* A good corner found up front lets the decomposition drop more cells. */
     double lower = 0, upper;
     if (rc == SMP_OK)
@@ -372,7 +329,7 @@ static int star_by_cells(const double *x, size_t n, unsigned d,
         rc = smp_star_cells(x, n, d, 1, lower, &grid, progress, &open, &stopped);
     if (rc == SMP_OK && !stopped)
         rc = smp_star_cells(x, n, d, 0, open, &grid, progress, &closed, &stopped);
-    grid_free(&s);
+    smp_star_grid_free(&s);
     if (rc == SMP_OK && stopped)
         rc = SMP_ERANGE;
     *value = fmax(open, closed);

@@ -19,6 +19,7 @@
 
 #include "hash.h"
 #include "sampling.h"
+#include "star_cells.h"
 
 static int cmp_double(const void *pa, const void *pb)
 {
@@ -177,6 +178,29 @@ static double grid_upper(const double *x, size_t n, unsigned d, unsigned k, uint
     return best * up;
 }
 
+/* The adaptive bracketing: as many cells as search steps (each O(N d));
+ * the tighter of the two upper bounds and the larger lower one are kept. */
+static int refine(const double *x, size_t n, unsigned d, uint64_t steps, double *lower,
+                  double *upper)
+{
+    struct smp_star_grid_store s;
+    int rc = smp_star_grid_build(&s, x, n, d);
+    if (rc == SMP_ERANGE) {   /* more than 2^32 points: the grid bound alone */
+        smp_star_grid_free(&s);
+        return SMP_OK;
+    }
+    double lo, hi;
+    size_t budget = steps > ((size_t)1 << 26) ? (size_t)1 << 26 : (size_t)steps;
+    if (rc == SMP_OK)
+        rc = smp_star_refine(n, d, &s.grid, budget, &lo, &hi);
+    smp_star_grid_free(&s);
+    if (rc == SMP_OK) {
+        *lower = fmax(*lower, lo);
+        *upper = fmin(*upper, hi);
+    }
+    return rc;
+}
+
 int smp_star_bounds(const double *x, size_t n, unsigned d, uint64_t iterations,
                     uint64_t seed, unsigned cells, double *lower, double *upper)
 {
@@ -196,6 +220,7 @@ int smp_star_bounds(const double *x, size_t n, unsigned d, uint64_t iterations,
     if (rc == SMP_OK) {
         *lower = threshold_accepting(x, n, d, &g, iterations, seed, idx, idx + d, q);
         *upper = grid_upper(x, n, d, cells, cnt, cnt + corners, corners);
+        rc = refine(x, n, d, iterations, lower, upper);
         if (*upper < *lower)   /* only by rounding: keep the bracket */
             *upper = *lower;
     }

@@ -287,3 +287,220 @@ int smp_star_cells(const double *x, size_t n, unsigned d, int open, double best,
     free(c.arena);
     return rc;
 }
+
+void smp_star_grid_free(struct smp_star_grid_store *s)
+{
+    free(s->vals);
+    free(s->g);
+    free(s->count);
+    free(s->rank);
+}
+
+static int cmp_double(const void *pa, const void *pb)
+{
+    double a = *(const double *)pa, b = *(const double *)pb;
+    return (a > b) - (a < b);
+}
+
+/* The index of the first value >= y in the sorted v[0..u). */
+static size_t lower_index(const double *v, size_t u, double y)
+{
+    size_t lo = 0, hi = u;
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (v[mid] >= y)
+            hi = mid;
+        else
+            lo = mid + 1;
+    }
+    return lo;
+}
+
+int smp_star_grid_build(struct smp_star_grid_store *s, const double *x, size_t n, unsigned d)
+{
+    *s = (struct smp_star_grid_store){0};
+    if (n >= UINT32_MAX)
+        return SMP_ERANGE;
+    s->vals = malloc((size_t)d * (n + 1) * sizeof *s->vals);
+    s->g = malloc(d * sizeof *s->g);
+    s->count = malloc(d * sizeof *s->count);
+    s->rank = malloc(n * d * sizeof *s->rank);
+    if (!s->vals || !s->g || !s->count || !s->rank)
+        return SMP_ENOMEM;
+    for (unsigned k = 0; k < d; k++) {
+        double *v = s->vals + (size_t)k * (n + 1);
+        for (size_t i = 0; i < n; i++)
+            v[i] = x[i * d + k];
+        v[n] = 1.0;
+        qsort(v, n + 1, sizeof *v, cmp_double);
+        size_t u = 0;
+        for (size_t i = 0; i <= n; i++)
+            if (u == 0 || v[i] != v[u - 1])
+                v[u++] = v[i];
+        s->g[k] = v;
+        s->count[k] = u;
+        for (size_t i = 0; i < n; i++)
+            s->rank[i * d + k] = (uint32_t)lower_index(v, u, x[i * d + k]);
+    }
+    s->grid = (struct smp_star_grid){s->g, s->count, s->rank};
+    return SMP_OK;
+}
+
+/* ---- Best-first refinement: bounds when the exact search costs too much --
+ * Thiemard's bracketing ("An algorithm to compute bounds for the star
+ * discrepancy", J. Complexity 17, 2001) covers the unit cube by boxes [a, b]
+ * and bounds every anchored box with upper corner in [a, b] by
+ * max(vol(b) - A_open(a)/N, A_closed(b)/N - vol(a)); his cover is refined
+ * where the volume gap is large.  The cells above are such a cover of the
+ * critical corners, with the bracket tightened by the points that cannot cut
+ * them; here the cell of the largest bound is refined first (where needed),
+ * every cell's counts from a scan of all N points (O(N d)), until `budget`
+ * cells are counted or the best bound is reached (then the value is exact).
+ * Upper bound: the largest bound left, its volume rounded outwards. */
+struct pending {
+    double bound;
+    size_t slot;            /* index of its 2d ranges in the range store */
+    int open;
+};
+
+struct refine {
+    struct cells c;
+    struct pending *heap;
+    uint32_t *ranges;
+    size_t size, cap, used, budget;
+    double settled;         /* the largest bound of a cell solved outright */
+    double up, down;        /* outward rounding of a product of d factors */
+};
+
+static void heap_push(struct refine *r, struct pending p)
+{
+    size_t i = r->size++;
+    while (i > 0 && r->heap[(i - 1) / 2].bound < p.bound) {
+        r->heap[i] = r->heap[(i - 1) / 2];
+        i = (i - 1) / 2;
+    }
+    r->heap[i] = p;
+}
+
+static struct pending heap_pop(struct refine *r)
+{
+    struct pending top = r->heap[0], last = r->heap[--r->size];
+    size_t i = 0;
+    for (;;) {
+        size_t ch = 2 * i + 1;
+        if (ch >= r->size)
+            break;
+        if (ch + 1 < r->size && r->heap[ch + 1].bound > r->heap[ch].bound)
+            ch++;
+        if (r->heap[ch].bound <= last.bound)
+            break;
+        r->heap[i] = r->heap[ch];
+        i = ch;
+    }
+    if (r->size > 0)
+        r->heap[i] = last;
+    return top;
+}
+
+/* Counts the current cell c.lo..c.hi from all points, raises best by its two
+ * exact corners, and queues it (cutting points left) by its bound.  The
+ * cutting points are left in the arena for a split. */
+static size_t count_cell(struct refine *r, size_t *count)
+{
+    struct cells *c = &r->c;
+    size_t m = 0;
+    *count = 0;
+    for (size_t i = 0; i < c->n; i++) {
+        const uint32_t *rk = c->rank + i * c->d;
+        if (!possible(c, rk))
+            continue;
+        if (counted(c, rk))
+            ++*count;
+        else
+            c->arena[m++] = (uint32_t)i;
+    }
+    r->used++;
+    return m;
+}
+
+static void visit_cell(struct refine *r)
+{
+    struct cells *c = &r->c;
+    size_t count, m = count_cell(r, &count);
+    double vlo = corner_volume(c, c->lo), vhi = corner_volume(c, c->hi);
+    double fc = (double)count * c->inv_n, fp = (double)(count + m) * c->inv_n;
+    double here = c->open ? fmax(vhi - fp, vlo - fc) : fmax(fc - vlo, fp - vhi);
+    c->best = fmax(c->best, here);
+    double bound = c->open ? vhi * r->up - fc : fp - vlo * r->down;
+    if (m == 0 || r->size == r->cap) {   /* nobody cuts (or no room): keep its bound */
+        r->settled = fmax(r->settled, bound);
+        return;
+    }
+    if (bound <= c->best)
+        return;
+    /* range slots are recycled: the free ones are kept past the heap's end */
+    struct pending p = {bound, r->ranges[(size_t)2 * c->d * r->cap + r->size], c->open};
+    memcpy(r->ranges + p.slot * 2 * c->d, c->lo, 2 * (size_t)c->d * sizeof *c->lo);
+    heap_push(r, p);
+}
+
+static void refine_step(struct refine *r, uint32_t *scratch)
+{
+    struct cells *c = &r->c;
+    struct pending p = heap_pop(r);
+    size_t slot = p.slot;
+    memcpy(c->lo, r->ranges + slot * 2 * c->d, 2 * (size_t)c->d * sizeof *c->lo);
+    r->ranges[(size_t)2 * c->d * r->cap + r->size] = (uint32_t)slot;   /* free it */
+    c->open = p.open;
+    size_t count, m = count_cell(r, &count);
+    unsigned axis;
+    uint32_t rk;
+    if (m == 0 || !choose_split(c, 0, m, 0, &axis, &rk, scratch))
+        return;
+    uint32_t lo = c->lo[axis], hi = c->hi[axis], cut = c->open ? rk : rk - 1;
+    for (int t = 0; t < 2; t++) {
+        c->lo[axis] = t ? cut + 1 : lo;
+        c->hi[axis] = t ? hi : cut;
+        visit_cell(r);
+    }
+}
+
+int smp_star_refine(size_t n, unsigned d, const struct smp_star_grid *grid, size_t budget,
+                    double *lower, double *upper)
+{
+    struct refine r = {.c = {.d = d, .n = n, .inv_n = 1.0 / (double)n, .g = grid->g,
+                             .rank = grid->rank, .best = 0, .total = 1},
+                       .budget = budget, .cap = budget + 2,
+                       .up = 1 + 4.0 * d * 0x1p-53, .down = 1 - 4.0 * d * 0x1p-53};
+    r.c.lo = calloc(2 * (size_t)d, sizeof *r.c.lo);
+    r.c.arena = malloc(n * sizeof *r.c.arena);
+    uint32_t *scratch = malloc(n * sizeof *scratch);
+    r.heap = malloc(r.cap * sizeof *r.heap);
+    r.ranges = malloc(r.cap * (2 * (size_t)d + 1) * sizeof *r.ranges);
+    int rc = SMP_ENOMEM;
+    if (r.c.lo && r.c.arena && scratch && r.heap && r.ranges) {
+        r.c.hi = r.c.lo + d;
+        for (size_t s = 0; s < r.cap; s++)   /* the free list of range slots */
+            r.ranges[(size_t)2 * d * r.cap + s] = (uint32_t)s;
+        for (int open = 1; open >= 0; open--) {
+            r.c.open = open;
+            for (unsigned k = 0; k < d; k++) {
+                r.c.lo[k] = 0;
+                r.c.hi[k] = (uint32_t)(grid->count[k] - 1);
+            }
+            visit_cell(&r);
+        }
+        while (r.size > 0 && r.used < r.budget && r.heap[0].bound > r.c.best)
+            refine_step(&r, scratch);
+        *lower = r.c.best;
+        double top = r.size > 0 ? r.heap[0].bound : 0.0;
+        *upper = fmax(fmax(r.c.best, r.settled), top);
+        rc = SMP_OK;
+    }
+    free(r.c.lo);
+    free(r.c.arena);
+    free(scratch);
+    free(r.heap);
+    free(r.ranges);
+    return rc;
+}

@@ -17,11 +17,30 @@ struct smp_star_grid {
     const uint32_t *rank;
 };
 
+/* The storage behind a grid (smp_star_grid_build; free with
+ * smp_star_grid_free, also after a failed build).  n < 2^32. */
+struct smp_star_grid_store {
+    double *vals;
+    const double **g;
+    size_t *count;
+    uint32_t *rank;
+    struct smp_star_grid grid;
+};
+int smp_star_grid_build(struct smp_star_grid_store *s, const double *x, size_t n, unsigned d);
+void smp_star_grid_free(struct smp_star_grid_store *s);
+
 /* The largest open (open != 0) or closed local discrepancy over critical
  * corners, at least `best` (a value already known to be reached).  *stopped
  * is set when progress asked to stop (then *value is only a lower bound). */
 int smp_star_cells(const double *x, size_t n, unsigned d, int open, double best,
                    const struct smp_star_grid *grid, const struct smp_progress *progress,
                    double *value, int *stopped);
+
+/* Bounds by best-first refinement of the cells (Thiemard's adaptive
+ * bracketing), at most about `budget` cells counted in O(N d) each:
+ * *lower is a corner's local discrepancy, *upper >= D*_N (volumes rounded
+ * outwards); equal when the refinement finished. */
+int smp_star_refine(size_t n, unsigned d, const struct smp_star_grid *grid, size_t budget,
+                    double *lower, double *upper);
 
 #endif

@@ -198,6 +198,34 @@ static void bounds_bracket_the_exact_value(void **state)
     assert_int_equal(smp_star_discrepancy(x, 100, 3, &stop, &v), SMP_ERANGE);
 }
 
+/* d = 5..8: the bounds bracket the exact value; with a budget large enough
+ * for the adaptive refinement to finish, both equal it. */
+static void bounds_in_higher_dimensions(void **state)
+{
+    (void)state;
+    static double x[8 * 40];
+    srand(31);
+    for (int trial = 0; trial < 16; trial++) {
+        unsigned d = 5 + (unsigned)trial % 4;
+        size_t n = 2 + (size_t)rand() % (d <= 6 ? 38 : 20);
+        make_set(x, n, d, trial / 4 % 2);
+        double v, lo, hi;
+        assert_int_equal(smp_star_discrepancy(x, n, d, NULL, &v), SMP_OK);
+        assert_int_equal(smp_star_bounds(x, n, d, 300, (uint64_t)trial, 3, &lo, &hi), SMP_OK);
+        assert_true(lo <= v + 1e-14);
+        assert_true(v <= hi);
+    }
+    for (unsigned d = 5; d <= 8; d++) {
+        size_t n = 3 + d;
+        make_set(x, n, d, (int)d % 2);
+        double v, lo, hi;
+        assert_int_equal(smp_star_discrepancy(x, n, d, NULL, &v), SMP_OK);
+        assert_int_equal(smp_star_bounds(x, n, d, 1000000, 1, 1, &lo, &hi), SMP_OK);
+        assert_close(lo, v, 1e-14);
+        assert_close(hi, v, 1e-14);
+    }
+}
+
 static void extreme_equals_brute_force(void **state)
 {
     (void)state;
@@ -223,6 +251,7 @@ int main(void)
         cmocka_unit_test(one_dimensional_closed_form),
         cmocka_unit_test(two_dimensional_mid_size),
         cmocka_unit_test(bounds_bracket_the_exact_value),
+        cmocka_unit_test(bounds_in_higher_dimensions),
         cmocka_unit_test(extreme_equals_brute_force),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
