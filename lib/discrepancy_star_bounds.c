@@ -48,6 +48,48 @@ static double box_discrepancy(const double *x, size_t n, unsigned d, const doubl
     return a > b ? a : b;
 }
 
+/* Snapping (Gnewuch, Wahlstrom and Winzen 2012, sec. 3.2): the closed box
+ * [0, q] shrunk to the largest coordinates of the points inside it keeps its
+ * count with less volume; the open box [0, q) grown in each axis up to the
+ * nearest point that only that axis keeps out (or 1) gains volume.  Growing
+ * all axes at once may let in a point kept out by two of them, so the grown
+ * box is counted afresh: every value is a box's exact local discrepancy, a
+ * valid lower bound.  tmp: d doubles. */
+static double snapped_discrepancy(const double *x, size_t n, unsigned d, const double *q,
+                                  double *tmp)
+{
+    size_t inside = 0;
+    for (unsigned k = 0; k < d; k++)
+        tmp[k] = 0;
+    for (size_t i = 0; i < n; i++) {
+        unsigned k = 0;
+        while (k < d && x[i * d + k] <= q[k])
+            k++;
+        if (k < d)
+            continue;
+        inside++;
+        for (k = 0; k < d; k++)
+            tmp[k] = fmax(tmp[k], x[i * d + k]);
+    }
+    double vol = 1;
+    for (unsigned k = 0; k < d; k++)
+        vol *= tmp[k];
+    double best = (double)inside / (double)n - vol;
+    for (unsigned k = 0; k < d; k++)
+        tmp[k] = 1.0;
+    for (size_t i = 0; i < n; i++) {
+        unsigned out = 0, axis = 0;
+        for (unsigned k = 0; k < d && out < 2; k++)
+            if (!(x[i * d + k] < q[k])) {
+                out++;
+                axis = k;
+            }
+        if (out == 1)
+            tmp[axis] = fmin(tmp[axis], x[i * d + axis]);
+    }
+    return fmax(best, box_discrepancy(x, n, d, tmp));
+}
+
 struct grid_axes {
     double *vals;   /* per axis, sorted distinct coordinates and 1 */
     size_t *count, *start;
@@ -86,7 +128,7 @@ static size_t draw(struct smp_pcg32 *rng, size_t bound)
 
 static double threshold_accepting(const double *x, size_t n, unsigned d,
                                   const struct grid_axes *g, uint64_t iters, uint64_t seed,
-                                  size_t *idx, size_t *cand, double *q)
+                                  size_t *idx, size_t *cand, double *q, double *snap)
 {
     struct smp_pcg32 rng;
     smp_pcg32_seed(&rng, seed, 0xd15c);
@@ -94,7 +136,8 @@ static double threshold_accepting(const double *x, size_t n, unsigned d,
         idx[k] = draw(&rng, g->count[k]);
         q[k] = g->vals[g->start[k] + idx[k]];
     }
-    double cur = box_discrepancy(x, n, d, q), best = cur, thresh = cur / 8;
+    double cur = fmax(box_discrepancy(x, n, d, q), snapped_discrepancy(x, n, d, q, snap));
+    double best = cur, thresh = cur / 8;
     for (uint64_t it = 0; it < iters; it++) {
         double left = 1.0 - (double)it / (double)iters;
         memcpy(cand, idx, d * sizeof *idx);
@@ -105,7 +148,7 @@ static double threshold_accepting(const double *x, size_t n, unsigned d,
                                        : (cand[k] > step ? cand[k] - step : 0);
         for (unsigned m = 0; m < d; m++)
             q[m] = g->vals[g->start[m] + cand[m]];
-        double v = box_discrepancy(x, n, d, q);
+        double v = fmax(box_discrepancy(x, n, d, q), snapped_discrepancy(x, n, d, q, snap));
         if (v >= cur - thresh * left) {
             memcpy(idx, cand, d * sizeof *idx);
             cur = v;
@@ -178,7 +221,8 @@ static double grid_upper(const double *x, size_t n, unsigned d, unsigned k, uint
     return best * up;
 }
 
-/* The adaptive bracketing: as many cells as search steps (each O(N d));
+/* The adaptive bracketing: three cells per search step (a step evaluates
+ * three boxes, a cell is one count, both O(N d));
  * the tighter of the two upper bounds and the larger lower one are kept. */
 static int refine(const double *x, size_t n, unsigned d, uint64_t steps, double *lower,
                   double *upper)
@@ -190,7 +234,7 @@ static int refine(const double *x, size_t n, unsigned d, uint64_t steps, double 
         return SMP_OK;
     }
     double lo, hi;
-    size_t budget = steps > ((size_t)1 << 26) ? (size_t)1 << 26 : (size_t)steps;
+    size_t budget = steps > ((size_t)1 << 24) ? (size_t)1 << 26 : (size_t)steps * 3;
     if (rc == SMP_OK)
         rc = smp_star_refine(n, d, &s.grid, budget, &lo, &hi);
     smp_star_grid_free(&s);
@@ -214,11 +258,11 @@ int smp_star_bounds(const double *x, size_t n, unsigned d, uint64_t iterations,
     }
     struct grid_axes g = {0};
     size_t *idx = malloc(2 * (size_t)d * sizeof *idx);
-    double *q = malloc((size_t)d * sizeof *q);
+    double *q = malloc(2 * (size_t)d * sizeof *q);
     uint32_t *cnt = malloc(2 * corners * sizeof *cnt);
     int rc = idx && q && cnt ? make_axes(&g, x, n, d) : SMP_ENOMEM;
     if (rc == SMP_OK) {
-        *lower = threshold_accepting(x, n, d, &g, iterations, seed, idx, idx + d, q);
+        *lower = threshold_accepting(x, n, d, &g, iterations, seed, idx, idx + d, q, q + d);
         *upper = grid_upper(x, n, d, cells, cnt, cnt + corners, corners);
         rc = refine(x, n, d, iterations, lower, upper);
         if (*upper < *lower)   /* only by rounding: keep the bracket */

@@ -150,11 +150,12 @@ static void star_measure(const struct ps_set *s, const struct options *o, int pr
         if (rc != SMP_ERANGE)
             cli_data_error("star: %s", smp_strerror(rc));
     }
-    /* Bounds: a grid of at most ~2^22 corners, a search of ~3e8 point tests. */
+    /* Bounds: a grid of at most ~2^22 corners, a search of ~3e8 point tests
+     * (three boxes a step), as many in the adaptive cover. */
     unsigned cells = (unsigned)floor(pow(4194304.0, 1.0 / s->d)) - 1;
     cells = cells < 1 ? 1 : cells > 4096 ? 4096 : cells;
     double per = (double)s->n * s->d;
-    uint64_t iters = (uint64_t)fmax(1000.0, fmin(1e6, 3e8 / per));
+    uint64_t iters = (uint64_t)fmax(1000.0, fmin(1e6, 1e8 / per));
     double lo, hi;
     int rc = smp_star_bounds(s->x, s->n, s->d, iters, 1, cells, &lo, &hi);
     if (rc != SMP_OK)
