@@ -73,8 +73,9 @@ int smp_l2_sweep_applies(enum smp_l2_kind kind, unsigned d);
 /* ---- Star discrepancy ---------------------------------------------------- */
 /* The exact star discrepancy D*_N: the supremum over anchored boxes [0,q) and
  * [0,q] of |volume - fraction of points inside|.  d = 1: closed form after
- * sorting; d = 2: a kinetic-segment-tree sweep in O(N log^2 N); d >= 3: the
- * sweep of the last dimension over a recursive problem, O(N^(d-1) log^2 N).
+ * sorting; d = 2: a kinetic-segment-tree sweep in O(N log^2 N); d = 3: the
+ * sweep of the last dimension over the 2-D problem, O(N^2 log^2 N); d >= 4:
+ * Dobkin, Eppstein and Mitchell's cell decomposition with branch and bound.
  * progress may be NULL.  Returns SMP_OK, SMP_EINVAL, SMP_ENOMEM, SMP_ERANGE
  * (stopped by progress). */
 int smp_star_discrepancy(const double *x, size_t n, unsigned d,
@@ -86,9 +87,10 @@ double smp_star_cost(size_t n, unsigned d);
 
 /* Rigorous bounds lower <= D*_N <= upper.  The lower bound is the discrepancy
  * of the best box found by threshold accepting over critical boxes (after
- * Gnewuch, Wahlstrom and Winzen 2012), iterations steps from seed; the upper
- * bound comes from bracketing every box between two boxes of a uniform grid of
- * cells per side (Thiemard's bracketing idea with a uniform bracketing cover).
+ * Gnewuch, Wahlstrom and Winzen 2012, with their snapping), iterations steps
+ * from seed; the upper bound is the tighter of two bracketings (Thiemard 2001):
+ * a uniform grid of cells per side, and an adaptive cover refined where the
+ * bound is largest, 3 * iterations cells.
  * Returns SMP_OK, SMP_EINVAL, SMP_ENOMEM. */
 int smp_star_bounds(const double *x, size_t n, unsigned d, uint64_t iterations,
                     uint64_t seed, unsigned cells, double *lower, double *upper);
