@@ -307,9 +307,10 @@ double smp_star_cost(size_t n, unsigned d)
         return (double)n * lg;
     if (d <= 3)
         return 2.0 * pow((double)n, d - 1.0) * lg * lg * 4;
-    /* the cell decomposition: DEM's N^(1+d/2) cells, about 25 steps each
-     * (measured on scrambled Sobol' sets, d = 4..8) */
-    return 25.0 * pow((double)n, 1.0 + d / 2.0);
+    /* the cell decomposition: DEM's N^(1+d/2) cells, of which the pruning
+     * keeps a share falling with d (fitted to scrambled Sobol' sets,
+     * d = 4..8: 27 steps a cell at d = 4, times 0.55 per dimension) */
+    return 27.0 * pow(0.55, d - 4.0) * pow((double)n, 1.0 + d / 2.0);
 }
 
 #define STAR_SEED_STEPS 2000
