@@ -1,4 +1,4 @@
-/* The exact star discrepancy for d >= 3 by decomposing the space of upper
+/* The exact star discrepancy for d >= 4 by decomposing the space of upper
  * corners into cells, after Dobkin, Eppstein and Mitchell ("Computing the
  * discrepancy with applications to supersampling patterns", ACM TOG 15(4),
  * 1996, sec. 5).
@@ -11,8 +11,10 @@
  * (inside every box of the cell), never counted, or cuts the cell (inside
  * some boxes only).  The counted points give one number; only the cutting
  * points go down the recursion, which splits the cell at the median cutting
- * coordinate of an axis in which points cut it, cycling through the axes as
- * DEM's decomposition does.  A cell nobody cuts is solved outright (the count
+ * coordinate of an axis in which points cut it (DEM cycle through the axes;
+ * here the axis of widest volume ratio, see choose_split).  Unlike DEM the
+ * last axis is not swept, so DEM's worst-case bound O(N^(1+d/2)) is not
+ * kept (at worst every corner, N^d).  A cell nobody cuts is solved outright (the count
  * is constant on it, so the best corner is the largest (open) or smallest
  * (closed) one).  Open boxes [0,q) and closed [0,q] are separate passes:
  *   open:   max vol(q) - #{x < q}/N,   a point counted iff x_k < g_k[a_k] all k,
@@ -22,7 +24,7 @@
  * Beyond DEM, a cell whose best possible value (largest volume less the
  * counted points, or all possible points less the smallest volume) cannot
  * beat the best corner seen so far is dropped (branch and bound): for point
- * sets of low discrepancy this prunes most of the N^(1+d/2) cells.  Exact:
+ * sets of low discrepancy this prunes most cells.  Exact:
  * only provably worse cells are dropped, and each corner value is the same
  * product of coordinates the definition gives. */
 #include <math.h>
