@@ -8,14 +8,17 @@
  * one per critical b, whose intercepts change by a range update each time
  * the sweep passes a point: a kinetic segment tree (de Berg et al.'s
  * "kinetic heap" on a segment tree, Dobkin, Eppstein and Mitchell 1996's
- * 2-D step) answers it in O(N log^2 N).  d >= 3: sweep the last coordinate
- * over its critical values and solve the (d-1)-dimensional problem of the
- * points below, weighted by that coordinate: O(N^(d-1) log^2 N). */
+ * 2-D step) answers it in O(N log^2 N).  d = 3: sweep the last coordinate
+ * over its critical values and solve the 2-D problem of the points below,
+ * weighted by that coordinate: O(N^2 log^2 N) (measured faster than the
+ * cells on low-discrepancy sets, 0.8 s against 2.7 s at N = 1000).  d >= 4:
+ * the cell decomposition of discrepancy_star_cells.c. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "sampling.h"
+#include "star_cells.h"
 
 /* ---- Kinetic segment tree: max over lines k_j t + b_j, t increasing ------ */
 struct kst {
@@ -302,7 +305,36 @@ double smp_star_cost(size_t n, unsigned d)
     double lg = log2((double)n + 2);
     if (d <= 1)
         return (double)n * lg;
-    return 2.0 * pow((double)n, d - 1.0) * lg * lg * 4;
+    if (d <= 3)
+        return 2.0 * pow((double)n, d - 1.0) * lg * lg * 4;
+    /* the cell decomposition: DEM's N^(1+d/2) cells, of which the pruning
+     * keeps a share falling with d (fitted to scrambled Sobol' sets,
+     * d = 4..8: 27 steps a cell at d = 4, times 0.55 per dimension) */
+    return 27.0 * pow(0.55, d - 4.0) * pow((double)n, 1.0 + d / 2.0);
+}
+
+#define STAR_SEED_STEPS 2000
+
+static int star_by_cells(const double *x, size_t n, unsigned d,
+                         const struct smp_progress *progress, double *value)
+{
+    struct smp_star_grid_store s;
+    int rc = smp_star_grid_build(&s, x, n, d), stopped = 0;
+    double open = 0, closed = 0;
+    const struct smp_star_grid grid = s.grid;
+    /* A good corner found up front lets the decomposition drop more cells. */
+    double lower = 0, upper;
+    if (rc == SMP_OK)
+        rc = smp_star_bounds(x, n, d, STAR_SEED_STEPS, 1, 1, &lower, &upper);
+    if (rc == SMP_OK)
+        rc = smp_star_cells(x, n, d, 1, lower, &grid, progress, &open, &stopped);
+    if (rc == SMP_OK && !stopped)
+        rc = smp_star_cells(x, n, d, 0, open, &grid, progress, &closed, &stopped);
+    smp_star_grid_free(&s);
+    if (rc == SMP_OK && stopped)
+        rc = SMP_ERANGE;
+    *value = fmax(open, closed);
+    return rc;
 }
 
 int smp_star_discrepancy(const double *x, size_t n, unsigned d,
@@ -319,6 +351,8 @@ int smp_star_discrepancy(const double *x, size_t n, unsigned d,
         free(s);
         return SMP_OK;
     }
+    if (d >= 4 && n < UINT32_MAX)
+        return star_by_cells(x, n, d, progress, value);
     struct star_ctx c = {.d = d, .inv_n = 1.0 / (double)n, .progress = progress};
     c.level = malloc((size_t)d * n * d * sizeof *c.level);
     c.keys = malloc(n * sizeof *c.keys);

@@ -85,7 +85,7 @@ static double radical(unsigned base, size_t i)
 /* kind 0: random; 1: on a coarse grid (ties, zeros and ones); 2: Hammersley. */
 static void make_set(double *x, size_t n, unsigned d, int kind)
 {
-    static const unsigned primes[] = {2, 3, 5};
+    static const unsigned primes[] = {2, 3, 5, 7, 11};
     for (size_t i = 0; i < n; i++)
         for (unsigned k = 0; k < d; k++)
             x[i * d + k] = kind == 0 ? rand() / (RAND_MAX + 1.0)
@@ -111,6 +111,31 @@ static void exact_equals_brute_force(void **state)
 
 /* d = 1: D* = 1/(2N) + max |x_(i) - (2i - 1)/(2N)| (Niederreiter 1992, Thm 2.6);
  * the centred grid reaches the minimum 1/(2N). */
+/* d = 5, 6 on small sets (the brute force costs (N+1)^d N d), and
+ * mid-sized 3-D and 4-D sets, where the cell decomposition goes deep. */
+static void higher_dimensions_equal_brute_force(void **state)
+{
+    (void)state;
+    static double x[6 * 60];
+    srand(41);
+    for (int trial = 0; trial < 24; trial++) {
+        unsigned d = 5 + (unsigned)trial % 2;
+        size_t n = 1 + (size_t)rand() % (d == 5 ? 9 : 6);
+        make_set(x, n, d, trial / 2 % 2);
+        double v;
+        assert_int_equal(smp_star_discrepancy(x, n, d, NULL, &v), SMP_OK);
+        assert_close(v, brute_star(x, n, d), 1e-14);
+    }
+    for (int trial = 0; trial < 6; trial++) {
+        unsigned d = 3 + (unsigned)trial % 2;
+        size_t n = d == 3 ? 60 : 22;
+        make_set(x, n, d, trial / 2 % 3);
+        double v;
+        assert_int_equal(smp_star_discrepancy(x, n, d, NULL, &v), SMP_OK);
+        assert_close(v, brute_star(x, n, d), 1e-14);
+    }
+}
+
 static void one_dimensional_closed_form(void **state)
 {
     (void)state;
@@ -173,6 +198,34 @@ static void bounds_bracket_the_exact_value(void **state)
     assert_int_equal(smp_star_discrepancy(x, 100, 3, &stop, &v), SMP_ERANGE);
 }
 
+/* d = 5..8: the bounds bracket the exact value; with a budget large enough
+ * for the adaptive refinement to finish, both equal it. */
+static void bounds_in_higher_dimensions(void **state)
+{
+    (void)state;
+    static double x[8 * 40];
+    srand(31);
+    for (int trial = 0; trial < 16; trial++) {
+        unsigned d = 5 + (unsigned)trial % 4;
+        size_t n = 2 + (size_t)rand() % (d <= 6 ? 38 : 20);
+        make_set(x, n, d, trial / 4 % 2);
+        double v, lo, hi;
+        assert_int_equal(smp_star_discrepancy(x, n, d, NULL, &v), SMP_OK);
+        assert_int_equal(smp_star_bounds(x, n, d, 300, (uint64_t)trial, 3, &lo, &hi), SMP_OK);
+        assert_true(lo <= v + 1e-14);
+        assert_true(v <= hi);
+    }
+    for (unsigned d = 5; d <= 8; d++) {
+        size_t n = 3 + d;
+        make_set(x, n, d, (int)d % 2);
+        double v, lo, hi;
+        assert_int_equal(smp_star_discrepancy(x, n, d, NULL, &v), SMP_OK);
+        assert_int_equal(smp_star_bounds(x, n, d, 1000000, 1, 1, &lo, &hi), SMP_OK);
+        assert_close(lo, v, 1e-14);
+        assert_close(hi, v, 1e-14);
+    }
+}
+
 static void extreme_equals_brute_force(void **state)
 {
     (void)state;
@@ -194,9 +247,11 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(exact_equals_brute_force),
+        cmocka_unit_test(higher_dimensions_equal_brute_force),
         cmocka_unit_test(one_dimensional_closed_form),
         cmocka_unit_test(two_dimensional_mid_size),
         cmocka_unit_test(bounds_bracket_the_exact_value),
+        cmocka_unit_test(bounds_in_higher_dimensions),
         cmocka_unit_test(extreme_equals_brute_force),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
