@@ -132,23 +132,22 @@ void dg_insert(struct disk_grid *dg, double x, double y)
 /* A live square of the fill: corner (x, y), side dg->cell / 2^level. */
 struct square { double x, y; };
 
-static int within(const struct disk_grid *dg, double px, double py, double x, double y)
-{
-    double dx = px - x, dy = py - y;
-    return dx * dx + dy * dy <= dg->min_d2;
-}
-
-/* 1 when one disk of radius 2r holds all four corners (disks are convex).
- * Such a disk holds the square's centre too, so its point is within 2r of
- * the centre: the conflict offsets of the centre's cell, nearest first. */
+/* 1 when one disk of radius 2r holds the whole square (disks are convex:
+ * when it holds the corner farthest from its centre).  Such a disk holds
+ * the square's centre too, so its point is within 2r of the centre: the
+ * conflict offsets of the centre's cell, nearest first.  The farthest
+ * corner's squared distance is the sum of the larger squared offsets on
+ * each axis, the same roundings as testing the four corners. */
 static int square_covered(const struct disk_grid *dg, double x, double y, double side)
 {
     const double *base = neighbour(dg, cell_of(dg, x + side / 2), cell_of(dg, y + side / 2));
+    double x1 = x + side, y1 = y + side;
     for (int k = 0; k < dg->noff; k++) {
         const double *c = base + 2 * dg->delta[k];
-        double px = c[0], py = c[1];
-        if (within(dg, px, py, x, y) && within(dg, px, py, x + side, y) &&
-            within(dg, px, py, x, y + side) && within(dg, px, py, x + side, y + side))
+        double ax = fabs(c[0] - x), bx = fabs(c[0] - x1);
+        double ay = fabs(c[1] - y), by = fabs(c[1] - y1);
+        double fx = ax > bx ? ax : bx, fy = ay > by ? ay : by;
+        if (fx * fx + fy * fy <= dg->min_d2)
             return 1;
     }
     return 0;
@@ -232,7 +231,12 @@ int dg_fill_maximal(struct disk_grid *dg, struct smp_pcg32 *rng, uint64_t stop,
     /* 40 levels shrink a square to 2^-40 of a cell: far below any probe. */
     double side = dg->cell;
     for (int level = 0; level < 40 && live && dg->count < stop; level++) {
-        (sweep ? sweep_darts : throw_darts)(dg, rng, sq, &live, side, stop, attempts);
+        /* sweep (the few holes Bridson's growth leaves): no darts in whole
+         * cells, which the disks around almost always cover */
+        if (!sweep)
+            throw_darts(dg, rng, sq, &live, side, stop, attempts);
+        else if (level > 0)
+            sweep_darts(dg, rng, sq, &live, side, stop, attempts);
         if (!live || dg->count >= stop)
             break;
         sq = refine(dg, sq, &live, side);
