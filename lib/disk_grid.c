@@ -95,7 +95,20 @@ static inline const double *neighbour(const struct disk_grid *dg, int64_t col, i
 int dg_conflict(const struct disk_grid *dg, double x, double y)
 {
     const double *base = neighbour(dg, cell_of(dg, x), cell_of(dg, y));
-    for (int k = 0; k < dg->noff; k++) {
+    /* in groups of four, one branch per group: the compares of a group
+     * are independent, so their loads overlap */
+    int k = 0, n = dg->noff;
+    for (; k + 4 <= n; k += 4) {
+        const double *c0 = base + 2 * dg->delta[k], *c1 = base + 2 * dg->delta[k + 1];
+        const double *c2 = base + 2 * dg->delta[k + 2], *c3 = base + 2 * dg->delta[k + 3];
+        double a0 = (c0[0] - x) * (c0[0] - x) + (c0[1] - y) * (c0[1] - y);
+        double a1 = (c1[0] - x) * (c1[0] - x) + (c1[1] - y) * (c1[1] - y);
+        double a2 = (c2[0] - x) * (c2[0] - x) + (c2[1] - y) * (c2[1] - y);
+        double a3 = (c3[0] - x) * (c3[0] - x) + (c3[1] - y) * (c3[1] - y);
+        if ((a0 < dg->min_d2) | (a1 < dg->min_d2) | (a2 < dg->min_d2) | (a3 < dg->min_d2))
+            return 1;
+    }
+    for (; k < n; k++) {
         const double *c = base + 2 * dg->delta[k];
         double dx = c[0] - x, dy = c[1] - y;
         if (dx * dx + dy * dy < dg->min_d2)
@@ -138,18 +151,26 @@ struct square { double x, y; };
  * conflict offsets of the centre's cell, nearest first.  The farthest
  * corner's squared distance is the sum of the larger squared offsets on
  * each axis, the same roundings as testing the four corners. */
+static inline double max2(double a, double b)
+{
+    return a > b ? a : b;
+}
+
+/* The squared distance from (px, py) to the farthest corner of the square
+ * [x, x1) x [y, y1). */
+static inline double far_corner_d2(const double *p, double x, double y, double x1, double y1)
+{
+    double fx = max2(fabs(p[0] - x), fabs(p[0] - x1)), fy = max2(fabs(p[1] - y), fabs(p[1] - y1));
+    return fx * fx + fy * fy;
+}
+
 static int square_covered(const struct disk_grid *dg, double x, double y, double side)
 {
     const double *base = neighbour(dg, cell_of(dg, x + side / 2), cell_of(dg, y + side / 2));
-    double x1 = x + side, y1 = y + side;
-    for (int k = 0; k < dg->noff; k++) {
-        const double *c = base + 2 * dg->delta[k];
-        double ax = fabs(c[0] - x), bx = fabs(c[0] - x1);
-        double ay = fabs(c[1] - y), by = fabs(c[1] - y1);
-        double fx = ax > bx ? ax : bx, fy = ay > by ? ay : by;
-        if (fx * fx + fy * fy <= dg->min_d2)
+    double x1 = x + side, y1 = y + side, m2 = dg->min_d2;
+    for (int k = 0; k < dg->noff; k++)
+        if (far_corner_d2(base + 2 * dg->delta[k], x, y, x1, y1) <= m2)
             return 1;
-    }
     return 0;
 }
 
@@ -193,57 +214,97 @@ static void sweep_darts(struct disk_grid *dg, struct smp_pcg32 *rng, struct squa
     *live = kept;
 }
 
-/* Splits every live square in four, keeping the quarters not yet covered
- * and inside [0,1)^2.  Returns the new list (or NULL), *live updated. */
-static struct square *refine(const struct disk_grid *dg, struct square *sq, size_t *live,
-                             double side)
+/* The points that can cover a quarter of the square (x, y, 2h): each
+ * quarter has the square's centre as a corner, so a disk holding a quarter
+ * holds the centre, and its point is among the conflict offsets of the
+ * centre's cell, within 2r of the centre.  Read once for the four. */
+static int quarter_coverers(const struct disk_grid *dg, double x, double y, double h,
+                            double (*out)[2])
 {
-    struct square *next = malloc((*live * 4 + 1) * sizeof *next);
-    if (!next)
-        return NULL;
+    double cx = x + h, cy = y + h;
+    const double *base = neighbour(dg, cell_of(dg, cx), cell_of(dg, cy));
+    int m = 0;
+    for (int k = 0; k < dg->noff; k++) {
+        const double *c = base + 2 * dg->delta[k];
+        double dx = c[0] - cx, dy = c[1] - cy;
+        out[m][0] = c[0];
+        out[m][1] = c[1];
+        m += dx * dx + dy * dy <= dg->min_d2;
+    }
+    return m;
+}
+
+/* Two lists of squares, the live one and the next level's, swapped at
+ * each level: allocated once, not at every level (a fresh list of millions
+ * of squares costs more in page faults than the refinement itself). */
+struct square_lists { struct square *sq, *next; size_t cap_sq, cap_next; };
+
+/* Splits every live square in four, keeping the quarters not yet covered
+ * and inside [0,1)^2 in l->next, then swaps the lists.  0, or -1 on
+ * allocation failure; *live updated. */
+static int refine(const struct disk_grid *dg, struct square_lists *l, size_t *live, double side)
+{
+    if (*live * 4 + 1 > l->cap_next) {
+        struct square *grown = realloc(l->next, (*live * 4 + 1) * sizeof *grown);
+        if (!grown)
+            return -1;
+        l->next = grown;
+        l->cap_next = *live * 4 + 1;
+    }
+    struct square *sq = l->sq, *next = l->next;
     size_t m = 0;
-    double h = side / 2;
-    for (size_t k = 0; k < *live; k++)
+    double h = side / 2, pt[128][2];
+    for (size_t k = 0; k < *live; k++) {
+        int np = quarter_coverers(dg, sq[k].x, sq[k].y, h, pt);
         for (int q = 0; q < 4; q++) {
             double x = sq[k].x + (q & 1) * h, y = sq[k].y + (q >> 1) * h;
-            if (x < 1 && y < 1 && !square_covered(dg, x, y, h))
+            int covered = 0;
+            for (int j = 0; j < np && !covered; j++)
+                covered = far_corner_d2(pt[j], x, y, x + h, y + h) <= dg->min_d2;
+            if (x < 1 && y < 1 && !covered)
                 next[m++] = (struct square){ x, y };
         }
-    free(sq);
+    }
+    l->next = sq;
+    l->sq = next;
+    size_t cap = l->cap_sq;
+    l->cap_sq = l->cap_next;
+    l->cap_next = cap;
     *live = m;
-    return next;
+    return 0;
 }
 
 int dg_fill_maximal(struct disk_grid *dg, struct smp_pcg32 *rng, uint64_t stop,
                     unsigned attempts, int sweep)
 {
     size_t g = dg->g, live = 0;
-    struct square *sq = malloc((g * g + 1) * sizeof *sq);
-    if (!sq)
+    struct square_lists l = { malloc((g * g + 1) * sizeof *l.sq), NULL, g * g + 1, 0 };
+    if (!l.sq)
         return -1;
     for (size_t row = 0; row < g; row++)
         for (size_t col = 0; col < g; col++) {
             double x = (double)col * dg->cell, y = (double)row * dg->cell;
             if (neighbour(dg, (int64_t)col, (int64_t)row)[0] == DG_EMPTY &&
                 !square_covered(dg, x, y, dg->cell))
-                sq[live++] = (struct square){ x, y };
+                l.sq[live++] = (struct square){ x, y };
         }
     /* 40 levels shrink a square to 2^-40 of a cell: far below any probe. */
     double side = dg->cell;
+    int rc = 0;
     for (int level = 0; level < 40 && live && dg->count < stop; level++) {
         /* sweep (the few holes Bridson's growth leaves): no darts in whole
          * cells, which the disks around almost always cover */
         if (!sweep)
-            throw_darts(dg, rng, sq, &live, side, stop, attempts);
+            throw_darts(dg, rng, l.sq, &live, side, stop, attempts);
         else if (level > 0)
-            sweep_darts(dg, rng, sq, &live, side, stop, attempts);
+            sweep_darts(dg, rng, l.sq, &live, side, stop, attempts);
         if (!live || dg->count >= stop)
             break;
-        sq = refine(dg, sq, &live, side);
-        if (!sq)
-            return -1;
+        if ((rc = refine(dg, &l, &live, side)) != 0)
+            break;
         side /= 2;
     }
-    free(sq);
-    return 0;
+    free(l.sq);
+    free(l.next);
+    return rc;
 }
