@@ -44,8 +44,9 @@ void dg_insert(struct disk_grid *dg, double x, double y);
  * radius 2r: `attempts` darts per live square and level, then each square is
  * split in four and the covered quarters dropped, until no square is left
  * (the set is maximal) or `stop` points are placed.  `sweep`: squares in
- * grid order instead of at random (see throw_darts).  0, or -1 on allocation
- * failure. */
+ * grid order instead of at random (see throw_darts), and no darts in whole
+ * cells (for the few holes left by bridson's growth).  0, or -1 on
+ * allocation failure. */
 int dg_fill_maximal(struct disk_grid *dg, struct smp_pcg32 *rng, uint64_t stop,
                     unsigned attempts, int sweep);
 
