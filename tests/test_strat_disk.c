@@ -132,9 +132,9 @@ static void radius_from_n(void **state)
         assert_int_equal(a.n, ns[k]);
         assert_int_equal(b.n, ns[k]);
         if (ns[k] >= 1000) {
-            /* documented: N pi r^2 = 0.5 (poisson), 0.53 (bridson), less 5%/3% a retry */
+            /* documented: N pi r^2 = 0.5 (poisson), 0.60 (bridson), less 5%/3% a retry */
             assert_true(min_distance(&a, 0) >= 2 * 0.9 * sqrt(0.5 / (PI * ns[k])));
-            assert_true(min_distance(&b, 1) >= 2 * 0.9 * sqrt(0.53 / (PI * ns[k])));
+            assert_true(min_distance(&b, 1) >= 2 * 0.9 * sqrt(0.60 / (PI * ns[k])));
         }
         drop(&a);
         drop(&b);
