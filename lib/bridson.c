@@ -64,7 +64,7 @@ static void random_direction(struct smp_pcg32 *rng, double *c, double *s)
  * tried in sequence).  A candidate just outside the disk of its parent
  * packs the front tightly, so far fewer candidates are wasted than with
  * Bridson's uniform annulus [2r, 4r); the minimum distance is still that of
- * the exact test dg_conflict, never of the circle's radius.  The active
+ * the exact test smp_dg_conflict, never of the circle's radius.  The active
  * point is drawn at random among the 64 most recent rather than among all:
  * the grid is then read where it was just written, so it stays in cache (a
  * uniform pick costs a cache miss per test on a 10^6-point grid). */
@@ -78,7 +78,7 @@ static int bridson_grow(struct disk_grid *dg, struct smp_pcg32 *rng, unsigned k)
     double rho = 2 * dg->r * (1 + 1e-7), step = 6.283185307179586477 / k;
     double rc = cos(step), rs = sin(step);
     size_t live = 1;
-    dg_insert(dg, smp_pcg32_unit(rng), smp_pcg32_unit(rng));
+    smp_dg_insert(dg, smp_pcg32_unit(rng), smp_pcg32_unit(rng));
     active[0] = 0;
     while (live) {
         size_t a = live - 1 - (size_t)smp_bounded((uint64_t)smp_pcg32_next(rng) << 32,
@@ -90,7 +90,7 @@ static int bridson_grow(struct disk_grid *dg, struct smp_pcg32 *rng, unsigned k)
         s *= rho;
         unsigned t;
         for (t = 0; t < k; t++) {
-            if (place_candidate(dg, px, py, c, s, &x, &y) && !dg_conflict(dg, x, y))
+            if (place_candidate(dg, px, py, c, s, &x, &y) && !smp_dg_conflict(dg, x, y))
                 break;
             double c2 = c * rc - s * rs;     /* rotate by 2 pi / K */
             s = c * rs + s * rc;
@@ -98,7 +98,7 @@ static int bridson_grow(struct disk_grid *dg, struct smp_pcg32 *rng, unsigned k)
         }
         if (t < k) {
             active[live++] = (uint32_t)dg->count;
-            dg_insert(dg, x, y);
+            smp_dg_insert(dg, x, y);
         } else {
             active[a] = active[--live];
         }
@@ -125,13 +125,13 @@ static int bridson_run(smp_sampler *s, double r, double **pts)
 {
     const struct smp_params *p = &s->params;
     struct disk_grid dg;
-    if (dg_init(&dg, r, p->torus))
+    if (smp_dg_init(&dg, r, p->torus))
         return SMP_ERANGE;
     struct smp_pcg32 rng;
     smp_pcg32_seed(&rng, p->seed, 0x62726964u);
     if (bridson_grow(&dg, &rng, p->max_attempts ? p->max_attempts : 7) ||
-        dg_fill_maximal(&dg, &rng, UINT64_MAX, 1, 1)) {
-        dg_free(&dg);
+        smp_dg_fill_maximal(&dg, &rng, UINT64_MAX, 1, 1)) {
+        smp_dg_free(&dg);
         return SMP_ENOMEM;
     }
     if (dg.count > p->n)
@@ -139,7 +139,7 @@ static int bridson_run(smp_sampler *s, double r, double **pts)
     s->count = dg.count < p->n ? dg.count : p->n;
     *pts = dg.pts;
     dg.pts = NULL;
-    dg_free(&dg);
+    smp_dg_free(&dg);
     return s->count == p->n ? SMP_OK : SMP_EFULL;
 }
 

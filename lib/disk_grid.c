@@ -32,7 +32,7 @@ static int sorted_offsets(const struct disk_grid *dg, double reach2, int8_t off[
     return m;
 }
 
-int dg_init(struct disk_grid *dg, double r, int torus)
+int smp_dg_init(struct disk_grid *dg, double r, int torus)
 {
     /* g cells of side 1/g <= sqrt(2) r: at most one point per cell. */
     double gd = ceil(1.0 / (1.4142135623730950488 * r));
@@ -55,7 +55,7 @@ int dg_init(struct disk_grid *dg, double r, int torus)
     dg->pts = malloc((size_t)dg->g * dg->g * 2 * sizeof *dg->pts);
     dg->cellxy = malloc(cells * 2 * sizeof *dg->cellxy);
     if (!dg->pts || !dg->cellxy) {
-        dg_free(dg);
+        smp_dg_free(dg);
         return -1;
     }
     for (size_t k = 0; k < cells; k++)
@@ -63,7 +63,7 @@ int dg_init(struct disk_grid *dg, double r, int torus)
     return 0;
 }
 
-void dg_free(struct disk_grid *dg)
+void smp_dg_free(struct disk_grid *dg)
 {
     free(dg->pts);
     free(dg->cellxy);
@@ -92,7 +92,7 @@ static inline const double *neighbour(const struct disk_grid *dg, int64_t col, i
 
 /* Branch-light: one index step and one distance per cell that can hold a
  * conflict, nearest cells first. */
-int dg_conflict(const struct disk_grid *dg, double x, double y)
+int smp_dg_conflict(const struct disk_grid *dg, double x, double y)
 {
     const double *base = neighbour(dg, cell_of(dg, x), cell_of(dg, y));
     /* in groups of four, one branch per group: the compares of a group
@@ -117,7 +117,7 @@ int dg_conflict(const struct disk_grid *dg, double x, double y)
     return 0;
 }
 
-void dg_insert(struct disk_grid *dg, double x, double y)
+void smp_dg_insert(struct disk_grid *dg, double x, double y)
 {
     uint64_t k = dg->count++;
     dg->pts[2 * k] = x;
@@ -184,9 +184,9 @@ static void throw_darts(struct disk_grid *dg, struct smp_pcg32 *rng, struct squa
         size_t k = (size_t)smp_bounded(((uint64_t)smp_pcg32_next(rng) << 32) | smp_pcg32_next(rng), *live);
         double x = sq[k].x + side * smp_pcg32_unit(rng);
         double y = sq[k].y + side * smp_pcg32_unit(rng);
-        if (x >= 1 || y >= 1 || dg_conflict(dg, x, y))
+        if (x >= 1 || y >= 1 || smp_dg_conflict(dg, x, y))
             continue;
-        dg_insert(dg, x, y);
+        smp_dg_insert(dg, x, y);
         sq[k] = sq[--*live];
     }
 }
@@ -203,8 +203,8 @@ static void sweep_darts(struct disk_grid *dg, struct smp_pcg32 *rng, struct squa
         for (unsigned t = 0; t < attempts && !placed && dg->count < stop; t++) {
             double x = sq[k].x + side * smp_pcg32_unit(rng);
             double y = sq[k].y + side * smp_pcg32_unit(rng);
-            if (x < 1 && y < 1 && !dg_conflict(dg, x, y)) {
-                dg_insert(dg, x, y);
+            if (x < 1 && y < 1 && !smp_dg_conflict(dg, x, y)) {
+                smp_dg_insert(dg, x, y);
                 placed = 1;
             }
         }
@@ -274,7 +274,7 @@ static int refine(const struct disk_grid *dg, struct square_lists *l, size_t *li
     return 0;
 }
 
-int dg_fill_maximal(struct disk_grid *dg, struct smp_pcg32 *rng, uint64_t stop,
+int smp_dg_fill_maximal(struct disk_grid *dg, struct smp_pcg32 *rng, uint64_t stop,
                     unsigned attempts, int sweep)
 {
     size_t g = dg->g, live = 0;

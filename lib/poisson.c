@@ -21,18 +21,18 @@ static int poisson_run(smp_sampler *s, double r, double **pts)
 {
     const struct smp_params *p = &s->params;
     struct disk_grid dg;
-    if (dg_init(&dg, r, p->torus))
+    if (smp_dg_init(&dg, r, p->torus))
         return SMP_ERANGE;
     struct smp_pcg32 rng;
     smp_pcg32_seed(&rng, p->seed, 0x706f6973u);
-    if (dg_fill_maximal(&dg, &rng, p->n, p->max_attempts ? p->max_attempts : 2, 0)) {
-        dg_free(&dg);
+    if (smp_dg_fill_maximal(&dg, &rng, p->n, p->max_attempts ? p->max_attempts : 2, 0)) {
+        smp_dg_free(&dg);
         return SMP_ENOMEM;
     }
     s->count = dg.count;
     *pts = dg.pts;
     dg.pts = NULL;
-    dg_free(&dg);
+    smp_dg_free(&dg);
     return s->count == p->n ? SMP_OK : SMP_EFULL;
 }
 
