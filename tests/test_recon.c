@@ -118,6 +118,75 @@ static void constant_is_exact(void **state)
     }
 }
 
+/* The pixel-tile path of film_splat_pixel (16 samples inside each pixel,
+ * the two sums, a fine table) against the brute force with the exact
+ * kernel: the difference is the table's error, below 1e-10 per weight.
+ * Samples on pixel edges and at half pixels (where a centre lies exactly
+ * at distance r) are among them, but for the box, whose table is 0 at
+ * |x| = r where the kernel is 1 (a sample there is counted on neither
+ * side by the table, on both by the kernel).  W and H are powers of two, so the
+ * brute force's positions x / W * W are exact. */
+static void pixel_tiles_match_brute_force(void **state)
+{
+    (void)state;
+    const char *names[] = { "box", "tent", "gaussian", "mitchell", "catmull-rom", "lanczos" };
+    enum { W = 8, H = 4, K = 16, N = W * H * K };
+    static double xy[2 * N], v[N], ref[W * H];
+    for (size_t k = 0; k < sizeof names / sizeof *names; k++) {
+        struct smp_filter f;
+        struct smp_filter_table tab;
+        struct film fm;
+        struct image im;
+        smp_filter_init(&f, names[k]);
+        assert_int_equal(smp_filter_table_create(&f, 1e-10, &tab), SMP_OK);
+        assert_int_equal(film_init(&fm, W, H, 1, &f, &tab), 0);
+        fm.robust = 0;
+        assert_true(film_tiles(&fm));
+        for (int p = 0; p < W * H; p++) {
+            double x[K], y[K];
+            int edges = smp_filter_eval(&f, f.radius) == 0.0;
+            for (int j = 0; j < K; j++) {
+                x[j] = p % W + (edges && j == 0 ? 0.0 : edges && j == 1 ? 0.5 : uniform());
+                y[j] = p / W + (edges && j == 2 ? 0.0 : edges && j == 3 ? 0.5 : uniform());
+                v[p * K + j] = uniform();
+                xy[2 * (p * K + j)] = x[j] / W;
+                xy[2 * (p * K + j) + 1] = y[j] / H;
+            }
+            film_splat_pixel(&fm, p % W, p / W, K, x, y, &v[p * K]);
+        }
+        brute_force(&f, W, H, N, xy, v, ref);
+        assert_int_equal(image_alloc(&im, W, H, 1), 0);
+        film_resolve(&fm, &im);
+        for (int p = 0; p < W * H; p++) {
+            assert_close(im.px[p], ref[p], 1e-7);
+        }
+        image_free(&im);
+        film_free(&fm);
+        smp_filter_table_free(&tab);
+    }
+}
+
+/* The zone plate's polynomial cosine against libm's, the phase reduced
+ * here by fmod (exact): within 1e-12 over the image, rings of every
+ * phase. */
+static void zoneplate_matches_cos(void **state)
+{
+    (void)state;
+    const double pi = 3.14159265358979323846;
+    struct scene s;
+    char e[256];
+    assert_int_equal(scene_create("zoneplate:f=0.7", 1920, 1080, &s, e, sizeof e), 0);
+    double worst = 0;
+    for (int i = 0; i < 200000; i++) {
+        double u[2] = { uniform(), uniform() };
+        double x = (u[0] - 0.5) * 1920, y = (u[1] - 0.5) * 1080;
+        double t = fmod(0.7 * (x * x + y * y) * (2.0 / 1920), 2.0);
+        worst = fmax(worst, fabs(scene_eval(&s, u) - (0.5 + 0.5 * cos(pi * t))));
+    }
+    assert_true(worst < 1e-12);
+    scene_free(&s);
+}
+
 /* The edge scene's exact pixel average against 512 x 512 point sampling. */
 static void edge_box_average_is_exact(void **state)
 {
@@ -144,6 +213,8 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(splatting_matches_brute_force),
         cmocka_unit_test(constant_is_exact),
+        cmocka_unit_test(pixel_tiles_match_brute_force),
+        cmocka_unit_test(zoneplate_matches_cos),
         cmocka_unit_test(edge_box_average_is_exact),
     };
     return cmocka_run_group_tests(tests, setup, teardown);

@@ -18,6 +18,8 @@ int film_init(struct film *fm, int w, int h, int c, const struct smp_filter *f,
     fm->neg = smp_filter_has_negative_lobes(f);
     fm->robust = 1;
     fm->nmax = (int)ceil(2.0 * fm->r) + 2;
+    fm->tw = (int)ceil(2.0 * fm->r);
+    fm->tlo = (int)ceil(-fm->r - 0.5);
     size_t n = (size_t)w * h;
     if (c == 1) {
         fm->acc = calloc(4 * n, sizeof(double));
@@ -149,6 +151,151 @@ void film_splat(struct film *fm, double x, double y, const double *v)
     for (int j = y0; j <= y1; j++)
         for (int i = x0; i <= x1; i++)
             film_add(fm, i, j, fm->wy[j - y0] * fm->wx[i - x0], v);
+}
+
+/* ---- Pixel tiles.  A sample at x in [px, px + 1] reaches the pixels
+ * [a, b], a = ceil(x - r - 1/2), b = floor(x + r - 1/2): at most ceil(2r)
+ * of them but where a centre lies exactly at distance r (weight k(r)),
+ * and a - (px + tlo) is 0 or 1 (ceil(f + c) - ceil(c) for f in [0, 1]).
+ * So every sample of the pixel falls in a tile of (ceil(2r) + 1)^2 cells
+ * of (sum w f, sum w), added to the film once: per sample, ceil(2r) table
+ * look-ups per axis and the outer product of the two rows, in a small
+ * array that stays in the first-level cache, instead of ceil(2r)^2
+ * read-modify-writes spread over as many film rows. */
+enum { TILE = 8 };
+
+int film_tiles(const struct film *fm)
+{
+    return fm->c == 1 && fm->tab && !fm->robust && fm->tw + 1 <= TILE;
+}
+
+/* smp_filter_table_eval() on local copies of the table (the compiler
+ * cannot keep them in registers across the stores to the weight rows) and
+ * without branches: the same value where |d| scale < n, 0 beyond. */
+struct tab_view {
+    const double *v;
+    double scale, limit;
+};
+
+static inline double tab_at(const struct tab_view *t, double d)
+{
+    double a = fabs(d) * t->scale, in = a < t->limit;
+    a = a < t->limit ? a : 0.0;
+    long i = (long)a;
+    double fr = a - (double)i;
+    return (t->v[i] + fr * (t->v[i + 1] - t->v[i])) * in;
+}
+
+/* One axis of a sample at x in pixel p: the weights of its pixels a, a + 1,
+ * ... (zero beyond b) and its offset in the tile.  0 where film_splat()
+ * would reach more than ceil(2r) pixels (both ends exactly at distance r)
+ * or the offset is out of the tile (neither happens but at a few rounded
+ * positions): the caller splats that sample by itself. */
+static inline int tile_axis(const struct film *fm, const struct tab_view *t, int tw, double x,
+                            int p, double *wt, int *off)
+{
+    int a = -ifloor(-(x - fm->r - 0.5)), b = ifloor(x + fm->r - 0.5);
+    for (int i = 0; i < tw; i++)
+        wt[i] = tab_at(t, a + i + 0.5 - x) * (double)(a + i <= b);
+    *off = a - (p + fm->tlo);
+    return (b - a < tw) & ((unsigned)*off <= 1u);
+}
+
+/* The outer product wy wx^T, times (v, 1), into the tile at t (rows TILE
+ * cells apart). */
+static inline void tile_add(double *t, int tw, const double *wx, const double *wy, double v)
+{
+    for (int j = 0; j < tw; j++)
+        for (int i = 0; i < tw; i++) {
+            double w = wy[j] * wx[i], *q = t + 2 * (TILE * j + i);
+            q[0] += w * v;
+            q[1] += w * 1.0;
+        }
+}
+
+/* The tile of pixel (px, py) into the film, cells outside the image left
+ * out (as film_splat() clamps its span). */
+static void tile_flush(struct film *fm, const double *t, int px, int py)
+{
+    int x0 = px + fm->tlo, y0 = py + fm->tlo, n = fm->tw + 1;
+    int i0 = x0 < 0 ? -x0 : 0, i1 = x0 + n > fm->w ? fm->w - x0 : n;
+    int j0 = y0 < 0 ? -y0 : 0, j1 = y0 + n > fm->h ? fm->h - y0 : n;
+    for (int j = j0; j < j1; j++) {
+        double *a = fm->acc + 4 * ((size_t)(y0 + j) * fm->w + x0);
+        for (int i = i0; i < i1; i++) {
+            a[4 * i] += t[2 * (TILE * j + i)];
+            a[4 * i + 1] += t[2 * (TILE * j + i) + 1];
+        }
+    }
+}
+
+/* Radius 2 (Mitchell, Catmull-Rom): four weights per axis, kept in
+ * registers (through arrays, the 16-byte loads of pairs of weights stored
+ * 8 bytes at a time miss the store forwarding), the 4 x 4 outer product
+ * written out. */
+static void tile_samples4(struct film *fm, const struct tab_view *tv, double *t, int px,
+                          int py, int n, const double *x, const double *y, const double *v)
+{
+    const double r = fm->r;
+    for (int k = 0; k < n; k++) {
+        int ax = -ifloor(-(x[k] - r - 0.5)), bx = ifloor(x[k] + r - 0.5);
+        int ay = -ifloor(-(y[k] - r - 0.5)), by = ifloor(y[k] + r - 0.5);
+        int sx = ax - (px + fm->tlo), sy = ay - (py + fm->tlo);
+        if ((bx - ax > 3) | (by - ay > 3) | ((unsigned)sx > 1u) | ((unsigned)sy > 1u)) {
+            film_splat(fm, x[k], y[k], &v[k]);
+            continue;
+        }
+        double wx[4], wy[4];
+        for (int i = 0; i < 4; i++) {
+            /* The offsets as film_splat() forms them: the same weights. */
+            wx[i] = tab_at(tv, ax + i + 0.5 - x[k]) * (double)(ax + i <= bx);
+            wy[i] = tab_at(tv, ay + i + 0.5 - y[k]) * (double)(ay + i <= by);
+        }
+        double *q = t + 2 * (TILE * sy + sx), val = v[k];
+        for (int j = 0; j < 4; j++, q += 2 * TILE) {
+            double a0 = wy[j] * wx[0], a1 = wy[j] * wx[1], a2 = wy[j] * wx[2], a3 = wy[j] * wx[3];
+            q[0] += a0 * val; q[1] += a0;
+            q[2] += a1 * val; q[3] += a1;
+            q[4] += a2 * val; q[5] += a2;
+            q[6] += a3 * val; q[7] += a3;
+        }
+    }
+}
+
+/* The samples into the tile t, any radius up to TILE - 1 cells. */
+static void tile_samples(struct film *fm, const struct tab_view *tv, int tw, double *t,
+                                int px, int py, int n, const double *x, const double *y,
+                                const double *v)
+{
+    double wx[TILE], wy[TILE];
+    for (int k = 0; k < n; k++) {
+        int sx, sy;
+        if (!(tile_axis(fm, tv, tw, x[k], px, wx, &sx) & tile_axis(fm, tv, tw, y[k], py, wy, &sy))) {
+            film_splat(fm, x[k], y[k], &v[k]);
+            continue;
+        }
+        tile_add(t + 2 * (TILE * sy + sx), tw, wx, wy, v[k]);
+    }
+}
+
+void film_splat_pixel(struct film *fm, int px, int py, int n, const double *x,
+                      const double *y, const double *v)
+{
+    if (!film_tiles(fm)) {
+        for (int k = 0; k < n; k++)
+            film_splat(fm, x[k], y[k], &v[k]);
+        return;
+    }
+    double t[2 * TILE * TILE];
+    const struct tab_view tv = { fm->tab->v, fm->tab->scale, fm->tab->limit };
+    for (int j = 0; j <= fm->tw; j++)
+        for (int i = 0; i <= 2 * fm->tw + 1; i++)
+            t[2 * TILE * j + i] = 0.0;
+    if (fm->tw == 4)
+        tile_samples4(fm, &tv, t, px, py, n, x, y, v);
+    else
+        tile_samples(fm, &tv, fm->tw, t, px, py, n, x, y, v);
+    tile_flush(fm, t, px, py);
 }
 
 long film_resolve(const struct film *fm, struct image *out)

@@ -20,6 +20,7 @@ struct film {
     double *asum, *awsum;                 /* sum |w| f, sum |w| (neg only) */
     double *wx, *wy;                      /* per-sample weights, one row each */
     int nmax;
+    int tw, tlo;                          /* pixel tiles: ceil(2r), ceil(-r - 1/2) */
 };
 
 int film_init(struct film *fm, int w, int h, int c, const struct smp_filter *f,
@@ -30,6 +31,16 @@ void film_free(struct film *fm);
  * fallback below never applies: for callers whose every pixel receives its
  * own stratified samples, where sum(w) stays near the filter's integral. */
 void film_splat(struct film *fm, double x, double y, const double *v);
+/* The samples of one pixel (px, py): n positions with px <= x <= px + 1,
+ * py <= y <= py + 1, and their values.  The same image as film_splat()
+ * sample by sample (the same pixels, the same weights; only the order of
+ * the additions differs); with c = 1, a tabulated separable filter and
+ * fm->robust cleared, the sums gather in a small tile around the pixel,
+ * added to the film once (film_tiles()).  Otherwise film_splat() each. */
+void film_splat_pixel(struct film *fm, int px, int py, int n, const double *x,
+                      const double *y, const double *v);
+/* Does film_splat_pixel() take the tile path? */
+int film_tiles(const struct film *fm);
 /* A sample credited to one pixel only, with weight w (filter importance
  * sampling: the filter is already in the sample's density and weight). */
 void film_add(struct film *fm, int px, int py, double w, const double *v);

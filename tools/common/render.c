@@ -54,8 +54,7 @@ static void uniform_pixel(struct render *r, struct film *fm, int px, int py, con
         }
         for (unsigned k = 0; k < n; k++)
             vs[k] = scene_eval(r->scene, u[k]);
-        for (unsigned k = 0; k < n; k++)
-            film_splat(fm, xs[k], ys[k], &vs[k]);
+        film_splat_pixel(fm, px, py, (int)n, xs, ys, vs);
         r->samples += n;
     }
 }

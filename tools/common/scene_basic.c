@@ -28,24 +28,23 @@ const struct scene_kind scene_constant = {
 /* ---- zoneplate: 1/2 + 1/2 cos(pi f r^2 / R), r from the centre, R = w/2:
  * the local frequency f r / R cycles per pixel rises linearly from the
  * centre and is f (default: Nyquist) at the left and right edges.
- * It is evaluated tens of millions of times, so its cosine is the Taylor
- * polynomial of cos z on the reduced argument z in [0, pi/2], 11 terms in
- * z^2 (truncation below 2e-17), branch-free: absolute error ~1e-16, which is
- * what a value in [0,1] needs. */
-static double cos_quarter(double z)
+ * It is evaluated tens of millions of times, so its cosine is a short
+ * polynomial on the reduced phase: cos(pi a) for a in [0, 1/2] as a
+ * degree-6 polynomial in s = a^2, near-minimax (Lawson's iteration on
+ * Chebyshev nodes), branch-free.  Its error, measured on 400001 points with
+ * the rounding of this evaluation, is below 7.5e-13, so the scene value errs
+ * by less than 4e-13: five orders below a float's spacing at 1/2 (3e-8)
+ * and far below an 8-bit output step.  (tests/test_recon.c checks the
+ * scene against libm's cos to 1e-12.) */
+static double cos_halfturn(double a)
 {
-    /* a_k = (-1)^k / (2k)!, k = 0 .. 10, in w = z^2, by Estrin's scheme
-     * (pairs, then pairs of pairs): a short dependency chain. */
-    static const double a[11] = {
-        1.0, -1.0 / 2.0, 1.0 / 24.0, -1.0 / 720.0, 1.0 / 40320.0, -1.0 / 3628800.0,
-        1.0 / 479001600.0, -1.0 / 87178291200.0, 1.0 / 20922789888000.0,
-        -1.0 / 6402373705728000.0, 1.0 / 2432902008176640000.0,
+    /* By Estrin's scheme (pairs, then pairs of pairs): a short chain. */
+    static const double c[7] = {
+        0.99999999999925282, -4.9348022002509717, 4.0587121075898054, -1.3352623161565265,
+        0.23532544350088092, -0.025776341040898459, 0.0018400223013631603,
     };
-    double w = z * z, w2 = w * w, w4 = w2 * w2, w8 = w4 * w4;
-    double p01 = a[0] + a[1] * w, p23 = a[2] + a[3] * w, p45 = a[4] + a[5] * w;
-    double p67 = a[6] + a[7] * w, p89 = a[8] + a[9] * w;
-    double q0 = p01 + p23 * w2, q1 = p45 + p67 * w2, q2 = p89 + a[10] * w2;
-    return (q0 + q1 * w4) + q2 * w8;
+    double s = a * a, s2 = s * s, s4 = s2 * s2;
+    return (c[0] + c[1] * s) + (c[2] + c[3] * s) * s2 + ((c[4] + c[5] * s) + c[6] * s2) * s4;
 }
 
 static double zoneplate_eval(const struct scene *s, const double *u)
@@ -59,7 +58,7 @@ static double zoneplate_eval(const struct scene *s, const double *u)
     /* Branch-free (the rings make the fold unpredictable): m = 1 folds
      * a to 1 - a and flips the sign. */
     double m = (double)(a > 0.5);
-    double c = cos_quarter(PI * (a + m * (1.0 - 2.0 * a)));
+    double c = cos_halfturn(a + m * (1.0 - 2.0 * a));
     return 0.5 + 0.5 * (1.0 - 2.0 * m) * c;
 }
 
