@@ -167,7 +167,7 @@ static void pixel_tiles_match_brute_force(void **state)
 }
 
 /* The zone plate's polynomial cosine against libm's, the phase reduced
- * here by fmod (exact): within 1e-12 over the image, rings of every
+ * here by fmod (exact): within 1e-13 over the image, rings of every
  * phase. */
 static void zoneplate_matches_cos(void **state)
 {
@@ -183,7 +183,7 @@ static void zoneplate_matches_cos(void **state)
         double t = fmod(0.7 * (x * x + y * y) * (2.0 / 1920), 2.0);
         worst = fmax(worst, fabs(scene_eval(&s, u) - (0.5 + 0.5 * cos(pi * t))));
     }
-    assert_true(worst < 1e-12);
+    assert_true(worst < 1e-13);
     scene_free(&s);
 }
 

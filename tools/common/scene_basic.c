@@ -29,37 +29,34 @@ const struct scene_kind scene_constant = {
  * the local frequency f r / R cycles per pixel rises linearly from the
  * centre and is f (default: Nyquist) at the left and right edges.
  * It is evaluated tens of millions of times, so its cosine is a short
- * polynomial on the reduced phase: cos(pi a) for a in [0, 1/2] as a
- * degree-6 polynomial in s = a^2, near-minimax (Lawson's iteration on
- * Chebyshev nodes), branch-free.  Its error, measured on 400001 points with
- * the rounding of this evaluation, is below 7.5e-13, so the scene value errs
- * by less than 4e-13: five orders below a float's spacing at 1/2 (3e-8)
- * and far below an 8-bit output step.  (tests/test_recon.c checks the
- * scene against libm's cos to 1e-12.) */
-static double cos_halfturn(double a)
+ * polynomial on the reduced phase a in [0, 1] half-turns, without a fold:
+ * cos(pi a) = sin(pi b), b = 1/2 - a in [-1/2, 1/2], and sin(pi b) is
+ * b P(b^2), P of degree 6, near-minimax in the absolute error (Lawson's
+ * iteration on Chebyshev nodes).  Its error, measured on 400001 points with
+ * the rounding of this evaluation, is below 4.4e-14, so the scene value
+ * errs by less than 2.2e-14: six orders below a float's spacing at 1/2
+ * (3e-8), far below an 8-bit output step.  (tests/test_recon.c checks the
+ * scene against libm's cos to 1e-13.) */
+static double sin_halfturn(double b)
 {
     /* By Estrin's scheme (pairs, then pairs of pairs): a short chain. */
     static const double c[7] = {
-        0.99999999999925282, -4.9348022002509717, 4.0587121075898054, -1.3352623161565265,
-        0.23532544350088092, -0.025776341040898459, 0.0018400223013631603,
+        3.1415926535886221, -5.1677127798741278, 2.5501640322671029, -0.59926438405161175,
+        0.0821444622879553, -0.0073629423482855349, 0.00044618417528057138,
     };
-    double s = a * a, s2 = s * s, s4 = s2 * s2;
-    return (c[0] + c[1] * s) + (c[2] + c[3] * s) * s2 + ((c[4] + c[5] * s) + c[6] * s2) * s4;
+    double s = b * b, s2 = s * s, s4 = s2 * s2;
+    return b * ((c[0] + c[1] * s) + (c[2] + c[3] * s) * s2 + ((c[4] + c[5] * s) + c[6] * s2) * s4);
 }
 
 static double zoneplate_eval(const struct scene *s, const double *u)
 {
     double x = (u[0] - 0.5) * s->w, y = (u[1] - 0.5) * s->h;
     /* The phase in half-turns, t = f r^2 / R >= 0, reduced exactly to
-     * [-1, 1] (t - 2 round(t/2)), folded to a quarter turn. */
+     * [-1, 1] (t - 2 round(t/2)); cos is even. */
     double t = s->p[0] * (x * x + y * y) * s->inv_half_w;
     long long n = (long long)(0.5 * t + 0.5);
     double a = fabs(t - 2.0 * (double)n);
-    /* Branch-free (the rings make the fold unpredictable): m = 1 folds
-     * a to 1 - a and flips the sign. */
-    double m = (double)(a > 0.5);
-    double c = cos_halfturn(a + m * (1.0 - 2.0 * a));
-    return 0.5 + 0.5 * (1.0 - 2.0 * m) * c;
+    return 0.5 + 0.5 * sin_halfturn(0.5 - a);
 }
 
 const struct scene_kind scene_zoneplate = {
