@@ -21,10 +21,21 @@ int film_init(struct film *fm, int w, int h, int c, const struct smp_filter *f,
     fm->tw = (int)ceil(2.0 * fm->r);
     fm->tlo = (int)ceil(-fm->r - 0.5);
     size_t n = (size_t)w * h;
+    if (fm->tab) {
+        /* Value and difference side by side: one 16-byte load per look-up,
+         * the difference the one the table's interpolation forms. */
+        fm->tvd = malloc(sizeof(double) * 2 * (fm->tab->n + 1));
+        if (!fm->tvd)
+            return -1;
+        for (size_t i = 0; i <= fm->tab->n; i++) {
+            fm->tvd[2 * i] = fm->tab->v[i];
+            fm->tvd[2 * i + 1] = fm->tab->v[i + 1] - fm->tab->v[i];
+        }
+    }
     if (c == 1) {
         fm->acc = calloc(4 * n, sizeof(double));
         if (!fm->acc)
-            return -1;
+            return film_free(fm), -1;
         fm->wx = malloc(sizeof(double) * fm->nmax);
         fm->wy = malloc(sizeof(double) * fm->nmax);
         return fm->wx && fm->wy ? 0 : (film_free(fm), -1);
@@ -53,6 +64,7 @@ void film_free(struct film *fm)
     free(fm->awsum);
     free(fm->wx);
     free(fm->wy);
+    free(fm->tvd);
     memset(fm, 0, sizeof *fm);
 }
 
@@ -170,8 +182,9 @@ int film_tiles(const struct film *fm)
 }
 
 /* smp_filter_table_eval() on local copies of the table (the compiler
- * cannot keep them in registers across the stores to the weight rows) and
- * without branches: the same value where |d| scale < n, 0 beyond. */
+ * cannot keep them in registers across the stores to the weight rows), on
+ * fm->tvd, and without branches: the same value where |d| scale < n, 0
+ * beyond. */
 struct tab_view {
     const double *v;
     double scale, limit;
@@ -183,7 +196,7 @@ static inline double tab_at(const struct tab_view *t, double d)
     a = a < t->limit ? a : 0.0;
     long i = (long)a;
     double fr = a - (double)i;
-    return (t->v[i] + fr * (t->v[i + 1] - t->v[i])) * in;
+    return (t->v[2 * i] + fr * t->v[2 * i + 1]) * in;
 }
 
 /* One axis of a sample at x in pixel p: the weights of its pixels a, a + 1,
@@ -287,7 +300,7 @@ void film_splat_pixel(struct film *fm, int px, int py, int n, const double *x,
         return;
     }
     double t[2 * TILE * TILE];
-    const struct tab_view tv = { fm->tab->v, fm->tab->scale, fm->tab->limit };
+    const struct tab_view tv = { fm->tvd, fm->tab->scale, fm->tab->limit };
     for (int j = 0; j <= fm->tw; j++)
         for (int i = 0; i <= 2 * fm->tw + 1; i++)
             t[2 * TILE * j + i] = 0.0;

@@ -21,6 +21,7 @@ struct film {
     double *wx, *wy;                      /* per-sample weights, one row each */
     int nmax;
     int tw, tlo;                          /* pixel tiles: ceil(2r), ceil(-r - 1/2) */
+    double *tvd;                          /* tiles: the table as (v[i], v[i+1] - v[i]) */
 };
 
 int film_init(struct film *fm, int w, int h, int c, const struct smp_filter *f,
