@@ -74,6 +74,24 @@ static double splat(void)
     return N;
 }
 
+/* The per-pixel tile path recon takes: 16 samples of one pixel at a time
+ * (a 4 x 4 grid, jittered by a fixed offset), the two sums; per sample. */
+static double splat_tile(void)
+{
+    double x[16], y[16], v[16];
+    for (int k = 0; k < 16; k++)
+        v[k] = 0.5;
+    for (long p = 0; p < N / 16; p++) {
+        int px = (int)(p % 1920), py = (int)((p / 1920) % 1080);
+        for (int k = 0; k < 16; k++) {
+            x[k] = px + (k % 4 + 0.37) / 4.0;
+            y[k] = py + (k / 4 + 0.61) / 4.0;
+        }
+        film_splat_pixel(&fm, px, py, 16, x, y, v);
+    }
+    return N;
+}
+
 static double best_ns(double (*f)(void))
 {
     double best = 1e30;
@@ -105,6 +123,8 @@ int main(void)
     smp_filter_table_create(&cur, 1e-6, &tab);
     film_init(&fm, 1920, 1080, 1, &cur, &tab);
     printf("| splat, mitchell r=2 table (16 pixels) | %.1f |\n", best_ns(splat));
+    fm.robust = 0;
+    printf("| splat in a pixel tile, mitchell r=2 table (as recon --sampler) | %.1f |\n", best_ns(splat_tile));
     film_free(&fm);
     smp_filter_table_free(&tab);
     return 0;
