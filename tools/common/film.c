@@ -24,13 +24,16 @@ int film_init(struct film *fm, int w, int h, int c, const struct smp_filter *f,
     if (fm->tab) {
         /* Value and difference side by side: one 16-byte load per look-up,
          * the difference the one the table's interpolation forms. */
-        fm->tvd = malloc(sizeof(double) * 2 * (fm->tab->n + 1));
+        size_t m = fm->tab->n;
+        fm->tvd = malloc(sizeof(double) * 2 * (m + 1));
         if (!fm->tvd)
             return -1;
-        for (size_t i = 0; i <= fm->tab->n; i++) {
+        for (size_t i = 0; i < m; i++) {
             fm->tvd[2 * i] = fm->tab->v[i];
             fm->tvd[2 * i + 1] = fm->tab->v[i + 1] - fm->tab->v[i];
         }
+        /* |x| at or beyond the radius, clamped to cell n: 0, as the table. */
+        fm->tvd[2 * m] = fm->tvd[2 * m + 1] = 0.0;
     }
     if (c == 1) {
         fm->acc = calloc(4 * n, sizeof(double));
@@ -183,8 +186,8 @@ int film_tiles(const struct film *fm)
 
 /* smp_filter_table_eval() on local copies of the table (the compiler
  * cannot keep them in registers across the stores to the weight rows), on
- * fm->tvd, and without branches: the same value where |d| scale < n, 0
- * beyond. */
+ * fm->tvd, and without branches: |x| scale clamped to n, where the pair is
+ * (0, 0), so the same value below the radius and 0 from it on. */
 struct tab_view {
     const double *v;
     double scale, limit;
@@ -192,11 +195,11 @@ struct tab_view {
 
 static inline double tab_at(const struct tab_view *t, double d)
 {
-    double a = fabs(d) * t->scale, in = a < t->limit;
-    a = a < t->limit ? a : 0.0;
+    double a = fabs(d) * t->scale;
+    a = a < t->limit ? a : t->limit;
     long i = (long)a;
     double fr = a - (double)i;
-    return (t->v[2 * i] + fr * t->v[2 * i + 1]) * in;
+    return t->v[2 * i] + fr * t->v[2 * i + 1];
 }
 
 /* One axis of a sample at x in pixel p: the weights of its pixels a, a + 1,
@@ -254,15 +257,16 @@ static void tile_samples4(struct film *fm, const struct tab_view *tv, double *t,
         int ax = -ifloor(-(x[k] - r - 0.5)), bx = ifloor(x[k] + r - 0.5);
         int ay = -ifloor(-(y[k] - r - 0.5)), by = ifloor(y[k] + r - 0.5);
         int sx = ax - (px + fm->tlo), sy = ay - (py + fm->tlo);
-        if ((bx - ax > 3) | (by - ay > 3) | ((unsigned)sx > 1u) | ((unsigned)sy > 1u)) {
+        /* Four pixels on each axis, as nearly always (else by itself). */
+        if ((bx - ax != 3) | (by - ay != 3) | ((unsigned)sx > 1u) | ((unsigned)sy > 1u)) {
             film_splat(fm, x[k], y[k], &v[k]);
             continue;
         }
         double wx[4], wy[4];
         for (int i = 0; i < 4; i++) {
             /* The offsets as film_splat() forms them: the same weights. */
-            wx[i] = tab_at(tv, ax + i + 0.5 - x[k]) * (double)(ax + i <= bx);
-            wy[i] = tab_at(tv, ay + i + 0.5 - y[k]) * (double)(ay + i <= by);
+            wx[i] = tab_at(tv, ax + i + 0.5 - x[k]);
+            wy[i] = tab_at(tv, ay + i + 0.5 - y[k]);
         }
         double *q = t + 2 * (TILE * sy + sx), val = v[k];
         for (int j = 0; j < 4; j++, q += 2 * TILE) {
