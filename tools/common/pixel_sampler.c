@@ -73,14 +73,3 @@ void pixel_sampler_shift(const struct pixel_sampler *ps, uint64_t pixel, double 
     for (unsigned d = 0; d < ps->dims; d++)
         shift[d] = pixel_hash_unit(ps->seed, pixel, d);
 }
-
-void pixel_sampler_get(const struct pixel_sampler *ps, const double *shift, unsigned j, double *u)
-{
-    const double *b = ps->base + (size_t)j * ps->dims;
-    for (unsigned d = 0; d < ps->dims; d++) {
-        /* Rotation mod 1; a sum that rounds up to 1 wraps to 0. */
-        double v = b[d] + shift[d];
-        v -= (double)(v >= 1.0);   /* branch-free: the wrap is a coin toss */
-        u[d] = v < 1.0 ? v : 0.0;
-    }
-}

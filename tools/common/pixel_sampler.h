@@ -22,8 +22,19 @@ int pixel_sampler_init(struct pixel_sampler *ps, const char *name, unsigned dims
 void pixel_sampler_free(struct pixel_sampler *ps);
 /* The rotation of pixel `pixel`: dims values in [0,1). */
 void pixel_sampler_shift(const struct pixel_sampler *ps, uint64_t pixel, double *shift);
-/* Sample j (< n) of the pixel whose rotation is shift: dims values in [0,1). */
-void pixel_sampler_get(const struct pixel_sampler *ps, const double *shift, unsigned j, double *u);
+/* Sample j (< n) of the pixel whose rotation is shift: dims values in
+ * [0,1).  Inline: it is called once per sample. */
+static inline void pixel_sampler_get(const struct pixel_sampler *ps, const double *shift,
+                                     unsigned j, double *u)
+{
+    const double *b = ps->base + (size_t)j * ps->dims;
+    for (unsigned d = 0; d < ps->dims; d++) {
+        /* Rotation mod 1; a sum that rounds up to 1 wraps to 0. */
+        double v = b[d] + shift[d];
+        v -= (double)(v >= 1.0);   /* branch-free: the wrap is a coin toss */
+        u[d] = v < 1.0 ? v : 0.0;
+    }
+}
 
 /* A hashed uniform in [0,1) of three integers (splitmix64 finaliser). */
 double pixel_hash_unit(uint64_t a, uint64_t b, uint64_t c);
