@@ -32,7 +32,10 @@ run() {   # label, recon args...
         run "lanczos r=3, table" -f lanczos --table 1e-6
     fi
     echo
-    echo "The target of the issue is the first row under 3 s on one core; compare its user time with that (the machine's speed at the time is the calibration line below).  In recon the splat keeps two sums per pixel (every pixel has 16 stratified samples of its own, see recon(1)); the splat line below keeps the four of the guarded path."
+    t3=$(for i in 1 2 3; do /usr/bin/time -f "%U" "$BIN/recon" -r 1920x1080 --sampler "$sampler" --spp 16 -f mitchell --table 1e-6 --stats 2>&1 >/dev/null; done | sort -n | tr '\n' ' ')
+    echo "The target of the issue: \`recon -r 1920x1080 --sampler $sampler --spp 16 -f mitchell --table 1e-6 --stats\` under 3 s of user time on one core.  Three more runs of it, user s, sorted (the median is the middle one): $t3"
+    echo
+    echo "Compare the first row's user time with that (the machine's speed at the time is the calibration line below).  In recon the splat keeps two sums per pixel (every pixel has 16 stratified samples of its own, see recon(1)); the splat line below keeps the four of the guarded path."
     echo
     echo "Costs of the parts (bench_recon; the calibration line tells the machine's speed at the time: about 2.5 ns on an idle 3 GHz core):"
     echo
