@@ -67,8 +67,11 @@ median5() {   # median of 5 wall-clock runs of "$@", in seconds, on new files
 sp=$(median5 python3 -c "import scipy.stats.qmc as q; q.Sobol(2, scramble=True, seed=1).random(2**24).tofile('$T/z.f64')")
 printf '%-40s %8s %8s\n' "command" "s" "scipy/x"
 printf '%-40s %8s %8s\n' "scipy qmc.Sobol(2, scramble=True)" "$sp" "1.0x"
+# sampgen fills blocks on every core by default (-j); -j 1 is one core, as scipy.
 for sc in none xor owen fastowen; do
-    t=$(median5 "$SG" -n 16777216 --scramble $sc -o "$T/x.f64")
-    printf '%-40s %8s %8s\n' "sampgen -n 16777216 --scramble $sc" "$t" \
-        "$(awk -v a="$t" -v b="$sp" 'BEGIN { printf "%.1fx", b / a }')"
+    for j in "" "-j 1"; do
+        t=$(median5 "$SG" $j -n 16777216 --scramble $sc -o "$T/x.f64")
+        printf '%-40s %8s %8s\n' "sampgen $j -n 16777216 --scramble $sc" "$t" \
+            "$(awk -v a="$t" -v b="$sp" 'BEGIN { printf "%.1fx", b / a }')"
+    done
 done

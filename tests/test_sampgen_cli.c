@@ -44,7 +44,7 @@ static void usage_errors_exit_2_with_one_line(void **state)
     const char *bad[] = {
         "sampgen -s nosuch", "sampgen -n 0", "sampgen -n abc", "sampgen -n -5",
         "sampgen --frobnicate", "sampgen -d 0", "sampgen -s vdc -d 2",
-        "sampgen -s vdc -d 1 --scramble bogus", "sampgen -m 0", "sampgen -n",
+        "sampgen -s vdc -d 1 --scramble bogus", "sampgen -m 0", "sampgen -n", "sampgen -j 0", "sampgen -j x",
         "sampgen extra-arg", "sampgen -o x.unknownext",
     };
     for (size_t k = 0; k < sizeof bad / sizeof *bad; k++) {
@@ -122,6 +122,22 @@ static void start_joins_ranges(void **state)
         assert_string_equal(x, y);
         free(x);
         free(y);
+    }
+}
+
+/* Blocks filled by several threads are written in order: the same bytes
+ * whatever -j, for sequences and whole sets, with and without --start. */
+static void same_bytes_whatever_the_thread_count(void **state)
+{
+    (void)state;
+    const char *cases[] = {"-s sobol --scramble owen -d 3 -n 300001 --start 7",
+                           "-s halton --scramble xor -d 2 -n 200000",
+                           "-s cmj -d 4 -n 150000", "-s bridson -n 5000"};
+    for (size_t k = 0; k < sizeof cases / sizeof *cases; k++) {
+        const char *a = tmp_path(0, "j1.f64"), *b = tmp_path(1, "j3.f64");
+        assert_int_equal(run_tool(out, err, "sampgen -j 1 %s -o '%s'", cases[k], a), 0);
+        assert_int_equal(run_tool(out, err, "sampgen -j 3 %s -o '%s'", cases[k], b), 0);
+        assert_int_equal(run_tool(out, err, "cmp '%s' '%s'", a, b), 0);
     }
 }
 
@@ -213,6 +229,7 @@ int main(void)
         cmocka_unit_test(writes_n_lines_of_d_numbers),
         cmocka_unit_test(start_joins_ranges),
         cmocka_unit_test(sets_differ_by_seed),
+        cmocka_unit_test(same_bytes_whatever_the_thread_count),
         cmocka_unit_test(every_format_carries_the_same_points),
         cmocka_unit_test(io_failures_exit_1),
         cmocka_unit_test(long_runs_stream_in_constant_memory),

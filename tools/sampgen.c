@@ -1,9 +1,11 @@
 /* sampgen: make point sets with any sampler of libsampling. */
 #include <errno.h>
 #include <getopt.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "sampling.h"
 #include "cli.h"
@@ -13,7 +15,7 @@ static const char usage_text[] =
 "usage: sampgen [-s SAMPLER] [-n N] [-d D] [-m SETS] [--seed S]\n"
 "               [--scramble none|shift|xor|owen|fastowen] [--start I] [-o FILE]\n"
 "               [--jitter A] [-r RADIUS] [--torus] [--max-attempts K] [-k K]\n"
-"               [--list] [-h|--help] [--version]\n"
+"               [-j THREADS] [--list] [-h|--help] [--version]\n"
 "Writes N points of D dimensions, SETS times, as text on stdout or to FILE\n"
 "(.txt/.dat text, .f64 raw doubles, .bin UTK binary, .exr OpenEXR).\n"
 "Defaults: -s sobol -n 1024 -d 2 -m 1 --seed 1 --scramble none.  See sampgen(1).\n";
@@ -39,6 +41,55 @@ static void list_samplers(void)
     }
 }
 
+/* One thread's share of a block of points: the library's sampler is const
+ * and thread-safe, so blocks of consecutive points fill side by side and are
+ * written in order -- the same bytes whatever the thread count. */
+struct fill_job {
+    const smp_sampler *s;
+    uint64_t start;
+    size_t count;
+    double *out;
+    int rc;
+};
+
+static void *fill_job_run(void *arg)
+{
+    struct fill_job *j = arg;
+    j->rc = j->count ? smp_sampler_fill(j->s, j->start, j->count, j->out) : SMP_OK;
+    return NULL;
+}
+
+/* Fills count points from start with up to nthreads threads, jobs[k] taking
+ * per points each into buf + k * per * dims; SMP_OK or the first error. */
+static int fill_parallel(const smp_sampler *s, uint64_t start, size_t count, unsigned dims,
+                         unsigned nthreads, size_t per, struct fill_job *jobs, double *buf)
+{
+    pthread_t tid[64];
+    int started[64] = {0};
+    unsigned used = 0;
+    pthread_attr_t attr;   /* a small stack: a fill needs little, and many threads stay cheap */
+    int have_attr = pthread_attr_init(&attr) == 0 && pthread_attr_setstacksize(&attr, 1 << 18) == 0;
+    for (unsigned k = 0; k < nthreads && (size_t)k * per < count; k++, used++) {
+        size_t left = count - (size_t)k * per;
+        jobs[k] = (struct fill_job){s, start + (uint64_t)k * per, left < per ? left : per,
+                                    buf + (size_t)k * per * dims, SMP_OK};
+        if (k > 0)
+            started[k] = pthread_create(&tid[k], have_attr ? &attr : NULL, fill_job_run, &jobs[k]) == 0;
+    }
+    for (unsigned k = 0; k < used; k++)
+        if (k == 0 || !started[k])   /* the main thread's share, and any no thread took */
+            fill_job_run(&jobs[k]);
+    int rc = SMP_OK;
+    for (unsigned k = 0; k < used; k++) {
+        if (started[k])
+            pthread_join(tid[k], NULL);
+        if (rc == SMP_OK)
+            rc = jobs[k].rc;
+    }
+    pthread_attr_destroy(&attr);
+    return rc;
+}
+
 enum { OPT_SEED = 256, OPT_SCRAMBLE, OPT_START, OPT_LIST, OPT_VERSION, OPT_JITTER,
        OPT_TORUS, OPT_MAXATT };
 
@@ -58,7 +109,9 @@ int main(int argc, char **argv)
         {"max-attempts", required_argument, 0, OPT_MAXATT}, {0, 0, 0, 0}};
     opterr = 0;
     int c;
-    while ((c = getopt_long(argc, argv, ":s:n:d:m:o:r:k:h", longopts, NULL)) != -1) {
+    long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
+    unsigned nthreads = ncpu < 1 ? 1 : ncpu > 64 ? 64 : (unsigned)ncpu;
+    while ((c = getopt_long(argc, argv, ":s:n:d:m:o:r:k:j:h", longopts, NULL)) != -1) {
         switch (c) {
         case 's': name = optarg; break;
         case 'n': p.n = cli_opt_u64("-n", optarg); break;
@@ -67,6 +120,11 @@ int main(int argc, char **argv)
         case 'o': out = optarg; break;
         case 'r': p.radius = cli_opt_double("-r", optarg); break;
         case 'k': p.candidates = cli_opt_unsigned("-k", optarg); break;
+        case 'j':
+            nthreads = cli_opt_unsigned("-j", optarg);
+            if (nthreads < 1 || nthreads > 64)
+                cli_usage_error("-j: THREADS must be in 1..64");
+            break;
         case OPT_SEED: p.seed = cli_opt_u64("--seed", optarg); break;
         case OPT_START: start = cli_opt_u64("--start", optarg); break;
         case OPT_JITTER: p.jitter = cli_opt_double("--jitter", optarg); break;
@@ -120,13 +178,17 @@ int main(int argc, char **argv)
      * inside the loop then leaves it reachable, not leaked. */
     static struct ps_writer *w;
     static double *buf;
+    static struct fill_job jobs[64];
     static smp_sampler *s;
     w = ps_writer_open(fp, (enum ps_format)fmt, p.dims, p.n, (unsigned)sets,
                                          err, sizeof err);
     if (!w)
         cli_data_error("%s: %s", out ? out : "<stdout>", err);
-    enum { CHUNK = 4096 };
-    buf = malloc((size_t)CHUNK * p.dims * sizeof *buf);
+    /* Each thread fills a block of about 1 MiB of doubles, then the blocks are
+     * written in order. */
+    size_t per = p.dims < 131072 ? 131072 / p.dims : 1;
+    size_t chunk = per * nthreads;
+    buf = malloc(chunk * p.dims * sizeof *buf);
     if (!buf)
         cli_data_error("out of memory");
     for (uint64_t m = 0; m < sets; m++) {
@@ -139,9 +201,9 @@ int main(int argc, char **argv)
         }
         if (rc != SMP_OK)
             cli_usage_error("%s: %s", info->name, smp_strerror(rc));
-        for (uint64_t i = 0; i < p.n; i += CHUNK) {
-            size_t cnt = p.n - i < CHUNK ? (size_t)(p.n - i) : CHUNK;
-            rc = smp_sampler_fill(s, start + i, cnt, buf);
+        for (uint64_t i = 0; i < p.n; i += chunk) {
+            size_t cnt = p.n - i < chunk ? (size_t)(p.n - i) : chunk;
+            rc = fill_parallel(s, start + i, cnt, p.dims, nthreads, per, jobs, buf);
             if (rc != SMP_OK)
                 cli_data_error("%s: %s", info->name, smp_strerror(rc));
             if (ps_writer_points(w, buf, cnt))
