@@ -180,8 +180,7 @@ int main(int argc, char **argv)
     static double *buf;
     static struct fill_job jobs[64];
     static smp_sampler *s;
-    w = ps_writer_open(fp, (enum ps_format)fmt, p.dims, p.n, (unsigned)sets,
-                                         err, sizeof err);
+    w = ps_writer_open(fp, (enum ps_format)fmt, p.dims, p.n, (unsigned)sets, err, sizeof err);
     if (!w)
         cli_data_error("%s: %s", out ? out : "<stdout>", err);
     /* Each thread fills a block of about 1 MiB of doubles, then the blocks are
@@ -199,6 +198,8 @@ int main(int argc, char **argv)
             cli_data_error("%s: placed only %llu of %llu points (radius too large or too few attempts)",
                            info->name, (unsigned long long)got, (unsigned long long)p.n);
         }
+        if (rc == SMP_ENOMEM)
+            cli_data_error("%s: %s", info->name, smp_strerror(rc));
         if (rc != SMP_OK)
             cli_usage_error("%s: %s", info->name, smp_strerror(rc));
         for (uint64_t i = 0; i < p.n; i += chunk) {
