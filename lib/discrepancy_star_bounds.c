@@ -21,12 +21,6 @@
 #include "sampling.h"
 #include "star_cells.h"
 
-static int cmp_double(const void *pa, const void *pb)
-{
-    double a = *(const double *)pa, b = *(const double *)pb;
-    return (a > b) - (a < b);
-}
-
 /* max(open, closed) local discrepancy of the box with upper corner q. */
 static double box_discrepancy(const double *x, size_t n, unsigned d, const double *q)
 {
@@ -104,15 +98,7 @@ static int make_axes(struct grid_axes *g, const double *x, size_t n, unsigned d)
     g->start = g->count + d;
     for (unsigned k = 0; k < d; k++) {
         double *v = g->vals + (size_t)k * (n + 1);
-        for (size_t i = 0; i < n; i++)
-            v[i] = x[i * d + k];
-        v[n] = 1.0;
-        qsort(v, n + 1, sizeof *v, cmp_double);
-        size_t u = 0;
-        for (size_t i = 0; i <= n; i++)
-            if (u == 0 || v[i] != v[u - 1])
-                v[u++] = v[i];
-        g->count[k] = u;
+        g->count[k] = smp_star_axis_coords(x, n, d, k, v);
         g->start[k] = (size_t)k * (n + 1);
     }
     return SMP_OK;

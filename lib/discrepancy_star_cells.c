@@ -304,6 +304,19 @@ static int cmp_double(const void *pa, const void *pb)
     return (a > b) - (a < b);
 }
 
+size_t smp_star_axis_coords(const double *x, size_t n, unsigned d, unsigned k, double *v)
+{
+    for (size_t i = 0; i < n; i++)
+        v[i] = x[i * d + k];
+    v[n] = 1.0;
+    qsort(v, n + 1, sizeof *v, cmp_double);
+    size_t u = 0;
+    for (size_t i = 0; i <= n; i++)
+        if (u == 0 || v[i] != v[u - 1])
+            v[u++] = v[i];
+    return u;
+}
+
 /* The index of the first value >= y in the sorted v[0..u). */
 static size_t lower_index(const double *v, size_t u, double y)
 {
@@ -331,14 +344,7 @@ int smp_star_grid_build(struct smp_star_grid_store *s, const double *x, size_t n
         return SMP_ENOMEM;
     for (unsigned k = 0; k < d; k++) {
         double *v = s->vals + (size_t)k * (n + 1);
-        for (size_t i = 0; i < n; i++)
-            v[i] = x[i * d + k];
-        v[n] = 1.0;
-        qsort(v, n + 1, sizeof *v, cmp_double);
-        size_t u = 0;
-        for (size_t i = 0; i <= n; i++)
-            if (u == 0 || v[i] != v[u - 1])
-                v[u++] = v[i];
+        size_t u = smp_star_axis_coords(x, n, d, k, v);
         s->g[k] = v;
         s->count[k] = u;
         for (size_t i = 0; i < n; i++)

@@ -27,6 +27,10 @@ struct smp_star_grid_store {
     struct smp_star_grid grid;
 };
 int smp_star_grid_build(struct smp_star_grid_store *s, const double *x, size_t n, unsigned d);
+
+/* The critical coordinates of axis k: the k-th coordinates of the n points and
+ * 1, sorted, duplicates removed, into v (room for n + 1); returns their count. */
+size_t smp_star_axis_coords(const double *x, size_t n, unsigned d, unsigned k, double *v);
 void smp_star_grid_free(struct smp_star_grid_store *s);
 
 /* The largest open (open != 0) or closed local discrepancy over critical
