@@ -31,17 +31,13 @@ static double theory_slope(const char *name, enum smp_scramble sc)
 
 int main(int argc, char **argv)
 {
-    int full = 0;
-    const char *tsv_path = NULL;
-    for (int a = 1; a < argc; a++) {
-        if (!strcmp(argv[a], "--full")) full = 1;
-        else if (!strcmp(argv[a], "--tsv") && a + 1 < argc) tsv_path = argv[++a];
-        else { fprintf(stderr, "usage: bench_discrepancy_n [--full] [--tsv FILE]\n"); return 2; }
-    }
+    int full;
+    FILE *tsv;
+    int status = bench_args(argc, argv, &full, &tsv);
+    if (status)
+        return status;
     const int maxlog = full ? MAXLOG : 14, reps = full ? 32 : 8;
     const double budget = full ? 2.0 : 0.1;  /* seconds per set before stopping N */
-    FILE *tsv = tsv_path ? fopen(tsv_path, "w") : NULL;
-    if (tsv_path && !tsv) { perror(tsv_path); return 1; }
     if (tsv) fprintf(tsv, "sampler\tscramble\tN\tR\tl2star\tstar\tseconds\n");
     double *pts = malloc(((size_t)1 << maxlog) * 2 * sizeof *pts);
     if (!pts) return 1;

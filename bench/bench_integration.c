@@ -41,18 +41,14 @@ static double theory_slope(const char *name, enum smp_scramble sc, unsigned d, i
 
 int main(int argc, char **argv)
 {
-    int full = 0;
-    const char *tsv_path = NULL;
-    for (int a = 1; a < argc; a++) {
-        if (!strcmp(argv[a], "--full")) full = 1;
-        else if (!strcmp(argv[a], "--tsv") && a + 1 < argc) tsv_path = argv[++a];
-        else { fprintf(stderr, "usage: bench_integration [--full] [--tsv FILE]\n"); return 2; }
-    }
+    int full;
+    FILE *tsv;
+    int status = bench_args(argc, argv, &full, &tsv);
+    if (status)
+        return status;
     const int maxlog = full ? MAXLOG : 12, reps = full ? 64 : 16;
     const double set_budget = full ? 2.0 : 0.05;  /* seconds per set before stopping N */
     static const unsigned dims[] = {2, 4, 8};
-    FILE *tsv = tsv_path ? fopen(tsv_path, "w") : NULL;
-    if (tsv_path && !tsv) { perror(tsv_path); return 1; }
     if (tsv) fprintf(tsv, "d\tsampler\tscramble\tintegrand\tN\tR\tseconds\trmse\n");
     double *pts = malloc(((size_t)1 << maxlog) * 8 * sizeof *pts);
     if (!pts) return 1;

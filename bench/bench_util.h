@@ -4,6 +4,7 @@
 #define BENCH_UTIL_H
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -74,6 +75,31 @@ static inline double bench_slope(const double *logx, const double *y, int k, dou
     if (m < 3)
         return NAN;
     return (m * sxy - sx * sy) / (m * sxx - sx * sx);
+}
+
+/* The convergence benchmarks' command line, [--full] [--tsv FILE]: sets *full
+ * and opens *tsv (NULL without --tsv).  0, or the exit status to return (2
+ * for bad usage, 1 when FILE cannot be made). */
+static inline int bench_args(int argc, char **argv, int *full, FILE **tsv)
+{
+    const char *path = NULL;
+    *full = 0;
+    *tsv = NULL;
+    for (int a = 1; a < argc; a++) {
+        if (!strcmp(argv[a], "--full"))
+            *full = 1;
+        else if (!strcmp(argv[a], "--tsv") && a + 1 < argc)
+            path = argv[++a];
+        else {
+            fprintf(stderr, "usage: %s [--full] [--tsv FILE]\n", argv[0]);
+            return 2;
+        }
+    }
+    if (path && !(*tsv = fopen(path, "w"))) {
+        perror(path);
+        return 1;
+    }
+    return 0;
 }
 
 #endif
