@@ -17,13 +17,6 @@ static int setup(void **state)
     return 0;
 }
 
-static int teardown(void **state)
-{
-    (void)state;
-    cleanup_tmpdir();
-    return 0;
-}
-
 static void write_file(const char *name, const char *text)
 {
     char path[600];
@@ -209,13 +202,13 @@ static void usage_errors_exit_2(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test_setup_teardown(values_and_order, setup, teardown),
-        cmocka_unit_test_setup_teardown(several_sets_and_files, setup, teardown),
-        cmocka_unit_test_setup_teardown(same_bytes_for_any_thread_count, setup, teardown),
-        cmocka_unit_test_setup_teardown(bounds_when_too_slow, setup, teardown),
-        cmocka_unit_test_setup_teardown(every_format, setup, teardown),
-        cmocka_unit_test_setup_teardown(bad_data_one_line_exit_1, setup, teardown),
-        cmocka_unit_test_setup_teardown(usage_errors_exit_2, setup, teardown),
+        cmocka_unit_test_setup_teardown(values_and_order, setup, teardown_tmpdir),
+        cmocka_unit_test_setup_teardown(several_sets_and_files, setup, teardown_tmpdir),
+        cmocka_unit_test_setup_teardown(same_bytes_for_any_thread_count, setup, teardown_tmpdir),
+        cmocka_unit_test_setup_teardown(bounds_when_too_slow, setup, teardown_tmpdir),
+        cmocka_unit_test_setup_teardown(every_format, setup, teardown_tmpdir),
+        cmocka_unit_test_setup_teardown(bad_data_one_line_exit_1, setup, teardown_tmpdir),
+        cmocka_unit_test_setup_teardown(usage_errors_exit_2, setup, teardown_tmpdir),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -23,13 +23,6 @@ static const char *tmp(const char *name)
     return path;
 }
 
-static int teardown(void **state)
-{
-    (void)state;
-    cleanup_tmpdir();
-    return 0;
-}
-
 /* Independent sRGB (IEC 61966-2-1), written here again on purpose. */
 static double ref_encode(double v)
 {
@@ -465,5 +458,5 @@ int main(void)
         cmocka_unit_test(scanline_exr_any_compression_reads),
         cmocka_unit_test(absurd_sizes_are_refused),
     };
-    return cmocka_run_group_tests(tests, NULL, teardown);
+    return cmocka_run_group_tests(tests, NULL, teardown_tmpdir);
 }

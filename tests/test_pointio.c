@@ -20,13 +20,6 @@ static const char *tmp(const char *name)
     return path;
 }
 
-static int teardown(void **state)
-{
-    (void)state;
-    cleanup_tmpdir();
-    return 0;
-}
-
 static void put_file(const char *file, const void *data, size_t len)
 {
     FILE *fp = fopen(file, "wb");
@@ -561,5 +554,5 @@ int main(void)
         cmocka_unit_test(f64_sidecar_round_trip),
         cmocka_unit_test(text_writer_layout),
     };
-    return cmocka_run_group_tests(tests, NULL, teardown);
+    return cmocka_run_group_tests(tests, NULL, teardown_tmpdir);
 }

@@ -25,13 +25,6 @@ static int setup(void **state)
     return 0;
 }
 
-static int teardown(void **state)
-{
-    (void)state;
-    cleanup_tmpdir();
-    return 0;
-}
-
 static uint64_t rng = 0x9e3779b97f4a7c15ULL;
 static double uniform(void)
 {
@@ -217,5 +210,5 @@ int main(void)
         cmocka_unit_test(zoneplate_matches_cos),
         cmocka_unit_test(edge_box_average_is_exact),
     };
-    return cmocka_run_group_tests(tests, setup, teardown);
+    return cmocka_run_group_tests(tests, setup, teardown_tmpdir);
 }

@@ -22,13 +22,6 @@ static int setup(void **state)
     return 0;
 }
 
-static int teardown(void **state)
-{
-    (void)state;
-    cleanup_tmpdir();
-    return 0;
-}
-
 static uint64_t rng = 0x9e3779b97f4a7c15ULL;
 static double uniform(void)
 {
@@ -226,5 +219,5 @@ int main(void)
         cmocka_unit_test(sampler_runs),
         cmocka_unit_test(adaptive_beats_uniform_on_an_edge),
     };
-    return cmocka_run_group_tests(tests, setup, teardown);
+    return cmocka_run_group_tests(tests, setup, teardown_tmpdir);
 }

@@ -20,23 +20,6 @@ static int setup(void **state)
     return 0;
 }
 
-static int teardown(void **state)
-{
-    (void)state;
-    cleanup_tmpdir();
-    return 0;
-}
-
-/* Exactly one line on stderr. */
-static void assert_one_line(void)
-{
-    size_t len;
-    char *e = slurp(err, &len);
-    assert_non_null(e);
-    assert_true(len > 0);
-    assert_ptr_equal(strchr(e, '\n'), e + len - 1);
-    free(e);
-}
 
 static void usage_errors_exit_2_with_one_line(void **state)
 {
@@ -51,7 +34,7 @@ static void usage_errors_exit_2_with_one_line(void **state)
         int rc = run_tool(out, err, "%s", bad[k]);
         if (rc != 2)
             fail_msg("'%s' exited %d, expected 2", bad[k], rc);
-        assert_one_line();
+        assert_one_line_in(err);
     }
 }
 
@@ -195,15 +178,15 @@ static void io_failures_exit_1(void **state)
 {
     (void)state;
     assert_int_equal(run_tool(out, err, "sampgen -n 100000 -o /dev/full"), 1);
-    assert_one_line();
+    assert_one_line_in(err);
     assert_int_equal(run_tool(out, err, "sampgen -o /nonexistent-dir/x.txt"), 1);
-    assert_one_line();
+    assert_one_line_in(err);
     assert_int_equal(run_tool(out, err, "mkdir -p '%s/adir' && sampgen -o '%s/adir'", make_tmpdir(), make_tmpdir()), 1);
-    assert_one_line();
+    assert_one_line_in(err);
     if (getuid() != 0) { /* root writes anywhere: only a user sees EACCES */
         assert_int_equal(run_tool(out, err, "mkdir -p '%s/ro' && chmod 555 '%s/ro' && sampgen -o '%s/ro/x.txt'",
                                   make_tmpdir(), make_tmpdir(), make_tmpdir()), 1);
-        assert_one_line();
+        assert_one_line_in(err);
     }
 }
 
@@ -234,5 +217,5 @@ int main(void)
         cmocka_unit_test(io_failures_exit_1),
         cmocka_unit_test(long_runs_stream_in_constant_memory),
     };
-    return cmocka_run_group_tests(tests, setup, teardown);
+    return cmocka_run_group_tests(tests, setup, teardown_tmpdir);
 }

@@ -248,31 +248,18 @@ static void owen_base_b_is_uniform(void **state)
             assert_true(count[c] > 850 && count[c] < 1150);
 }
 
-static smp_sampler *make(const char *name, unsigned dims, uint64_t n, enum smp_scramble s,
-                         uint64_t seed)
-{
-    struct smp_params p;
-    smp_params_default(&p);
-    p.dims = dims;
-    p.n = n;
-    p.scramble = s;
-    p.seed = seed;
-    smp_sampler *smp = NULL;
-    assert_int_equal(smp_sampler_create(name, &p, &smp), SMP_OK);
-    return smp;
-}
 
 static void halton_and_hammersley_first_points(void **state)
 {
     (void)state;
-    smp_sampler *h = make("halton", 3, 0, SMP_SCRAMBLE_NONE, 1);
+    smp_sampler *h = make_sampler("halton", 3, 0, SMP_SCRAMBLE_NONE, 1);
     /* point 5 = 101_2 = 12_3 = 10_5: (5/8, 7/9, 1/25) */
     assert_double_eq(smp_sampler_value(h, 5, 0), 0.625);
     assert_double_eq(smp_sampler_value(h, 5, 1), 7.0 / 9);
     assert_double_eq(smp_sampler_value(h, 5, 2), 1.0 / 25);
     assert_double_eq(smp_sampler_value(h, 1, 2), 0.2);
     smp_sampler_free(h);
-    smp_sampler *m = make("hammersley", 3, 4, SMP_SCRAMBLE_NONE, 1);
+    smp_sampler *m = make_sampler("hammersley", 3, 4, SMP_SCRAMBLE_NONE, 1);
     double buf[12];
     assert_int_equal(smp_sampler_fill(m, 0, 4, buf), SMP_OK);
     static const double want[12] = { 0.125, 0, 0, 0.375, 0.5, 1.0 / 3,
@@ -283,7 +270,7 @@ static void halton_and_hammersley_first_points(void **state)
     assert_unit(smp_sampler_value(m, UINT64_MAX, 0));   /* past the set: still below 1 */
     smp_sampler_free(m);
     /* the folded forms: Hammersley-Zaremba's second coordinate is Phi_2 folded */
-    smp_sampler *z = make("hammersley-zaremba", 2, 4, SMP_SCRAMBLE_NONE, 1);
+    smp_sampler *z = make_sampler("hammersley-zaremba", 2, 4, SMP_SCRAMBLE_NONE, 1);
     assert_close(smp_sampler_value(z, 0, 1), 1.0 / 3, 1e-16);
     smp_sampler_free(z);
 }
@@ -292,11 +279,11 @@ static void halton_and_hammersley_first_points(void **state)
 static void halton_at_1000_dims(void **state)
 {
     (void)state;
-    smp_sampler *h = make("halton", 1000, 0, SMP_SCRAMBLE_NONE, 1);
+    smp_sampler *h = make_sampler("halton", 1000, 0, SMP_SCRAMBLE_NONE, 1);
     assert_double_eq(smp_sampler_value(h, 1, 999), 1.0 / 7919);
     assert_double_eq(smp_sampler_value(h, 7919, 999), 1.0 / (7919.0 * 7919.0));
     smp_sampler_free(h);
-    h = make("halton", 1000, 0, SMP_SCRAMBLE_XOR, 3);
+    h = make_sampler("halton", 1000, 0, SMP_SCRAMBLE_XOR, 3);
     double *buf = malloc(100 * 1000 * sizeof *buf);
     assert_int_equal(smp_sampler_fill(h, UINT64_C(1) << 40, 100, buf), SMP_OK);
     for (unsigned k = 0; k < 100 * 1000; k += 997)
@@ -310,7 +297,7 @@ static void halton_at_1000_dims(void **state)
 static void halton_random_access(void **state)
 {
     (void)state;
-    smp_sampler *h = make("halton", 1024, 0, SMP_SCRAMBLE_NONE, 1);
+    smp_sampler *h = make_sampler("halton", 1024, 0, SMP_SCRAMBLE_NONE, 1);
     uint64_t x = 0x243f6a8885a308d3u;
     for (unsigned t = 0; t < 20000; t++) {
         x = x * 6364136223846793005u + 1442695040888963407u;
@@ -346,7 +333,7 @@ static void scrambles_keep_stratification(void **state)
     static const unsigned kmax[DIMS] = { 11, 7, 5, 4, 3, 3 };
     double *buf = malloc(N * DIMS * sizeof *buf);
     for (int s = SMP_SCRAMBLE_XOR; s <= SMP_SCRAMBLE_OWEN; s++) {
-        smp_sampler *h = make("halton", DIMS, 0, (enum smp_scramble)s, 42);
+        smp_sampler *h = make_sampler("halton", DIMS, 0, (enum smp_scramble)s, 42);
         assert_int_equal(smp_sampler_fill(h, 0, N, buf), SMP_OK);
         for (unsigned j = 0; j < DIMS; j++)
             for (unsigned k = 1; k <= kmax[j]; k++)
@@ -361,8 +348,8 @@ static void scrambles_keep_stratification(void **state)
 static void shift_is_a_rotation(void **state)
 {
     (void)state;
-    smp_sampler *a = make("halton", 3, 0, SMP_SCRAMBLE_NONE, 9);
-    smp_sampler *b = make("halton", 3, 0, SMP_SCRAMBLE_SHIFT, 9);
+    smp_sampler *a = make_sampler("halton", 3, 0, SMP_SCRAMBLE_NONE, 9);
+    smp_sampler *b = make_sampler("halton", 3, 0, SMP_SCRAMBLE_SHIFT, 9);
     for (unsigned j = 0; j < 3; j++) {
         double c = smp_sampler_value(b, 0, j) - smp_sampler_value(a, 0, j);
         assert_true(c > 0.0 && c < 1.0);
@@ -396,8 +383,8 @@ static void extremes_fill_and_seeds(void **state)
             if (!(in->scrambles & SMP_SCRAMBLE_BIT(s)))
                 continue;
             uint64_t n = in->needs_n ? in->max_n : 0;
-            smp_sampler *a = make(families[f], dims, n, (enum smp_scramble)s, 7);
-            smp_sampler *b = make(families[f], dims, n, (enum smp_scramble)s, 7);
+            smp_sampler *a = make_sampler(families[f], dims, n, (enum smp_scramble)s, 7);
+            smp_sampler *b = make_sampler(families[f], dims, n, (enum smp_scramble)s, 7);
             for (size_t t = 0; t < 4; t++) {
                 uint64_t st = in->needs_n && starts[t] > n - 100 ? n - 100 : starts[t];
                 assert_int_equal(smp_sampler_fill(a, st, 100, buf), SMP_OK);
@@ -416,8 +403,8 @@ static void different_seeds_differ(void **state)
 {
     (void)state;
     for (int s = SMP_SCRAMBLE_SHIFT; s <= SMP_SCRAMBLE_OWEN; s++) {
-        smp_sampler *a = make("halton", 4, 0, (enum smp_scramble)s, 1);
-        smp_sampler *b = make("halton", 4, 0, (enum smp_scramble)s, 2);
+        smp_sampler *a = make_sampler("halton", 4, 0, (enum smp_scramble)s, 1);
+        smp_sampler *b = make_sampler("halton", 4, 0, (enum smp_scramble)s, 2);
         unsigned differ = 0;
         for (uint64_t i = 0; i < 64; i++)
             for (unsigned j = 0; j < 4; j++)

@@ -8,19 +8,6 @@
 
 #include "sampling.h"
 
-static smp_sampler *make(const char *name, unsigned dims, uint64_t n, enum smp_scramble s,
-                         uint64_t seed)
-{
-    struct smp_params p;
-    smp_params_default(&p);
-    p.dims = dims;
-    p.n = n;
-    p.scramble = s;
-    p.seed = seed;
-    smp_sampler *smp = NULL;
-    assert_int_equal(smp_sampler_create(name, &p, &smp), SMP_OK);
-    return smp;
-}
 
 /*
  * By hand from new-joe-kuo-6.21201 (v_k = m_k / 2^k):
@@ -39,7 +26,7 @@ static void first_points_by_hand(void **state)
         { 0.125, 0.625, 0.375 }, { 0.625, 0.125, 0.875 }, { 0.375, 0.375, 0.625 },
         { 0.875, 0.875, 0.125 },
     };
-    smp_sampler *s = make("sobol", 3, 0, SMP_SCRAMBLE_NONE, 1);
+    smp_sampler *s = make_sampler("sobol", 3, 0, SMP_SCRAMBLE_NONE, 1);
     double buf[24];
     assert_int_equal(smp_sampler_fill(s, 0, 8, buf), SMP_OK);
     for (unsigned i = 0; i < 8; i++)
@@ -67,7 +54,7 @@ static void last_dimension(void **state)
     /* point 4 = bit 2: v_3 = 7/8; point 12 = bits 2, 3: 7/8 ^ 11/16 = .1110 ^ .1011 */
     assert_double_eq(smp_sobol_sample(col, 4), 0.875);
     assert_double_eq(smp_sobol_sample(col, 12), 0.3125);
-    smp_sampler *s = make("sobol", SMP_SOBOL_MAX_DIMS, 0, SMP_SCRAMBLE_NONE, 1);
+    smp_sampler *s = make_sampler("sobol", SMP_SOBOL_MAX_DIMS, 0, SMP_SCRAMBLE_NONE, 1);
     assert_double_eq(smp_sampler_value(s, 12, 21200), 0.3125);
     assert_unit(smp_sampler_value(s, UINT64_MAX, 21200));
     smp_sampler_free(s);
@@ -113,7 +100,7 @@ static void nets_under_every_scramble(void **state)
     for (int s = 0; s < SMP_SCRAMBLE_COUNT; s++) {
         if (s == SMP_SCRAMBLE_SHIFT)
             continue;   /* a shift mod 1 is not a digital scramble: no net */
-        smp_sampler *smp = make("sobol", 2, 0, (enum smp_scramble)s, 11);
+        smp_sampler *smp = make_sampler("sobol", 2, 0, (enum smp_scramble)s, 11);
         for (unsigned m = 1; m <= M; m++) {
             /* the first 2^m points, and the aligned block after them */
             assert_int_equal(smp_sampler_fill(smp, 0, UINT64_C(1) << m, buf), SMP_OK);
@@ -156,7 +143,7 @@ static void pairs_are_nets(void **state)
     static const unsigned degree[D] = { 1, 1, 2, 3, 3, 4, 4, 5 };
     double *buf = malloc(N * D * sizeof *buf);
     for (int s = SMP_SCRAMBLE_NONE; s <= SMP_SCRAMBLE_OWEN; s += SMP_SCRAMBLE_OWEN) {
-        smp_sampler *smp = make("sobol", D, 0, (enum smp_scramble)s, 21);
+        smp_sampler *smp = make_sampler("sobol", D, 0, (enum smp_scramble)s, 21);
         assert_int_equal(smp_sampler_fill(smp, 0, N, buf), SMP_OK);
         for (unsigned j = 0; j < D; j++)
             for (unsigned k = j + 1; k < D; k++)
@@ -304,10 +291,10 @@ static void owen_coins_are_fair(void **state)
 static void owen_cache_is_transparent(void **state)
 {
     (void)state;
-    smp_sampler *few = make("sobol", 2, 0, SMP_SCRAMBLE_OWEN, 5);
-    smp_sampler *many = make("sobol", 600, 0, SMP_SCRAMBLE_OWEN, 5);
-    smp_sampler *small = make("sobol", 2, 100, SMP_SCRAMBLE_OWEN, 5);  /* n: a 7-level cache */
-    smp_sampler *big = make("sobol", 2, UINT64_C(1) << 24, SMP_SCRAMBLE_OWEN, 5);  /* 20 levels */
+    smp_sampler *few = make_sampler("sobol", 2, 0, SMP_SCRAMBLE_OWEN, 5);
+    smp_sampler *many = make_sampler("sobol", 600, 0, SMP_SCRAMBLE_OWEN, 5);
+    smp_sampler *small = make_sampler("sobol", 2, 100, SMP_SCRAMBLE_OWEN, 5);  /* n: a 7-level cache */
+    smp_sampler *big = make_sampler("sobol", 2, UINT64_C(1) << 24, SMP_SCRAMBLE_OWEN, 5);  /* 20 levels */
     static const uint64_t idx[] = { 0, 1, 77, 65535, 65536, 123456789, UINT64_C(1) << 32,
                                     UINT64_C(1) << 52, UINT64_MAX - 1, UINT64_MAX };
     for (size_t t = 0; t < sizeof idx / sizeof idx[0]; t++)
@@ -335,9 +322,9 @@ static void extremes_fill_and_seeds(void **state)
                                        UINT64_MAX - 101 };
     double buf[100 * 4];
     for (int s = 0; s < SMP_SCRAMBLE_COUNT; s++) {
-        smp_sampler *a = make("sobol", 4, 0, (enum smp_scramble)s, 3);
-        smp_sampler *b = make("sobol", 4, 0, (enum smp_scramble)s, 3);
-        smp_sampler *c = make("sobol", 4, 0, (enum smp_scramble)s, 4);
+        smp_sampler *a = make_sampler("sobol", 4, 0, (enum smp_scramble)s, 3);
+        smp_sampler *b = make_sampler("sobol", 4, 0, (enum smp_scramble)s, 3);
+        smp_sampler *c = make_sampler("sobol", 4, 0, (enum smp_scramble)s, 4);
         unsigned differ = 0;
         for (size_t t = 0; t < 4; t++) {
             assert_int_equal(smp_sampler_fill(a, starts[t], 100, buf), SMP_OK);
@@ -366,7 +353,7 @@ static void zerotwo_pairs_are_nets(void **state)
     for (int s = 0; s < SMP_SCRAMBLE_COUNT; s++) {
         if (!(smp_sampler_find("zerotwo")->scrambles & SMP_SCRAMBLE_BIT(s)))
             continue;
-        smp_sampler *z = make("zerotwo", D, N, (enum smp_scramble)s, 8);
+        smp_sampler *z = make_sampler("zerotwo", D, N, (enum smp_scramble)s, 8);
         for (unsigned k = 0; k < N * D; k++)
             buf[k] = smp_sampler_value(z, N + k / D, k % D);
         for (unsigned p = 0; p < D; p += 2)
@@ -399,7 +386,7 @@ static void fill_matches_value_at_odd_starts(void **state)
     assert_non_null(buf);
     for (int sc = SMP_SCRAMBLE_OWEN; sc <= SMP_SCRAMBLE_FASTOWEN; sc++)
         for (size_t h = 0; h < sizeof hints / sizeof hints[0]; h++) {
-            smp_sampler *a = make("sobol", D, hints[h], (enum smp_scramble)sc, 77);
+            smp_sampler *a = make_sampler("sobol", D, hints[h], (enum smp_scramble)sc, 77);
             for (size_t t = 0; t < sizeof starts / sizeof starts[0]; t++)
                 for (size_t l = 0; l < sizeof lengths / sizeof lengths[0]; l++) {
                     uint64_t n = lengths[l];

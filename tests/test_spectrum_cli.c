@@ -56,22 +56,6 @@ static int setup(void **state)
     return 0;
 }
 
-static int teardown(void **state)
-{
-    (void)state;
-    cleanup_tmpdir();
-    return 0;
-}
-
-static void assert_one_line(void)
-{
-    size_t len;
-    char *e = slurp(err, &len);
-    assert_non_null(e);
-    assert_true(len > 0);
-    assert_ptr_equal(strchr(e, '\n'), e + len - 1);
-    free(e);
-}
 
 static void usage_errors_exit_2_with_one_line(void **state)
 {
@@ -92,7 +76,7 @@ static void usage_errors_exit_2_with_one_line(void **state)
         int rc = run_tool(out, err, "%s", cmd);
         if (rc != 2)
             fail_msg("'%s' exited %d, expected 2", bad[k], rc);
-        assert_one_line();
+        assert_one_line_in(err);
     }
 }
 
@@ -108,9 +92,9 @@ static void data_errors_exit_1_and_leave_no_file(void **state)
     fp = fopen(empty, "w");
     fclose(fp);
     assert_int_equal(run_tool(out, err, "spectrum '%s/nosuch.txt'", dir), 1);
-    assert_one_line();
+    assert_one_line_in(err);
     assert_int_equal(run_tool(out, err, "spectrum --radial '%s/r.txt' '%s'", dir, ragged), 1);
-    assert_one_line();
+    assert_one_line_in(err);
     char *e = slurp(err, NULL);
     assert_non_null(strstr(e, "ragged.txt:3"));
     free(e);
@@ -119,11 +103,11 @@ static void data_errors_exit_1_and_leave_no_file(void **state)
     snprintf(rpath, sizeof rpath, "%s/r.txt", dir);
     assert_int_equal(access(rpath, F_OK), -1);
     assert_int_equal(run_tool(out, err, "spectrum '%s'", empty), 1);
-    assert_one_line();
+    assert_one_line_in(err);
     assert_int_equal(run_tool(out, err, "spectrum --dims 0,5 '%s'", grid), 1);
-    assert_one_line();
+    assert_one_line_in(err);
     assert_int_equal(run_tool(out, err, "spectrum '%s' '%s'", grid, line1), 1);
-    assert_one_line();
+    assert_one_line_in(err);
 }
 
 /* Reads "frequency power [anisotropy]" lines after the header. */
@@ -302,9 +286,9 @@ static void image_spectrum_of_a_cosine(void **state)
         }
     image_free(&im);
     assert_int_equal(run_tool(out, err, "spectrum --image '%s' --radial -", img), 1);
-    assert_one_line();
+    assert_one_line_in(err);
     assert_int_equal(run_tool(out, err, "spectrum --image '%s/nosuch.exr'", dir), 1);
-    assert_one_line();
+    assert_one_line_in(err);
 }
 
 /* Every format sampgen writes gives the same spectrum, byte for byte. */
@@ -392,5 +376,5 @@ int main(void)
         cmocka_unit_test(filter_responses),
         cmocka_unit_test(help_and_version),
     };
-    return cmocka_run_group_tests(tests, setup, teardown);
+    return cmocka_run_group_tests(tests, setup, teardown_tmpdir);
 }

@@ -19,13 +19,6 @@ static int setup(void **state)
     return 0;
 }
 
-static int teardown(void **state)
-{
-    (void)state;
-    cleanup_tmpdir();
-    return 0;
-}
-
 /* stderr is exactly one line; returns it (caller frees). */
 static char *one_line(void)
 {
@@ -122,5 +115,5 @@ int main(void)
         cmocka_unit_test(usage_errors_exit_2),
         cmocka_unit_test(writes_n_points),
     };
-    return cmocka_run_group_tests(tests, setup, teardown);
+    return cmocka_run_group_tests(tests, setup, teardown_tmpdir);
 }

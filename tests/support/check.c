@@ -7,6 +7,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "sampling.h"
+
 void _assert_close(double a, double b, double tol, int relative, const char *expr,
                    const char *file, int line)
 {
@@ -94,4 +96,35 @@ char *slurp(const char *path, size_t *len)
         if (len) *len = n;
     }
     return buf;
+}
+
+int teardown_tmpdir(void **state)
+{
+    (void)state;
+    cleanup_tmpdir();
+    return 0;
+}
+
+void assert_one_line_in(const char *path)
+{
+    size_t len;
+    char *e = slurp(path, &len);
+    assert_non_null(e);
+    assert_true(len > 0);
+    assert_ptr_equal(strchr(e, '\n'), e + len - 1);
+    free(e);
+}
+
+struct smp_sampler *make_sampler(const char *name, unsigned dims, uint64_t n, int scramble,
+                                 uint64_t seed)
+{
+    struct smp_params p;
+    smp_params_default(&p);
+    p.dims = dims;
+    p.n = n;
+    p.scramble = (enum smp_scramble)scramble;
+    p.seed = seed;
+    smp_sampler *smp = NULL;
+    assert_int_equal(smp_sampler_create(name, &p, &smp), SMP_OK);
+    return smp;
 }

@@ -31,9 +31,19 @@ void _assert_unit(double v, const char *expr, const char *file, int line);
 int run_tool(const char *out_path, const char *err_path, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 
-/* A fresh temporary directory for the test, removed by cleanup_tmpdir(). */
+/* A fresh temporary directory for the test, removed by cleanup_tmpdir();
+ * teardown_tmpdir() is the same as a cmocka group teardown. */
 const char *make_tmpdir(void);
 void cleanup_tmpdir(void);
+int teardown_tmpdir(void **state);
+
+/* The file (a tool's stderr) holds exactly one line. */
+void assert_one_line_in(const char *path);
+
+struct smp_sampler;
+/* A sampler made by registry name, failing the test if creation fails. */
+struct smp_sampler *make_sampler(const char *name, unsigned dims, uint64_t n,
+                                 int scramble, uint64_t seed);
 
 /* Reads a whole file (NUL-terminated); caller frees.  NULL if unreadable. */
 char *slurp(const char *path, size_t *len);
