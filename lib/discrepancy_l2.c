@@ -189,8 +189,9 @@ static const unsigned plain_roundings[SMP_L2_KIND_COUNT] = {
     [SMP_L2_DIAPHONY] = 0,
 };
 
-/* The plain pass on the first m points, and whether its error is below
- * `slack` times 2e-12 of the D^2 it gives (1e-12 of D), in *ok.  Every factor is off by
+/* The plain pass on the first m points, and in *ratio its error bound
+ * over 2e-12 of the D^2 it gives (1e-12 of D): the pass is good when the
+ * ratio is at most 1.  Every factor is off by
  * at most r u of itself (u = 2^-53), every product step by u, so a term by
  * at most m u, m = d (r + 1); the accumulation and everything else are
  * compensated.  Two bounds on the error of the pair sum S:
@@ -202,10 +203,10 @@ static const unsigned plain_roundings[SMP_L2_KIND_COUNT] = {
  *    errors, weighted by the terms, form a martingale: by Azuma-Hoeffding
  *    their sum exceeds 10 u sqrt(m sum of squared terms) with probability
  *    below 2 exp(-50) = 4e-22.
- * The pass is kept when either bound, doubled for the two halves of the pair
- * mean and divided by N^2, is below 2e-12 of D^2 (1e-12 of D). */
+ * The smaller bound, doubled for the two halves of the pair mean and
+ * divided by N^2, is set against D^2. */
 static int plain_pass(enum smp_l2_kind kind, const double *x, size_t m, unsigned d,
-                      const struct smp_parallel *par, double slack, smp_dd *off, int *ok)
+                      const struct smp_parallel *par, smp_dd *off, double *ratio)
 {
     struct smp_l2_plain_info info;
     int rc = smp_l2_pairs_offdiag(kind, x, m, d, par, 0, 1, off, &info);
@@ -216,30 +217,40 @@ static int plain_pass(enum smp_l2_kind kind, const double *x, size_t m, unsigned
     double worst = rounds * u / (1 - rounds * u) * (off->hi + off->lo);
     double likely = info.exact_points ? 10 * u * sqrt(rounds * info.sumsq) : worst;
     double bound = (worst < likely ? worst : likely) * 2 / (double)m / (double)m;
-    *ok = bound <= slack * 2e-12 * (r.hi + r.lo);
+    double need = 2e-12 * (r.hi + r.lo);
+    *ratio = need > 0 ? bound / need : HUGE_VAL;
     return SMP_OK;
 }
 
 /* The pair sum: plain first where that may pass its bound, else (or when it
- * fails) compensated.  The plain pass is tried first on the first N/8 points
- * (1/64 of the work): its bound relative to D^2 grows like N for sets of low
- * discrepancy (D^2 near N^-2 up to logarithms) and stays put for random sets
- * (D^2 near 1/N), so the prefix must pass with 8 times the margin, else the
- * compensated pass runs alone.  The probe
- * changes only the time: the result either passed the bound at N or is the
- * compensated one. */
-#define PLAIN_PROBE_MIN 512
+ * fails) compensated.  Whether the plain pass may pass at N is foreseen
+ * from two probes, on the first N/16 and N/8 points (3/256 of the work):
+ * the ratio of the bound to D^2 grows with the points, like N for sets of
+ * low discrepancy in few dimensions (D^2 near N^-2 up to logarithms), more
+ * slowly in many dimensions (at d = 8 about N^0.6 up to N = 2^14), and not
+ * at all for random sets (D^2 near 1/N); the growth of the last doubling,
+ * at least 1, is carried over the three doublings to N.  A failed plain
+ * pass costs less than half the compensated one, so it is tried unless it
+ * is foreseen to fail by a factor of 2.  The probes change only the time:
+ * the result either passed the bound at N or is the compensated one. */
+#define PLAIN_PROBE_MIN 256
 
 static int pair_sum(enum smp_l2_kind kind, const double *x, size_t n, unsigned d,
                     const struct smp_parallel *par, smp_dd *off)
 {
     if (plain_roundings[kind] > 0) {
-        int ok = 1, rc = SMP_OK;
-        if (n / 8 >= PLAIN_PROBE_MIN)
-            rc = plain_pass(kind, x, n / 8, d, par, 0.125, off, &ok);
-        if (rc == SMP_OK && ok)
-            rc = plain_pass(kind, x, n, d, par, 1.0, off, &ok);
-        if (rc != SMP_OK || ok)
+        int rc = SMP_OK;
+        double r16 = 0, r8 = 0, r = HUGE_VAL, foreseen = 0;
+        if (n / 16 >= PLAIN_PROBE_MIN) {
+            rc = plain_pass(kind, x, n / 16, d, par, off, &r16);
+            if (rc == SMP_OK)
+                rc = plain_pass(kind, x, n / 8, d, par, off, &r8);
+            double g = r16 > 0 && r8 > r16 ? r8 / r16 : 1;
+            foreseen = r8 * g * g * g;
+        }
+        if (rc == SMP_OK && foreseen <= 2)
+            rc = plain_pass(kind, x, n, d, par, off, &r);
+        if (rc != SMP_OK || r <= 1)
             return rc;
     }
     return smp_l2_pairs_offdiag(kind, x, n, d, par, 0, 0, off, NULL);

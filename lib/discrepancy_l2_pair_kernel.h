@@ -103,8 +103,8 @@ static inline __attribute__((always_inline)) V PK(factor_plain)(const struct pai
     *rho = v_set(0.0);
     switch (kind) {
     case SMP_L2_STAR: case SMP_L2_GENERALIZED: case SMP_L2_UNANCHORED: {
-        if (!lows) {   /* c - x exact at every point: computed, not looked up */
-            V f = v_sub(v_set(kind == SMP_L2_GENERALIZED ? 2.0 : 1.0), mx);
+        if (!lows) {   /* c - x exact at every point: c - max = min(c - a, c - b), one op */
+            V f = v_min(v_set(a1[i]), v_ld(a1 + j));
             return kind == SMP_L2_UNANCHORED ? v_mul(mn, f) : f;
         }
         M i_max = v_gt(a, b);
