@@ -10,8 +10,9 @@
  * point, stopping at N would leave part of the square empty: the whole
  * square is filled and, when more than N fit, N of them are kept at
  * random.  With -r 0 the radius is derived from N so that a filled square
- * holds just over N points (N pi r^2 = 0.60; a filled square measures about
- * 0.62), shrunk by 3% and retried if short. */
+ * holds just over N points (N pi r^2 = 0.615; filled, N pi r^2 measures
+ * 0.621-0.623 on the torus and 0.623-0.625 in the square at N = 10^5, wider
+ * for small N), shrunk by 3% and retried if short (small N, now and then). */
 #include <math.h>
 #include <stdlib.h>
 
@@ -148,7 +149,7 @@ static int bridson_init(smp_sampler *s)
     if (s->params.dims != 2 || !(s->params.radius >= 0 && s->params.radius < 0.5))
         return SMP_EINVAL;
     int derived = s->params.radius == 0;
-    double r = derived ? radius_for_density(s->params.n, 0.60) : s->params.radius;
+    double r = derived ? radius_for_density(s->params.n, 0.615) : s->params.radius;
     for (int tries = 0;; tries++) {
         double *pts = NULL;
         int rc = bridson_run(s, r, &pts);
