@@ -154,7 +154,7 @@ bench-deps: deps
 	  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq gnuplot-nox >/dev/null || true; }
 
 bench: bench-deps tools bench-bin
-	$(Q)FULL=$(FULL) sh bench/run.sh $(abspath bin) $(abspath $(BUILD)/bench)
+	$(Q)FULL=$(FULL) ONLY="$(ONLY)" sh bench/run.sh $(abspath bin) $(abspath $(BUILD)/bench)
 
 sampling.pc: FORCE
 	$(say) GEN $@

@@ -1,12 +1,23 @@
 #!/bin/sh
 # make bench: every bench/bench_*.sh in turn (never run by make test), then
 # BENCHMARKS.md from their sections in bench/results/.  FULL=1: the whole sweep.
+# ONLY="star strat": only bench/bench_star.sh and bench/bench_strat.sh; the
+# other sections and logs are kept from earlier runs.
 set -e
 BIN=$1 BENCHBIN=$2
 mkdir -p bench/out bench/results bench/plots
 start=$(date +%s)
+for name in $ONLY; do
+    [ -f "bench/bench_$name.sh" ] || { echo "make bench: ONLY: no bench/bench_$name.sh"; exit 2; }
+done
 for b in bench/bench_*.sh; do
     [ -f "$b" ] || continue
+    name=$(basename "$b" .sh); name=${name#bench_}
+    case " $ONLY " in
+        "  ") ;;
+        *" $name "*) ;;
+        *) continue ;;
+    esac
     echo "== $b"
     t0=$(date +%s)
     log=bench/out/$(basename "$b" .sh).log
@@ -21,10 +32,11 @@ done
 {
     echo "# Benchmarks"
     echo
-    echo "Made by \`make bench${FULL:+ FULL=$FULL}\` on $(date -u '+%Y-%m-%d %H:%M UTC'): $(nproc) cores,"
+    echo "Made by \`make bench${FULL:+ FULL=$FULL}${ONLY:+ ONLY=\"$ONLY\"}\` on $(date -u '+%Y-%m-%d %H:%M UTC'): $(nproc) cores,"
     echo "$(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | sed 's/.*: //'), load average"
     echo "$(cut -d' ' -f1-3 /proc/loadavg) at the end. Each section names the command that made it;"
     echo "timings are medians of repeated runs unless a section says otherwise."
+    [ -z "$ONLY" ] || echo "This run made only the sections of $ONLY; the others are from earlier runs."
     echo
     for r in bench/results/*.md; do
         cat "$r"
