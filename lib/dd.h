@@ -45,6 +45,19 @@ static inline smp_dd smp_dd_add(smp_dd a, smp_dd b)
     return r;
 }
 
+/* a + b for a and b of one sign (or zero): one TwoSum of the highs, the lows
+ * added plainly (Hida, Li and Bailey 2001, QD's "sloppy" add).  Nothing
+ * cancels, so the result keeps about 2^-104 of itself; with opposite signs
+ * it would not (use smp_dd_add). */
+static inline smp_dd smp_dd_add_same_sign(smp_dd a, smp_dd b)
+{
+    double e, s = smp_two_sum(a.hi, b.hi, &e);
+    e += a.lo + b.lo;
+    smp_dd r;
+    r.hi = smp_fast_two_sum(s, e, &r.lo);
+    return r;
+}
+
 static inline smp_dd smp_dd_add_d(smp_dd a, double b)
 {
     double e, s = smp_two_sum(a.hi, b, &e);

@@ -82,8 +82,8 @@ static smp_dd one_point_sum(enum smp_l2_kind kind, const double *x, size_t n, un
     const struct g1_poly *g = &g1_table[kind];
     smp_dd s = smp_dd_make(0);
     for (size_t i = 0; i < n; i++) {
-        smp_dd p = smp_dd_make(1);
-        for (unsigned k = 0; k < d; k++)
+        smp_dd p = g1_value(g, x[i * d]);
+        for (unsigned k = 1; k < d; k++)
             p = smp_dd_mul(p, g1_value(g, x[i * d + k]));
         s = smp_dd_add(s, p);
     }

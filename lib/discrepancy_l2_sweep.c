@@ -8,6 +8,7 @@
  * double-double. */
 #include "discrepancy_l2_impl.h"
 #include "fenwick_dd.h"
+#include "key_sort.h"
 
 #include <stdlib.h>
 
@@ -23,29 +24,22 @@ static smp_dd beta(enum smp_l2_kind kind, double t)
     return r;
 }
 
-struct keyed { double key; size_t index; };
-
-static int by_key(const void *pa, const void *pb)
-{
-    const struct keyed *a = pa, *b = pb;
-    if (a->key != b->key)
-        return a->key < b->key ? -1 : 1;
-    return a->index < b->index ? -1 : a->index > b->index;
-}
-
 /* Sorts indices 0..n-1 by x[i*d + k] (ties by index). */
-static struct keyed *sorted_by(const double *x, size_t n, unsigned d, unsigned k)
+static struct smp_keyed *sorted_by(const double *x, size_t n, unsigned d, unsigned k)
 {
-    struct keyed *s = malloc(n * sizeof *s);
+    struct smp_keyed *s = malloc(n * sizeof *s);
     if (!s)
         return NULL;
     for (size_t i = 0; i < n; i++)
-        s[i] = (struct keyed){x[i * d + k], i};
-    qsort(s, n, sizeof *s, by_key);
+        s[i] = (struct smp_keyed){x[i * d + k], i};
+    if (smp_sort_keyed(s, n) != 0) {
+        free(s);
+        return NULL;
+    }
     return s;
 }
 
-static smp_dd sweep_1d(enum smp_l2_kind kind, const struct keyed *s, size_t n)
+static smp_dd sweep_1d(enum smp_l2_kind kind, const struct smp_keyed *s, size_t n)
 {
     smp_dd total = smp_dd_make(0), alphas = smp_dd_make(0);
     for (size_t i = 0; i < n; i++) {
@@ -55,22 +49,24 @@ static smp_dd sweep_1d(enum smp_l2_kind kind, const struct keyed *s, size_t n)
     return total;
 }
 
+/* trees: the weights alpha(x_j) alpha(y_j) (a) and alpha(x_j) beta(y_j) (b)
+ * of the earlier points, by rank of y. */
 static smp_dd sweep_2d(enum smp_l2_kind kind, const double *x, size_t n,
-                       const struct keyed *sx, const size_t *rank, smp_dd *below, smp_dd *above)
+                       const struct smp_keyed *sx, const size_t *rank, struct smp_fenwick_dd2 *trees)
 {
     smp_dd total = smp_dd_make(0), all_above = smp_dd_make(0);
     for (size_t m = 0; m < n; m++) {
         size_t i = sx[m].index;
         double xi = x[2 * i], yi = x[2 * i + 1];
         /* Earlier points j: x_j <= x_i.  y_j <= y_i: alpha(y_j) beta(y_i). */
-        smp_dd lo = smp_fenwick_dd_prefix(below, rank[i] + 1);
-        smp_dd hi = smp_dd_add(all_above, smp_dd_neg(smp_fenwick_dd_prefix(above, rank[i] + 1)));
+        struct smp_fenwick_dd2 pre = smp_fenwick_dd2_prefix(trees, rank[i] + 1);
+        smp_dd lo = pre.a;
+        smp_dd hi = smp_dd_add(all_above, smp_dd_neg(pre.b));
         smp_dd y_part = smp_dd_add(smp_dd_mul(lo, beta(kind, yi)), smp_dd_mul(hi, alpha(kind, yi)));
         total = smp_dd_add(total, smp_dd_mul(y_part, beta(kind, xi)));
         smp_dd ax = alpha(kind, xi);
         smp_dd wa = smp_dd_mul(ax, alpha(kind, yi)), wb = smp_dd_mul(ax, beta(kind, yi));
-        smp_fenwick_dd_add(below, n, rank[i], wa);
-        smp_fenwick_dd_add(above, n, rank[i], wb);
+        smp_fenwick_dd2_add(trees, n, rank[i], wa, wb);
         all_above = smp_dd_add(all_above, wb);
     }
     return total;
@@ -79,7 +75,7 @@ static smp_dd sweep_2d(enum smp_l2_kind kind, const double *x, size_t n,
 int smp_l2_sweep_offdiag(enum smp_l2_kind kind, const double *x, size_t n, unsigned d,
                          smp_dd *sum)
 {
-    struct keyed *sx = sorted_by(x, n, d, 0);
+    struct smp_keyed *sx = sorted_by(x, n, d, 0);
     if (!sx)
         return SMP_ENOMEM;
     if (d == 1) {
@@ -87,15 +83,15 @@ int smp_l2_sweep_offdiag(enum smp_l2_kind kind, const double *x, size_t n, unsig
         free(sx);
         return SMP_OK;
     }
-    struct keyed *sy = sorted_by(x, n, d, 1);
+    struct smp_keyed *sy = sorted_by(x, n, d, 1);
     size_t *rank = malloc(n * sizeof *rank);
-    smp_dd *trees = calloc(2 * n, sizeof *trees);
+    struct smp_fenwick_dd2 *trees = calloc(n, sizeof *trees);
     int rc = sy && rank && trees ? SMP_OK : SMP_ENOMEM;
     if (rc == SMP_OK) {
         /* Equal y share the largest rank of their run, so that "<= y_i" is a prefix. */
         for (size_t m = n; m-- > 0;)
             rank[sy[m].index] = m + 1 < n && sy[m + 1].key == sy[m].key ? rank[sy[m + 1].index] : m;
-        *sum = sweep_2d(kind, x, n, sx, rank, trees, trees + n);
+        *sum = sweep_2d(kind, x, n, sx, rank, trees);
     }
     free(sx);
     free(sy);
