@@ -8,6 +8,10 @@
  * sampler, each integrand's estimate against its exact integral; RMSE, the
  * median time to make one point set, and the least-squares slope of
  * log RMSE against log N, set beside the theory where the theory is clear.
+ * N stops growing for a sampler once one point set takes longer than the
+ * set budget, or the R sets and their integrands together take longer than
+ * the step budget (--full: 2 s and 4 s, so that the whole sweep takes
+ * minutes, not hours: a step doubles with N).
  * Markdown on stdout; every measurement as TSV in FILE for the plots. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
@@ -46,18 +50,20 @@ int main(int argc, char **argv)
     int status = bench_args(argc, argv, &full, &tsv);
     if (status)
         return status;
-    const int maxlog = full ? MAXLOG : 12, reps = full ? 64 : 16;
+    const int maxlog = full ? MAXLOG : 12, reps = full ? 32 : 16;
     const double set_budget = full ? 2.0 : 0.05;  /* seconds per set before stopping N */
+    const double step_budget = full ? 4.0 : 1.0;  /* seconds per N (R sets, every integrand) */
     static const unsigned dims[] = {2, 4, 8};
     if (tsv) fprintf(tsv, "d\tsampler\tscramble\tintegrand\tN\tR\tseconds\trmse\n");
     double *pts = malloc(((size_t)1 << maxlog) * 8 * sizeof *pts);
     if (!pts) return 1;
 
-    printf("RMSE slope against N (N = 16 .. 2^%d, R = %d randomizations; theory in brackets, "
-           "'ok' within 0.25)\n\n", maxlog, reps);
-    printf("| d | sampler | scramble | s/set at largest N (median of max(R, 3) runs) | spread |");
+    printf("RMSE slope against N (N = 16 .. 2^%d, or less where a step outgrows its budget: the\n"
+           "largest N column; R = %d randomizations; theory in brackets, 'ok' within 0.25)\n\n",
+           maxlog, reps);
+    printf("| d | sampler | scramble | largest N | s/set at largest N (median of max(R, 3) runs) | spread |");
     for (size_t f = 0; f < NINT; f++) printf(" %s |", integrands[f].name);
-    printf("\n|---|---|---|---|---|");
+    printf("\n|---|---|---|---|---|---|");
     for (size_t f = 0; f < NINT; f++) printf("---|");
     printf("\n");
     for (size_t di = 0; di < sizeof dims / sizeof *dims; di++) {
@@ -74,7 +80,7 @@ int main(int argc, char **argv)
                 int kmax = 0;
                 for (int lg = 2; lg <= maxlog; lg++) {
                     uint64_t n = (uint64_t)1 << lg;
-                    double err2[NINT] = {0}, times[64];
+                    double err2[NINT] = {0}, times[64], step = bench_wall();
                     int ok = 1;
                     for (int r = 0; r < R && ok; r++) {
                         times[r] = bench_make_set(in->name, d, n, (enum smp_scramble)sc, (uint64_t)r + 1, pts);
@@ -106,11 +112,12 @@ int main(int argc, char **argv)
                                     (unsigned long long)n, R, last_t, rmse[f][kmax]);
                     }
                     kmax++;
-                    if (last_t > set_budget) break;
+                    if (last_t > set_budget || bench_wall() - step > step_budget) break;
                 }
                 char spread[16];
-                printf("| %u | %s | %s | %.3g | %s |", d, in->name, smp_scramble_name((enum smp_scramble)sc),
-                       last_t, bench_spread_text(last, spread, sizeof spread));
+                printf("| %u | %s | %s | 2^%d | %.3g | %s |", d, in->name,
+                       smp_scramble_name((enum smp_scramble)sc), kmax + 1, last_t,
+                       bench_spread_text(last, spread, sizeof spread));
                 for (size_t f = 0; f < NINT; f++) {
                     double sl = bench_slope(logn, rmse[f], kmax, 16);
                     double th = theory_slope(in->name, (enum smp_scramble)sc, d, integrands[f].smooth);
