@@ -60,6 +60,12 @@ done
               printf "samples: %d of the %d cells). The widest spread of the times, (max - min) / median, was %.0f%%;\n", n - m, n, 100 * w
               printf "%d cells spread more than 25%% (a busy machine; the RMSE is the same in every run).\n", wide }' "$tsv"
     echo
+    echo "recon draws one base pattern of K points and shifts it at random in every pixel"
+    echo "(Cranley-Patterson rotation, recon(1)), so a pixel's error is that of one pattern"
+    echo "under a random shift.  For random, the RMSE at K spp is then the shift variance of"
+    echo "a single draw of K points: it falls like K^-1/2 on average but not at every step"
+    echo "(it may rise from one K to the next, as from 128 to 256 spp in the whole sweep)."
+    echo
     echo "The lecture notes' texture example is bench/plots/texture-example.png:"
     echo "the exact image (256 spp) beside 1 and 4 spp of jitter and of best candidate."
     echo
