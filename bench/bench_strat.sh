@@ -4,7 +4,7 @@
 # side.  The machine is shared: wall times are noisy, CPU times less so.
 # Radii: our r is the seed's (points at least 2r apart); scipy's `radius` is
 # the minimum distance between points, i.e. 2r.  scipy radius 0.005 = our
-# -r 0.0025, both filling the unit square.
+# -r 0.0025, both filling the unit square (quick sweep: 0.01 and 0.005).
 BIN=$1 BENCHBIN=$2
 B=$BENCHBIN/bench_strat
 LIMIT=${BENCH_LIMIT:-120}
@@ -42,14 +42,19 @@ run "bestcandidate N=3x10^4"           bestcandidate 30000
 if [ "${FULL:-0}" = 1 ]; then   # tens of seconds: only in the whole sweep
     run "bestcandidate N=10^5"             bestcandidate 100000
 fi
+# scipy's fill at radius 0.005 takes about 36 s here: the whole sweep only;
+# the quick one compares at radius 0.01 (a quarter of the points), beside
+# our fill at the same radius.
+if [ "${FULL:-0}" = 1 ]; then SR=0.005; else SR=0.01; run "bridson fill, r=0.005" bridson 60000000 0.005; fi
 if python3 -c 'import scipy.stats.qmc' 2>/dev/null; then
-    timeout "$LIMIT" python3 - <<'PY' || row "scipy PoissonDisk radius=0.005" "-" "timeout" "-" "-"
-import time
+    SR=$SR timeout "$LIMIT" python3 - <<'PY' || row "scipy PoissonDisk radius=$SR" "-" "timeout" "-" "-"
+import os, time
 from scipy.stats import qmc
+r = float(os.environ["SR"])
 t = time.time(); c = time.process_time()
-pts = qmc.PoissonDisk(d=2, radius=0.005, seed=1).fill_space()
+pts = qmc.PoissonDisk(d=2, radius=r, seed=1).fill_space()
 w, u = time.time() - t, time.process_time() - c
-print('%-34s %10d %10.4f %10.4f %12.4g %8s' % ('scipy PoissonDisk radius=0.005', len(pts), w, u, len(pts) / u, '1-run'))
+print('%-34s %10d %10.4f %10.4f %12.4g %8s' % ('scipy PoissonDisk radius=%g' % r, len(pts), w, u, len(pts) / u, '1-run'))
 PY
 else
     echo "scipy not importable: peer skipped"
