@@ -30,18 +30,6 @@ struct heinrich {
 /* Below this many items a sum is done pair by pair. */
 enum { DIRECT = 24 };
 
-static smp_dd alpha(enum smp_l2_kind kind, double t)
-{
-    return smp_dd_make(kind == SMP_L2_UNANCHORED ? t : 1.0);
-}
-
-static smp_dd beta(enum smp_l2_kind kind, double t)
-{
-    smp_dd r;
-    r.hi = smp_fast_two_sum(kind == SMP_L2_GENERALIZED ? 2.0 : 1.0, -t, &r.lo);
-    return r;
-}
-
 struct sort_key { double key; size_t idx, pos; };
 
 static int by_key(const void *pa, const void *pb)
@@ -91,7 +79,7 @@ static smp_dd kernel_from(const struct heinrich *h, size_t i, size_t j, unsigned
     for (; k < h->d; k++) {
         double a = h->x[i * h->d + k], b = h->x[j * h->d + k];
         double mn = a < b ? a : b, mx = a < b ? b : a;
-        p = smp_dd_mul(p, smp_dd_mul(alpha(h->kind, mn), beta(h->kind, mx)));
+        p = smp_dd_mul(p, smp_dd_mul(smp_l2_alpha(h->kind, mn), smp_l2_beta(h->kind, mx)));
     }
     return p;
 }
@@ -135,13 +123,13 @@ static smp_dd sweep_2d(struct heinrich *h, struct item *it, size_t n, unsigned k
         smp_dd below = smp_fenwick_dd_prefix(lower, p->rank + 1);
         smp_dd above = smp_dd_add(upper_total[o],
                                   smp_dd_neg(smp_fenwick_dd_prefix(upper, p->rank + 1)));
-        smp_dd f = smp_dd_add(smp_dd_mul(below, beta(h->kind, y)),
-                              smp_dd_mul(above, alpha(h->kind, y)));
-        total = smp_dd_add(total, smp_dd_mul(smp_dd_mul(p->w, beta(h->kind, xk)), f));
-        smp_dd wa = smp_dd_mul(p->w, alpha(h->kind, xk));
+        smp_dd f = smp_dd_add(smp_dd_mul(below, smp_l2_beta(h->kind, y)),
+                              smp_dd_mul(above, smp_l2_alpha(h->kind, y)));
+        total = smp_dd_add(total, smp_dd_mul(smp_dd_mul(p->w, smp_l2_beta(h->kind, xk)), f));
+        smp_dd wa = smp_dd_mul(p->w, smp_l2_alpha(h->kind, xk));
         smp_dd *mine = trees + (size_t)(2 * p->side) * n;
-        smp_fenwick_dd_add(mine, n, p->rank, smp_dd_mul(wa, alpha(h->kind, y)));
-        smp_dd wb = smp_dd_mul(wa, beta(h->kind, y));
+        smp_fenwick_dd_add(mine, n, p->rank, smp_dd_mul(wa, smp_l2_alpha(h->kind, y)));
+        smp_dd wb = smp_dd_mul(wa, smp_l2_beta(h->kind, y));
         smp_fenwick_dd_add(mine + n, n, p->rank, wb);
         upper_total[p->side] = smp_dd_add(upper_total[p->side], wb);
     }
@@ -165,12 +153,12 @@ static smp_dd crossing(struct heinrich *h, const struct item *below, size_t nb,
     for (size_t q = 0; q < nb; q++)
         if (below[q].side == below_side) {
             c[m] = below[q];
-            c[m++].w = smp_dd_mul(below[q].w, alpha(h->kind, h->x[below[q].idx * h->d + k]));
+            c[m++].w = smp_dd_mul(below[q].w, smp_l2_alpha(h->kind, h->x[below[q].idx * h->d + k]));
         }
     for (size_t q = 0; q < na; q++)
         if (above[q].side != below_side) {
             c[m] = above[q];
-            c[m++].w = smp_dd_mul(above[q].w, beta(h->kind, h->x[above[q].idx * h->d + k]));
+            c[m++].w = smp_dd_mul(above[q].w, smp_l2_beta(h->kind, h->x[above[q].idx * h->d + k]));
         }
     smp_dd s = bichromatic(h, c, m, k + 1, 0);
     free(c);

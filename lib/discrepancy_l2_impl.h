@@ -24,6 +24,21 @@ int smp_l2_pairs_offdiag(enum smp_l2_kind kind, const double *x, size_t n, unsig
                          const struct smp_parallel *par, int isa, int plain, smp_dd *sum,
                          struct smp_l2_plain_info *info);
 
+/* The one-coordinate factor of l2star, gl2 and ul2 is alpha(min) beta(max):
+ * alpha = 1 (t for ul2), beta = 1 - t (2 - t for gl2), beta as an exact
+ * double-double.  Shared by the sweep and Heinrich's algorithm. */
+static inline smp_dd smp_l2_alpha(enum smp_l2_kind kind, double t)
+{
+    return smp_dd_make(kind == SMP_L2_UNANCHORED ? t : 1.0);
+}
+
+static inline smp_dd smp_l2_beta(enum smp_l2_kind kind, double t)
+{
+    smp_dd r;
+    r.hi = smp_fast_two_sum(kind == SMP_L2_GENERALIZED ? 2.0 : 1.0, -t, &r.lo);
+    return r;
+}
+
 /* The same sum by the sort-and-Fenwick sweep (d <= 2, kernels of the form
  * alpha(min) * beta(max) in each coordinate). */
 int smp_l2_sweep_offdiag(enum smp_l2_kind kind, const double *x, size_t n, unsigned d,

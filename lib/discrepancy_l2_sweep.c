@@ -12,18 +12,6 @@
 
 #include <stdlib.h>
 
-static smp_dd alpha(enum smp_l2_kind kind, double t)
-{
-    return smp_dd_make(kind == SMP_L2_UNANCHORED ? t : 1.0);
-}
-
-static smp_dd beta(enum smp_l2_kind kind, double t)
-{
-    smp_dd r;
-    r.hi = smp_fast_two_sum(kind == SMP_L2_GENERALIZED ? 2.0 : 1.0, -t, &r.lo);
-    return r;
-}
-
 /* Sorts indices 0..n-1 by x[i*d + k] (ties by index). */
 static struct smp_keyed *sorted_by(const double *x, size_t n, unsigned d, unsigned k)
 {
@@ -43,8 +31,8 @@ static smp_dd sweep_1d(enum smp_l2_kind kind, const struct smp_keyed *s, size_t 
 {
     smp_dd total = smp_dd_make(0), alphas = smp_dd_make(0);
     for (size_t i = 0; i < n; i++) {
-        total = smp_dd_add(total, smp_dd_mul(alphas, beta(kind, s[i].key)));
-        alphas = smp_dd_add(alphas, alpha(kind, s[i].key));
+        total = smp_dd_add(total, smp_dd_mul(alphas, smp_l2_beta(kind, s[i].key)));
+        alphas = smp_dd_add(alphas, smp_l2_alpha(kind, s[i].key));
     }
     return total;
 }
@@ -62,10 +50,12 @@ static smp_dd sweep_2d(enum smp_l2_kind kind, const double *x, size_t n,
         struct smp_fenwick_dd2 pre = smp_fenwick_dd2_prefix(trees, rank[i] + 1);
         smp_dd lo = pre.a;
         smp_dd hi = smp_dd_add(all_above, smp_dd_neg(pre.b));
-        smp_dd y_part = smp_dd_add(smp_dd_mul(lo, beta(kind, yi)), smp_dd_mul(hi, alpha(kind, yi)));
-        total = smp_dd_add(total, smp_dd_mul(y_part, beta(kind, xi)));
-        smp_dd ax = alpha(kind, xi);
-        smp_dd wa = smp_dd_mul(ax, alpha(kind, yi)), wb = smp_dd_mul(ax, beta(kind, yi));
+        smp_dd y_part = smp_dd_add(smp_dd_mul(lo, smp_l2_beta(kind, yi)),
+                                   smp_dd_mul(hi, smp_l2_alpha(kind, yi)));
+        total = smp_dd_add(total, smp_dd_mul(y_part, smp_l2_beta(kind, xi)));
+        smp_dd ax = smp_l2_alpha(kind, xi);
+        smp_dd wa = smp_dd_mul(ax, smp_l2_alpha(kind, yi));
+        smp_dd wb = smp_dd_mul(ax, smp_l2_beta(kind, yi));
         smp_fenwick_dd2_add(trees, n, rank[i], wa, wb);
         all_above = smp_dd_add(all_above, wb);
     }
