@@ -101,36 +101,35 @@ static smp_dd direct(const struct heinrich *h, const struct item *it, size_t n, 
  * (every earlier point has the smaller x_k); the earlier points of the other
  * side split by y <= y_j (factor alpha(y_i) beta(y_j)) or above (alpha(y_j)
  * beta(y_i)), their weights w alpha(x_k) alpha(y) and w alpha(x_k) beta(y)
- * kept per side in two Fenwick trees over the ranks of y.  trees: scratch of
- * 4 n double-doubles. */
+ * kept per side in a Fenwick tree of pairs over the ranks of y (a: the
+ * first weight, b: the second).  trees: scratch of 2 n pairs, side s at
+ * trees + s n. */
 static smp_dd sweep_2d(struct heinrich *h, struct item *it, size_t n, unsigned k, int sorted,
-                       smp_dd *trees)
+                       struct smp_fenwick_dd2 *trees)
 {
-    struct sort_key *keys = (struct sort_key *)(trees + 4 * n);
+    struct sort_key *keys = (struct sort_key *)(trees + 2 * n);
     order_by(h, it, n, k + 1, keys);
     for (size_t m = 0; m < n; m++)
         it[keys[m].pos].rank = m;
     if (!sorted && sort_by(h, it, n, k) != 0)
         return smp_dd_make(0);
-    for (size_t m = 0; m < 4 * n; m++)
-        trees[m] = smp_dd_make(0);
+    for (size_t m = 0; m < 2 * n; m++)
+        trees[m] = (struct smp_fenwick_dd2){ smp_dd_make(0), smp_dd_make(0) };
     smp_dd total = smp_dd_make(0), upper_total[2] = {smp_dd_make(0), smp_dd_make(0)};
     for (size_t m = 0; m < n; m++) {
         const struct item *p = &it[m];
         double xk = h->x[p->idx * h->d + k], y = h->x[p->idx * h->d + k + 1];
         int o = !p->side;   /* the other side's trees */
-        smp_dd *lower = trees + (size_t)(2 * o) * n, *upper = lower + n;
-        smp_dd below = smp_fenwick_dd_prefix(lower, p->rank + 1);
-        smp_dd above = smp_dd_add(upper_total[o],
-                                  smp_dd_neg(smp_fenwick_dd_prefix(upper, p->rank + 1)));
+        struct smp_fenwick_dd2 pre = smp_fenwick_dd2_prefix(trees + (size_t)o * n, p->rank + 1);
+        smp_dd below = pre.a;
+        smp_dd above = smp_dd_add(upper_total[o], smp_dd_neg(pre.b));
         smp_dd f = smp_dd_add(smp_dd_mul(below, smp_l2_beta(h->kind, y)),
                               smp_dd_mul(above, smp_l2_alpha(h->kind, y)));
         total = smp_dd_add(total, smp_dd_mul(smp_dd_mul(p->w, smp_l2_beta(h->kind, xk)), f));
         smp_dd wa = smp_dd_mul(p->w, smp_l2_alpha(h->kind, xk));
-        smp_dd *mine = trees + (size_t)(2 * p->side) * n;
-        smp_fenwick_dd_add(mine, n, p->rank, smp_dd_mul(wa, smp_l2_alpha(h->kind, y)));
         smp_dd wb = smp_dd_mul(wa, smp_l2_beta(h->kind, y));
-        smp_fenwick_dd_add(mine + n, n, p->rank, wb);
+        smp_fenwick_dd2_add(trees + (size_t)p->side * n, n, p->rank,
+                            smp_dd_mul(wa, smp_l2_alpha(h->kind, y)), wb);
         upper_total[p->side] = smp_dd_add(upper_total[p->side], wb);
     }
     return total;
@@ -177,7 +176,7 @@ static smp_dd bichromatic(struct heinrich *h, struct item *it, size_t n, unsigne
     if (n <= DIRECT)
         return direct(h, it, n, k, 0);
     if (k + 2 == h->d) {   /* trees, and the sort keys after them */
-        smp_dd *trees = malloc(4 * n * sizeof *trees + n * sizeof(struct sort_key));
+        struct smp_fenwick_dd2 *trees = malloc(2 * n * sizeof *trees + n * sizeof(struct sort_key));
         if (!trees) {
             h->failed = 1;
             return smp_dd_make(0);

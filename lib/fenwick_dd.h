@@ -11,25 +11,10 @@
 
 #include "dd.h"
 
-/* tree[0..m-1], all zero at the start: position pos gains v >= 0. */
-static inline void smp_fenwick_dd_add(smp_dd *tree, size_t m, size_t pos, smp_dd v)
-{
-    for (size_t p = pos + 1; p <= m; p += p & (~p + 1))
-        tree[p - 1] = smp_dd_add_same_sign(tree[p - 1], v);
-}
-
-/* The sum of positions 0..count-1. */
-static inline smp_dd smp_fenwick_dd_prefix(const smp_dd *tree, size_t count)
-{
-    smp_dd s = smp_dd_make(0);
-    for (size_t p = count; p > 0; p &= p - 1)
-        s = smp_dd_add_same_sign(s, tree[p - 1]);
-    return s;
-}
-
-/* Two such trees in one array of pairs, walked together (one index walk
- * and one cache line a node for both): the same sums, in the same order, as
- * two trees. */
+/* Two trees in one array of pairs, walked together (one index walk and one
+ * cache line a node for both).  tree[0..m-1], all zero at the start:
+ * position pos gains va (in .a) and vb (in .b), both >= 0; the prefix of
+ * positions 0..count-1 gives both sums. */
 struct smp_fenwick_dd2 { smp_dd a, b; };
 
 static inline void smp_fenwick_dd2_add(struct smp_fenwick_dd2 *tree, size_t m, size_t pos,
