@@ -1,17 +1,21 @@
 /* bestcandidate against Mitchell's algorithm written out literally: for the
  * i-th point draw k*i independent uniform candidates on the torus and keep
  * the farthest from the points accepted.  The library reveals the same
- * experiment lazily (best_candidate.c); here the distribution of the
- * nearest distance of its i-th point, over a fixed set of seeds, is
- * compared with the brute force's by a two-sample Kolmogorov-Smirnov test.
- * A sampler drawing k instead of k*i candidates fails every case clearly
- * (checked below, with the same statistic). */
+ * experiment lazily on the Voronoi diagram (best_candidate.c); here the
+ * distribution of the nearest distance of its i-th point, over a fixed set
+ * of seeds, is compared with the brute force's by a two-sample
+ * Kolmogorov-Smirnov test: for the first points (drawn literally), later
+ * ones (the Fenwick tree of covers), and with settings that send a third of
+ * the points through the bands below the tree's threshold, or straight to
+ * the whole torus.  A sampler drawing k instead of k*i candidates fails
+ * every case clearly (checked below, with the same statistic). */
 #include "check.h"
 
 #include <math.h>
 #include <stdlib.h>
 
 #include "sampling.h"
+#include "../lib/best_candidate.h"
 
 /* The test's own generator: SplitMix64 (Steele, Lea, Flood 2014). */
 static uint64_t sm_state;
@@ -65,9 +69,17 @@ static double brute_next(double *pts, uint64_t count, uint64_t cands)
     return best;
 }
 
+/* The settings of the library's work for the next library_points, NULL:
+ * its own. */
+static const struct smp_bc_tuning *tuning;
+
 /* The library's points 0..n-1 for a seed and k. */
 static void library_points(uint64_t n, unsigned k, uint64_t seed, double *pts)
 {
+    if (tuning) {
+        assert_int_equal(smp_best_candidate(n, k, seed, tuning, pts), SMP_OK);
+        return;
+    }
     struct smp_params p;
     smp_params_default(&p);
     p.n = n;
@@ -156,19 +168,45 @@ static void matches_mitchell_small(void **state)
     }
 }
 
-/* Past the first few points the leaves' bounds are tightened and the
- * revealed pieces are sub-cells: the same test on the i-th point given
- * i library points; k = 3 and k = 40 too (other binomial means). */
+/* Past the first 20 points (drawn literally) the candidates come from the
+ * tree of covers: the same test on the i-th point given i library points;
+ * k = 3, 5 and 40 too (other binomial means). */
 static void matches_mitchell_later(void **state)
 {
     (void)state;
     static const struct { uint64_t i; unsigned k; } cases[] = {
-        { 60, 10 }, { 150, 10 }, { 80, 3 }, { 50, 40 } };
+        { 60, 10 }, { 150, 10 }, { 80, 3 }, { 50, 40 }, { 250, 4 } };
     for (size_t t = 0; t < sizeof cases / sizeof cases[0]; t++) {
         double d = compare(cases[t].i, cases[t].k, 0, cases[t].k);
         if (d > ks_critical(SEEDS, SEEDS))
             fail_msg("point %llu, k %u: KS %.4f > %.4f", (unsigned long long)cases[t].i,
                      cases[t].k, d, ks_critical(SEEDS, SEEDS));
+    }
+}
+
+/* Settings that make B(t*) expect 1 to 2 candidates: a third of the points
+ * or more need the bands below t* (4 of them, then the whole torus), or,
+ * with no bands, the whole torus at once; the distribution is the same. */
+static void bands_match_mitchell(void **state)
+{
+    (void)state;
+    uint64_t seen = 0;
+    struct smp_bc_tuning banded = { 2.0, 1.0, 4, &seen }, whole = { 2.0, 1.0, 0, &seen };
+    static const struct { uint64_t i; unsigned k; int whole; } cases[] = {
+        { 60, 10, 0 }, { 150, 4, 0 }, { 60, 10, 1 } };
+    for (size_t t = 0; t < sizeof cases / sizeof cases[0]; t++) {
+        seen = 0;
+        tuning = cases[t].whole ? &whole : &banded;
+        double d = compare(cases[t].i, cases[t].k, 0, cases[t].k);
+        tuning = NULL;
+        print_message("  bands revealed: %llu over %d seeds x 2 patterns\n", (unsigned long long)seen, SEEDS);
+        /* a band for at least a tenth of the points of the 2 SEEDS patterns */
+        if ((double)seen < 0.1 * 2 * SEEDS * (double)(cases[t].i - 20))
+            fail_msg("point %llu: only %llu bands revealed", (unsigned long long)cases[t].i,
+                     (unsigned long long)seen);
+        if (d > ks_critical(SEEDS, SEEDS))
+            fail_msg("point %llu, k %u%s: KS %.4f > %.4f", (unsigned long long)cases[t].i, cases[t].k,
+                     cases[t].whole ? ", whole torus" : "", d, ks_critical(SEEDS, SEEDS));
     }
 }
 
@@ -190,6 +228,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(matches_mitchell_small),
         cmocka_unit_test(matches_mitchell_later),
+        cmocka_unit_test(bands_match_mitchell),
         cmocka_unit_test(wrong_candidate_count_is_rejected),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
