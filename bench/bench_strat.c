@@ -1,11 +1,13 @@
 /* bench_strat: time one sampler of smp_stratified(3) on one core.
  * usage: bench_strat SAMPLER N [RADIUS [TORUS]]
+ *        bench_strat mitchell-literal N   (the baseline below, k = 10)
  * Creates the sampler (whole sets generate here) and fills every point
  * once; prints "SAMPLER N placed wall-seconds cpu-seconds points/s(cpu)".  With RADIUS, N is only
  * an upper bound: a whole set stops when the square is full (SMP_EFULL is
  * then expected and reported as the number placed). */
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 #include "sampling.h"
@@ -17,8 +19,78 @@ static double now(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* The baseline: Mitchell's algorithm as usually written (PBRT 7.5 and
+ * its references): k i candidates for point i, each one's nearest point
+ * searched in a uniform grid of about one point per cell, rings outwards.
+ * Returns the last point's x, to keep the work observable. */
+static double wrap(double d)
+{
+    d = d < 0 ? -d : d;
+    return d > 0.5 ? 1 - d : d;
+}
+
+static double literal_mitchell(uint64_t n, uint64_t k)
+{
+    uint64_t state = 1;
+    int64_t g = 1;
+    while ((g + 1) * (g + 1) <= (int64_t)n)
+        g++;
+    int32_t *head = malloc((size_t)(g * g) * sizeof *head), *next = malloc(n * sizeof *next);
+    double *xy = malloc(2 * n * sizeof *xy);
+    for (int64_t c = 0; c < g * g; c++)
+        head[c] = -1;
+    for (uint64_t i = 0; i < n; i++) {
+        double best = -1, bx = 0, by = 0;
+        for (uint64_t c = 0; c < (i ? k * i : 1); c++) {
+            state = state * 6364136223846793005u + 1442695040888963407u;
+            double x = (double)(state >> 40) * 0x1p-24;
+            state = state * 6364136223846793005u + 1442695040888963407u;
+            double y = (double)(state >> 40) * 0x1p-24, d2 = 4;
+            int64_t cx = (int64_t)(x * g), cy = (int64_t)(y * g);
+            for (int64_t ring = 0; i && ring <= g; ring++) {
+                double lo = (double)(ring - 1) / (double)g;
+                if (ring > 1 && lo * lo >= d2)
+                    break;
+                for (int64_t dy = -ring; dy <= ring; dy++)
+                    for (int64_t dx = -ring; dx <= ring; dx += (dy == -ring || dy == ring || !ring) ? 1 : 2 * ring) {
+                        int64_t ux = ((cx + dx) % g + g) % g, uy = ((cy + dy) % g + g) % g;
+                        for (int32_t j = head[uy * g + ux]; j >= 0; j = next[j]) {
+                            double ex = wrap(xy[2 * j] - x), ey = wrap(xy[2 * j + 1] - y);
+                            d2 = ex * ex + ey * ey < d2 ? ex * ex + ey * ey : d2;
+                        }
+                    }
+            }
+            if (d2 > best) {
+                best = d2;
+                bx = x;
+                by = y;
+            }
+        }
+        xy[2 * i] = bx;
+        xy[2 * i + 1] = by;
+        int64_t c = (int64_t)(by * g) * g + (int64_t)(bx * g);
+        next[i] = head[c];
+        head[c] = (int32_t)i;
+    }
+    double last = xy[2 * n - 2];
+    free(head);
+    free(next);
+    free(xy);
+    return last;
+}
+
 int main(int argc, char **argv)
 {
+    if (argc == 3 && strcmp(argv[1], "mitchell-literal") == 0) {
+        uint64_t n = strtoull(argv[2], NULL, 10);
+        double t0 = now();
+        clock_t c0 = clock();
+        double last = literal_mitchell(n, 10);
+        double t = now() - t0, cpu = (double)(clock() - c0) / CLOCKS_PER_SEC;
+        printf("%s %llu %llu %.4f %.4f %.4g%s\n", argv[1], (unsigned long long)n,
+               (unsigned long long)n, t, cpu, (double)n / cpu, last < 0 ? "!" : "");
+        return 0;
+    }
     if (argc < 3) {
         fputs("usage: bench_strat SAMPLER N [RADIUS [TORUS]]\n", stderr);
         return 2;

@@ -37,10 +37,16 @@ run "bridson fill, r=0.0025"           bridson 60000000 0.0025
 run "bridson fill, r=0.0025, torus"    bridson 60000000 0.0025 1
 run "poisson fill, r=0.0025"           poisson 60000000 0.0025
 run "bestcandidate N=10^3"             bestcandidate 1000
+run "bestcandidate N=3x10^3"           bestcandidate 3000
 run "bestcandidate N=10^4"             bestcandidate 10000
 run "bestcandidate N=3x10^4"           bestcandidate 30000
+run "bestcandidate N=10^5"             bestcandidate 100000
+# Mitchell's algorithm as usually written (a grid for the nearest point):
+# the same distribution, k N^2 / 2 nearest-point queries.
+run "literal Mitchell N=10^3 (grid)"   mitchell-literal 1000
 if [ "${FULL:-0}" = 1 ]; then   # tens of seconds: only in the whole sweep
-    run "bestcandidate N=10^5"             bestcandidate 100000
+    run "literal Mitchell N=3x10^3 (grid)" mitchell-literal 3000
+    run "bestcandidate N=10^6"             bestcandidate 1000000
 fi
 # scipy's fill at radius 0.005 takes about 36 s here: the whole sweep only;
 # the quick one compares at radius 0.01 (a quarter of the points), beside

@@ -30,24 +30,28 @@
  * Generation, ch. XI), down to t' = 0, the whole torus.  The winner has
  * Mitchell's distribution whatever the thresholds; they only set the work.
  *
- * The work.  The stars with U above the threshold t* are kept in a
- * Fenwick tree of their areas |B_T(t*)|, updated as triangles are made and
- * destroyed, so a candidate costs a descent; t* is set (from buckets of the
- * stars by U) so that B(t*) holds about refresh_to (32) of the m candidates,
- * and set again when the points placed since have taken it below
- * refresh_at (8; then B(t*) misses the winner with probability about
- * e^-8, and the bands are rare).  Near the maximum the distance
- * is spread over thousands of small blobs round the highest Voronoi
- * vertices (10^5 points: ~2500 stars for 3 candidates); the tree draws from
- * them without visiting them.  Per point: an insertion (O(1) triangles on
- * average), O(log N) per candidate, and the amortised resetting.
+ * The work.  The covers' triangles of the stars with U above a threshold
+ * t* are kept in a Fenwick tree of their areas, updated as triangles are
+ * made and destroyed, so a candidate costs a descent and a uniform point of
+ * a triangle.  t* is a bucket edge (the stars are kept in buckets by U),
+ * set so that B(t*) expects about refresh_to (32) of the m candidates --
+ * the count of stars above it guessed from the last setting, then checked
+ * on their covers -- and set again when the points placed since have taken
+ * it below refresh_at (8; then B(t*) misses the winner with probability
+ * about e^-8, and the bands are rare: 4 in 10^5 points).  Near the maximum
+ * the distance is spread over thousands of small blobs round the highest
+ * Voronoi vertices (10^5 points: ~2500 stars for 3 candidates); the tree
+ * draws from them without visiting them.  Per point: an insertion (O(1)
+ * triangles on average), O(log N) per candidate, and the amortised
+ * resetting.  The distribution is Mitchell's up to the rounding of the
+ * circumcentres and covers.
  *
  * The first points (until the Delaunay triangulation is that of the torus,
  * every circumradius below 1/5) are drawn literally, each candidate against
  * every point.  Points are snapped to multiples of 2^-52 (the exact
  * predicates' grid; a move of at most 2^-52).  Binomials by inversion in
- * IEEE +, -, *, / and sqrt only, as is the geometry, so the same bits on
- * every platform. */
+ * IEEE +, -, *, / and sqrt only (and the exact floor and fabs), as is the
+ * geometry, so the same bits on every platform. */
 #include <math.h>
 #include <stdlib.h>
 
@@ -205,7 +209,9 @@ static double star_bound(const struct bc_star *s)
     for (int j = 0; j < 6; j++) {
         double a[2], b[2];
         piece_of(s, j, a, b);
-        u = fmax(u, fmax(a[0] * a[0] + a[1] * a[1], b[0] * b[0] + b[1] * b[1]));
+        double a2 = a[0] * a[0] + a[1] * a[1], b2 = b[0] * b[0] + b[1] * b[1];
+        u = a2 > u ? a2 : u;
+        u = b2 > u ? b2 : u;
     }
     return sqrt(u);
 }
@@ -357,7 +363,7 @@ static void bucket_link(struct bc *st, int32_t c)
     st->top = k > st->top ? k : st->top;
 }
 
-/* ---- The Fenwick tree of the stars above t* ---------------------------- */
+/* ---- The Fenwick tree of the covers above t* --------------------------- */
 
 static void fen_add(struct bc *st, size_t i, double d)
 {
