@@ -9,7 +9,7 @@
 
 #include "sampling.h"
 
-enum { LEAF = 8 };
+enum { LEAF = 12 };
 
 struct kdtree {
     const double *x;
@@ -18,6 +18,7 @@ struct kdtree {
     int torus;
     size_t *perm;          /* points in tree order */
     unsigned char *axis;   /* split axis of the node whose pivot sits at perm[mid] */
+    double *xs;            /* once built: the coordinates in tree order */
 };
 
 static double coord(const struct kdtree *t, size_t slot, unsigned k)
@@ -110,13 +111,31 @@ struct query {
 
 static void consider(const struct kdtree *t, struct query *s, size_t slot)
 {
-    size_t p = t->perm[slot];
-    if (p == s->self)
+    if (slot == s->self)
         return;
+    const double *p = t->xs + slot * t->d, *q = s->q;
     double r = 0;
-    for (unsigned k = 0; k < t->d && r < s->best; k++) {
-        double g = axis_distance(s->q[k], t->x[p * t->d + k], t->torus);
-        r += g * g;
+    unsigned k = 0;
+    /* four axes between tests of the bound (the test is a branch), summed
+     * in order, so the same bits as one at a time */
+    if (t->torus) {
+        for (; k + 4 <= t->d && r < s->best; k += 4) {
+            double a = axis_distance(q[k], p[k], 1), b = axis_distance(q[k + 1], p[k + 1], 1);
+            double c = axis_distance(q[k + 2], p[k + 2], 1), e = axis_distance(q[k + 3], p[k + 3], 1);
+            r = r + a * a + b * b + c * c + e * e;
+        }
+        for (; k < t->d && r < s->best; k++) {
+            double g = axis_distance(q[k], p[k], 1);
+            r += g * g;
+        }
+    } else {
+        for (; k + 4 <= t->d && r < s->best; k += 4) {
+            double a = q[k] - p[k], b = q[k + 1] - p[k + 1], c = q[k + 2] - p[k + 2],
+                   e = q[k + 3] - p[k + 3];
+            r = r + a * a + b * b + c * c + e * e;
+        }
+        for (; k < t->d && r < s->best; k++)
+            r += (q[k] - p[k]) * (q[k] - p[k]);
     }
     if (r < s->best)
         s->best = r;
@@ -151,7 +170,7 @@ static void search(const struct kdtree *t, struct query *s, size_t lo, size_t hi
     }
     size_t mid = lo + (hi - lo) / 2;
     unsigned k = t->axis[mid];
-    double pv = coord(t, mid, k);
+    double pv = t->xs[mid * t->d + k];
     consider(t, s, mid);
     double klo = s->lo[k], khi = s->hi[k];
     if (s->q[k] < pv) {    /* the near side first */
@@ -163,16 +182,23 @@ static void search(const struct kdtree *t, struct query *s, size_t lo, size_t hi
     }
 }
 
-/* dist[i] = distance from point i to its nearest other point. */
+/* dist[i] = distance from point i to its nearest other point.  The
+ * coordinates are copied in tree order and the points queried in that
+ * order: the leaves a query reads are contiguous, and mostly those the
+ * query before it read. */
 static int nearest_distances(const double *x, size_t n, unsigned d, int torus, double *dist)
 {
-    struct kdtree t = {x, n, d, torus, malloc(n * sizeof(size_t)), malloc(n)};
+    struct kdtree t = {x, n, d, torus, malloc(n * sizeof(size_t)), malloc(n),
+                       malloc(n * (size_t)d * sizeof(double))};
     double *box = malloc(3 * (size_t)d * sizeof *box);
-    int rc = t.perm && t.axis && box ? SMP_OK : SMP_ENOMEM;
+    int rc = t.perm && t.axis && t.xs && box ? SMP_OK : SMP_ENOMEM;
     if (rc == SMP_OK) {
         for (size_t i = 0; i < n; i++)
             t.perm[i] = i;
         build(&t, 0, n);
+        for (size_t i = 0; i < n; i++)
+            for (unsigned k = 0; k < d; k++)
+                t.xs[i * d + k] = x[t.perm[i] * d + k];
         struct query s = {.lo = box, .hi = box + d, .gap = box + 2 * d};
         for (size_t i = 0; i < n; i++) {
             for (unsigned k = 0; k < d; k++) {
@@ -180,15 +206,16 @@ static int nearest_distances(const double *x, size_t n, unsigned d, int torus, d
                 s.hi[k] = 1;
                 s.gap[k] = 0;
             }
-            s.q = x + i * d;
+            s.q = t.xs + i * d;
             s.self = i;
             s.best = INFINITY;
             search(&t, &s, 0, n, 0.0);
-            dist[i] = sqrt(s.best);
+            dist[t.perm[i]] = sqrt(s.best);
         }
     }
     free(t.perm);
     free(t.axis);
+    free(t.xs);
     free(box);
     return rc;
 }
