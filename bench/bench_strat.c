@@ -21,61 +21,74 @@ static double now(void)
 
 /* The baseline: Mitchell's algorithm as usually written (PBRT 7.5 and
  * its references): k i candidates for point i, each one's nearest point
- * searched in a uniform grid of about one point per cell, rings outwards.
- * Returns the last point's x, to keep the work observable. */
+ * searched in a uniform grid of about one point per cell, rings outwards. */
+struct grid {
+    int64_t g;
+    int32_t *head, *next;
+    double *xy;
+};
+
 static double wrap(double d)
 {
     d = d < 0 ? -d : d;
     return d > 0.5 ? 1 - d : d;
 }
 
+/* Squared toroidal distance from (x, y) to the nearest point placed. */
+static double grid_nearest(const struct grid *gr, double x, double y)
+{
+    int64_t g = gr->g, cx = (int64_t)(x * g), cy = (int64_t)(y * g);
+    double d2 = 4;
+    for (int64_t ring = 0; ring <= g; ring++) {
+        double lo = (double)(ring - 1) / (double)g;
+        if (ring > 1 && lo * lo >= d2)
+            break;
+        for (int64_t dy = -ring; dy <= ring; dy++)
+            for (int64_t dx = -ring; dx <= ring; dx += (dy == -ring || dy == ring || !ring) ? 1 : 2 * ring) {
+                int64_t ux = ((cx + dx) % g + g) % g, uy = ((cy + dy) % g + g) % g;
+                for (int32_t j = gr->head[uy * g + ux]; j >= 0; j = gr->next[j]) {
+                    double ex = wrap(gr->xy[2 * j] - x), ey = wrap(gr->xy[2 * j + 1] - y);
+                    d2 = ex * ex + ey * ey < d2 ? ex * ex + ey * ey : d2;
+                }
+            }
+    }
+    return d2;
+}
+
+/* N points, k i candidates for the i-th; returns the last point's x, to
+ * keep the work observable. */
 static double literal_mitchell(uint64_t n, uint64_t k)
 {
     uint64_t state = 1;
-    int64_t g = 1;
-    while ((g + 1) * (g + 1) <= (int64_t)n)
-        g++;
-    int32_t *head = malloc((size_t)(g * g) * sizeof *head), *next = malloc(n * sizeof *next);
-    double *xy = malloc(2 * n * sizeof *xy);
-    for (int64_t c = 0; c < g * g; c++)
-        head[c] = -1;
+    struct grid gr = { 1, NULL, malloc(n * sizeof(int32_t)), malloc(2 * n * sizeof(double)) };
+    while ((gr.g + 1) * (gr.g + 1) <= (int64_t)n)
+        gr.g++;
+    gr.head = malloc((size_t)(gr.g * gr.g) * sizeof *gr.head);
+    for (int64_t c = 0; c < gr.g * gr.g; c++)
+        gr.head[c] = -1;
     for (uint64_t i = 0; i < n; i++) {
         double best = -1, bx = 0, by = 0;
         for (uint64_t c = 0; c < (i ? k * i : 1); c++) {
             state = state * 6364136223846793005u + 1442695040888963407u;
             double x = (double)(state >> 40) * 0x1p-24;
             state = state * 6364136223846793005u + 1442695040888963407u;
-            double y = (double)(state >> 40) * 0x1p-24, d2 = 4;
-            int64_t cx = (int64_t)(x * g), cy = (int64_t)(y * g);
-            for (int64_t ring = 0; i && ring <= g; ring++) {
-                double lo = (double)(ring - 1) / (double)g;
-                if (ring > 1 && lo * lo >= d2)
-                    break;
-                for (int64_t dy = -ring; dy <= ring; dy++)
-                    for (int64_t dx = -ring; dx <= ring; dx += (dy == -ring || dy == ring || !ring) ? 1 : 2 * ring) {
-                        int64_t ux = ((cx + dx) % g + g) % g, uy = ((cy + dy) % g + g) % g;
-                        for (int32_t j = head[uy * g + ux]; j >= 0; j = next[j]) {
-                            double ex = wrap(xy[2 * j] - x), ey = wrap(xy[2 * j + 1] - y);
-                            d2 = ex * ex + ey * ey < d2 ? ex * ex + ey * ey : d2;
-                        }
-                    }
-            }
+            double y = (double)(state >> 40) * 0x1p-24, d2 = i ? grid_nearest(&gr, x, y) : 4;
             if (d2 > best) {
                 best = d2;
                 bx = x;
                 by = y;
             }
         }
-        xy[2 * i] = bx;
-        xy[2 * i + 1] = by;
-        int64_t c = (int64_t)(by * g) * g + (int64_t)(bx * g);
-        next[i] = head[c];
-        head[c] = (int32_t)i;
+        gr.xy[2 * i] = bx;
+        gr.xy[2 * i + 1] = by;
+        int64_t c = (int64_t)(by * gr.g) * gr.g + (int64_t)(bx * gr.g);
+        gr.next[i] = gr.head[c];
+        gr.head[c] = (int32_t)i;
     }
-    double last = xy[2 * n - 2];
-    free(head);
-    free(next);
-    free(xy);
+    double last = gr.xy[2 * n - 2];
+    free(gr.head);
+    free(gr.next);
+    free(gr.xy);
     return last;
 }
 

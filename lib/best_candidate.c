@@ -611,6 +611,38 @@ static void draw_from_tree(struct bc *st, struct smp_pcg32 *rng, struct bc_cand 
     }
 }
 
+/* One candidate uniform in B(next) \ B(t), from the n listed stars (their
+ * areas at next summed in st->acc, the last `area`): a star by area, a
+ * point of its cover at next, drawn again while it lies in the cover at t
+ * (revealed in an earlier band). */
+static void band_candidate(struct bc *st, size_t n, double area, double t, double next,
+                           struct smp_pcg32 *rng, struct bc_cand *best)
+{
+    for (;;) {
+        double u = smp_pcg32_unit(rng) * area;
+        size_t lo = 0, hi = n - 1;
+        while (lo < hi) {
+            size_t mid = (lo + hi) / 2;
+            if (st->acc[mid] <= u)
+                lo = mid + 1;
+            else
+                hi = mid;
+        }
+        const struct bc_star *s = st->stars + lo;
+        struct bc_cover cv;
+        star_cover(s, next, &cv);
+        if (!(cv.total > 0))
+            continue;
+        int j;
+        double rel[2];
+        cover_draw(&cv, rng, &j, rel);
+        if (!in_cover(s, j, t, rel)) {
+            keep_best(best, s, st->list[lo], j, rel);
+            return;
+        }
+    }
+}
+
 /* The bands below t*: B(t') \ B(t), t' = t (1 - 3% 2^j), then the whole
  * torus, until the best is beyond a band's threshold. */
 static int draw_bands(struct bc *st, uint64_t rem, struct smp_pcg32 *rng, struct bc_cand *best)
@@ -631,33 +663,10 @@ static int draw_bands(struct bc *st, uint64_t rem, struct smp_pcg32 *rng, struct
         if (st->tune.bands_seen)
             ++*st->tune.bands_seen;
         double p = next == 0 ? 1 : (area - have) / (1 - have);
-        uint64_t cnt = binomial(rem, p, rng);
+        uint64_t cnt = area > 0 ? binomial(rem, p, rng) : 0;
         rem -= cnt;
-        for (uint64_t c = 0; c < cnt; c++) {
-            for (;;) {
-                double u = smp_pcg32_unit(rng) * area;
-                size_t lo = 0, hi = (size_t)n - 1;
-                while (lo < hi) {
-                    size_t mid = (lo + hi) / 2;
-                    if (st->acc[mid] <= u)
-                        lo = mid + 1;
-                    else
-                        hi = mid;
-                }
-                const struct bc_star *s = st->stars + lo;
-                struct bc_cover cv;
-                star_cover(s, next, &cv);
-                if (!(cv.total > 0))
-                    continue;
-                int j;
-                double rel[2];
-                cover_draw(&cv, rng, &j, rel);
-                if (in_cover(s, j, t, rel))
-                    continue;        /* revealed in an earlier band */
-                keep_best(best, s, st->list[lo], j, rel);
-                break;
-            }
-        }
+        for (uint64_t c = 0; c < cnt; c++)
+            band_candidate(st, (size_t)n, area, t, next, rng, best);
         t = next;
     }
     return 0;
