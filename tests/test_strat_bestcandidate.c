@@ -5,8 +5,8 @@
  * distribution of the nearest distance of its i-th point, over a fixed set
  * of seeds, is compared with the brute force's by a two-sample
  * Kolmogorov-Smirnov test: for the first points (drawn literally), later
- * ones (the Fenwick tree of covers), and with settings that send a third of
- * the points through the bands below the tree's threshold, or straight to
+ * ones (the Fenwick tree of covers), and with settings that send a fifth to a
+ * third of the points through the bands below the tree's threshold, or straight to
  * the whole torus.  A sampler drawing k instead of k*i candidates fails
  * every case clearly (checked below, with the same statistic). */
 #include "check.h"
@@ -184,8 +184,8 @@ static void matches_mitchell_later(void **state)
     }
 }
 
-/* Settings that make B(t*) expect 1 to 2 candidates: a third of the points
- * or more need the bands below t* (4 of them, then the whole torus), or,
+/* Settings that make B(t*) expect 1 to 2 candidates: a fifth to a third of
+ * the points need the bands below t* (4 of them, then the whole torus), or,
  * with no bands, the whole torus at once; the distribution is the same. */
 static void bands_match_mitchell(void **state)
 {
