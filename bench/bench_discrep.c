@@ -208,10 +208,11 @@ int main(int argc, char **argv)
         smp_l2_discrepancy((enum smp_l2_kind)kind, x, n, d, SMP_L2_AUTO, &par, &v, NULL);
     } else if (!strcmp(m, "star")) {
         smp_star_discrepancy(x, n, d, NULL, &v);
-    } else if (!strcmp(m, "mindist")) {
-        smp_min_distance(x, n, d, 0, &v);
-    } else if (!strcmp(m, "meandist")) {
-        smp_mean_nn_distance(x, n, d, 0, &v);
+    } else if (!strcmp(m, "mindist") || !strcmp(m, "meandist")) {
+        struct smp_parallel par = {pool, &jobs};
+        double mn, mean;
+        smp_nn_stats_parallel(x, n, d, 0, &par, &mn, &mean);
+        v = !strcmp(m, "mindist") ? mn : mean;
     }
     double t = now() - t0, c = cpu_now() - c0;
     printf("%.17g %.6f %.6f", v, t, c);

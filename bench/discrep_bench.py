@@ -119,10 +119,11 @@ def main():
                 if d == 8 and e > 14:
                     continue
                 ov, ot, _, _ = ours(path, d, m, False)
+                o1 = ours(path, d, m, False, 1)[2]
                 sv = st = None
                 if HAVE_SCIPY:
                     sv, st = scipy_nn(x, m)
-                row(d, n, m, ot, st, rel(ov, sv) + " (vs scipy)" if sv else "", "")
+                row(d, n, m, ot, st, rel(ov, sv) + " (vs scipy)" if sv else "", "", o1)
             if d == 2 or (d == 3 and e <= 12):
                 ov, ot, _, _ = ours(path, d, "star", False)
                 row(d, n, "star", ot, None, "", "")

@@ -182,16 +182,46 @@ static void search(const struct kdtree *t, struct query *s, size_t lo, size_t hi
     }
 }
 
+/* A share of the searches: the slots of task k, in tree order. */
+struct nn_tasks {
+    const struct kdtree *t;
+    size_t chunk;
+    double *dist;
+};
+
+static void nn_task(void *arg, size_t k)
+{
+    const struct nn_tasks *a = arg;
+    const struct kdtree *t = a->t;
+    unsigned d = t->d;
+    double box[3 * 255];           /* d <= 255: this task's box, its own */
+    struct query s = {.lo = box, .hi = box + d, .gap = box + 2 * d};
+    size_t end = (k + 1) * a->chunk < t->n ? (k + 1) * a->chunk : t->n;
+    for (size_t i = k * a->chunk; i < end; i++) {
+        for (unsigned j = 0; j < d; j++) {
+            s.lo[j] = 0;
+            s.hi[j] = 1;
+            s.gap[j] = 0;
+        }
+        s.q = t->xs + i * d;
+        s.self = i;
+        s.best = INFINITY;
+        search(t, &s, 0, t->n, 0.0);
+        a->dist[t->perm[i]] = sqrt(s.best);
+    }
+}
+
 /* dist[i] = distance from point i to its nearest other point.  The
  * coordinates are copied in tree order and the points queried in that
  * order: the leaves a query reads are contiguous, and mostly those the
- * query before it read. */
-static int nearest_distances(const double *x, size_t n, unsigned d, int torus, double *dist)
+ * query before it read.  The queries are split into tasks of consecutive
+ * slots for par; each writes its own entries of dist. */
+static int nearest_distances(const double *x, size_t n, unsigned d, int torus,
+                             const struct smp_parallel *par, double *dist)
 {
     struct kdtree t = {x, n, d, torus, malloc(n * sizeof(size_t)), malloc(n),
                        malloc(n * (size_t)d * sizeof(double))};
-    double *box = malloc(3 * (size_t)d * sizeof *box);
-    int rc = t.perm && t.axis && t.xs && box ? SMP_OK : SMP_ENOMEM;
+    int rc = t.perm && t.axis && t.xs ? SMP_OK : SMP_ENOMEM;
     if (rc == SMP_OK) {
         for (size_t i = 0; i < n; i++)
             t.perm[i] = i;
@@ -199,39 +229,32 @@ static int nearest_distances(const double *x, size_t n, unsigned d, int torus, d
         for (size_t i = 0; i < n; i++)
             for (unsigned k = 0; k < d; k++)
                 t.xs[i * d + k] = x[t.perm[i] * d + k];
-        struct query s = {.lo = box, .hi = box + d, .gap = box + 2 * d};
-        for (size_t i = 0; i < n; i++) {
-            for (unsigned k = 0; k < d; k++) {
-                s.lo[k] = 0;
-                s.hi[k] = 1;
-                s.gap[k] = 0;
-            }
-            s.q = t.xs + i * d;
-            s.self = i;
-            s.best = INFINITY;
-            search(&t, &s, 0, n, 0.0);
-            dist[t.perm[i]] = sqrt(s.best);
-        }
+        size_t tasks = par ? 64 : 1;
+        struct nn_tasks a = {&t, (n + tasks - 1) / tasks, dist};
+        tasks = (n + a.chunk - 1) / a.chunk;
+        if (par)
+            par->run(par->ctx, tasks, nn_task, &a);
+        else
+            nn_task(&a, 0);
     }
     free(t.perm);
     free(t.axis);
     free(t.xs);
-    free(box);
     return rc;
 }
 
-int smp_nn_stats(const double *x, size_t n, unsigned d, int torus, double *min_out,
-                 double *mean_out)
+int smp_nn_stats_parallel(const double *x, size_t n, unsigned d, int torus,
+                          const struct smp_parallel *par, double *min_out, double *mean_out)
 {
     if (!x || n < 2 || d == 0 || d > 255)
         return SMP_EINVAL;
     double *dist = malloc(n * sizeof *dist);
     if (!dist)
         return SMP_ENOMEM;
-    int rc = nearest_distances(x, n, d, torus, dist);
+    int rc = nearest_distances(x, n, d, torus, par, dist);
     if (rc == SMP_OK) {
         double mn = INFINITY, sum = 0, comp = 0;
-        for (size_t i = 0; i < n; i++) {
+        for (size_t i = 0; i < n; i++) {      /* in the points' order: any threads */
             mn = dist[i] < mn ? dist[i] : mn;
             double y = dist[i] - comp, s = sum + y;   /* Kahan's summation */
             comp = (s - sum) - y;
@@ -242,6 +265,12 @@ int smp_nn_stats(const double *x, size_t n, unsigned d, int torus, double *min_o
     }
     free(dist);
     return rc;
+}
+
+int smp_nn_stats(const double *x, size_t n, unsigned d, int torus, double *min_out,
+                 double *mean_out)
+{
+    return smp_nn_stats_parallel(x, n, d, torus, NULL, min_out, mean_out);
 }
 
 int smp_min_distance(const double *x, size_t n, unsigned d, int torus, double *dist)

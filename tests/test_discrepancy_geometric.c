@@ -73,10 +73,47 @@ static void hexagonal_spacing(void **state)
     assert_rel(64 * s * s * sqrt(3.0) / 2, 1.0, 1e-15);
 }
 
+/* A "parallel for" that runs the tasks last first, counting them: any
+ * order must give the same bits. */
+static void reversed_run(void *ctx, size_t count, void (*task)(void *, size_t), void *arg)
+{
+    *(size_t *)ctx = count;
+    for (size_t k = count; k-- > 0;)
+        task(arg, k);
+}
+
+/* The searches split into tasks give the brute force's bits, whatever the
+ * order the tasks run in. */
+static void parallel_equals_brute_force(void **state)
+{
+    (void)state;
+    static double x[4 * 3000];
+    srand(77);
+    for (int trial = 0; trial < 8; trial++) {
+        unsigned d = 1 + (unsigned)trial % 4;
+        size_t n = 100 + (size_t)rand() % 2900, tasks = 0;
+        int torus = trial % 2;
+        for (size_t i = 0; i < n * d; i++)
+            x[i] = rand() / (RAND_MAX + 1.0);
+        struct smp_parallel par = {reversed_run, &tasks};
+        double mn, mean, bmn, bmean;
+        brute(x, n, d, torus, &bmn, &bmean);
+        assert_int_equal(smp_nn_stats_parallel(x, n, d, torus, &par, &mn, &mean), SMP_OK);
+        assert_true(tasks > 1);
+        assert_double_eq(mn, bmn);
+        assert_close(mean, bmean, 1e-15 * (1 + bmean));
+        double smn, smean;
+        assert_int_equal(smp_nn_stats(x, n, d, torus, &smn, &smean), SMP_OK);
+        assert_double_eq(mean, smean);
+        assert_double_eq(mn, smn);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(kd_tree_equals_brute_force),
+        cmocka_unit_test(parallel_equals_brute_force),
         cmocka_unit_test(torus_wraps),
         cmocka_unit_test(hexagonal_spacing),
     };

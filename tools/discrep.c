@@ -221,7 +221,9 @@ static void geometric_measure(const struct measure *m, const struct ps_set *s,
     if (s->n < 2)
         cli_data_error("%s: needs at least 2 points", m->name);
     if (!c->done) {
-        int rc = smp_nn_stats(s->x, s->n, s->d, o->torus, &c->min, &c->mean);
+        struct pool pl = {o->jobs, 0, m->name};
+        struct smp_parallel par = {pool_run, &pl};
+        int rc = smp_nn_stats_parallel(s->x, s->n, s->d, o->torus, &par, &c->min, &c->mean);
         if (rc != SMP_OK)
             cli_data_error("%s: %s", m->name, smp_strerror(rc));
         c->done = 1;

@@ -123,6 +123,10 @@ int smp_mean_nn_distance(const double *x, size_t n, unsigned d, int torus, doubl
 /* Both at once (one tree, one search per point); either pointer may be NULL.
  * d <= 255. */
 int smp_nn_stats(const double *x, size_t n, unsigned d, int torus, double *min, double *mean);
+/* The same, the searches spread over par's tasks (NULL: one thread); the
+ * same bits for any number of threads. */
+int smp_nn_stats_parallel(const double *x, size_t n, unsigned d, int torus,
+                          const struct smp_parallel *par, double *min, double *mean);
 /* The spacing of the densest packing of n points in the unit torus in 2-D
  * (hexagonal): sqrt(2 / (sqrt(3) n)); mindist divided by it is PSA's
  * normalised minimum distance. */
