@@ -117,7 +117,10 @@ static void consider(const struct kdtree *t, struct query *s, size_t slot)
     double r = 0;
     unsigned k = 0;
     /* four axes between tests of the bound (the test is a branch), summed
-     * in order, so the same bits as one at a time */
+     * in order, so the same bits as one at a time; the plane's loop apart
+     * from the torus's, without the wrap's compare (one loop calling
+     * axis_distance for both measured 5% slower in the plane and 12% on the
+     * torus, 8-D, 2^14 points) */
     if (t->torus) {
         for (; k + 4 <= t->d && r < s->best; k += 4) {
             double a = axis_distance(q[k], p[k], 1), b = axis_distance(q[k + 1], p[k + 1], 1);
