@@ -49,15 +49,32 @@ PNG_CFLAGS := $(shell pkg-config --cflags libpng 2>/dev/null)
 PNG_LIBS   := $(shell pkg-config --libs libpng 2>/dev/null || echo -lpng16)
 CMOCKA_LIBS := $(shell pkg-config --libs cmocka 2>/dev/null || echo -lcmocka)
 
-LIB_SRC    := $(sort $(wildcard lib/*.c))
+# The library: one folder per module of include/sampling/ (lib/core holds the
+# sampler object, the registry and the internals every module shares).
+LIB_MODULES := core sequence stratified discrepancy filter spectrum
+LIB_SRC    := $(sort $(foreach m,$(LIB_MODULES),$(wildcard lib/$(m)/*.c lib/$(m)/*/*.c)))
 LIB_OBJ    := $(LIB_SRC:%.c=$(BUILD)/%.o)
 LIBA       := $(if $(filter 1,$(SANITIZE) $(SEPARATE)),$(BUILD)/libsampling.a,lib/libsampling.a)
 
-COMMON_SRC := $(sort $(wildcard tools/common/*.c))
-COMMON_OBJ := $(COMMON_SRC:%.c=$(BUILD)/%.o)
+# The tools' own code, one small archive per concern; each tool links only
+# the archives it uses (sampgen and discrep need no libpng).
+TOOL_PARTS := common exr pointio imageio scene render
 TOOLS      := $(patsubst tools/%.c,%,$(sort $(wildcard tools/*.c)))
 BINDIR_B   := $(if $(filter 1,$(SANITIZE) $(SEPARATE)),$(BUILD)/bin,bin)
 TOOL_BIN   := $(TOOLS:%=$(BINDIR_B)/%)
+part_src    = $(sort $(wildcard tools/$(1)/*.c))
+part_lib    = $(BUILD)/tools/lib$(1).a
+COMMON_SRC := $(foreach p,$(TOOL_PARTS),$(call part_src,$(p)))
+COMMON_OBJ := $(COMMON_SRC:%.c=$(BUILD)/%.o)
+ALL_PARTS_A := $(foreach p,render scene imageio pointio exr common,$(call part_lib,$(p)))
+# What each tool links, in link order, and the system libraries those need.
+PARTS_sampgen  := pointio exr common
+PARTS_discrep  := pointio exr common
+PARTS_spectrum := imageio pointio exr common
+PARTS_recon    := render scene imageio pointio exr common
+SYS_LIBS_exr     := $(EXR_LIBS)
+SYS_LIBS_imageio := $(PNG_LIBS)
+tool_sys_libs   = $(sort $(foreach p,$(PARTS_$(1)),$(SYS_LIBS_$(p)))) -lm -lpthread
 TOOL_LIBS  := $(EXR_LIBS) $(PNG_LIBS) -lm -lpthread
 
 TEST_SRC   := $(sort $(wildcard tests/test_*.c))
@@ -78,28 +95,41 @@ $(LIBA): $(LIB_OBJ)
 	$(Q)mkdir -p $(dir $@)
 	$(Q)rm -f $@ && $(AR) rcs $@ $^
 
-# The library: libc and libm only, nothing else on its include path.
+# The library: libc and libm only; its modules include each other's internal
+# headers as "module/name.h" (-Ilib), the public ones as "sampling.h".
 $(BUILD)/lib/%.o: lib/%.c
 	$(say) CC $<
 	$(Q)mkdir -p $(dir $@)
-	$(Q)$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) $(DEPFLAGS) -c $< -o $@
+	$(Q)$(CC) $(ALL_CPPFLAGS) -Ilib $(ALL_CFLAGS) $(DEPFLAGS) -c $< -o $@
 
+TOOL_CPPFLAGS = $(ALL_CPPFLAGS) -Itools $(EXR_CFLAGS) $(PNG_CFLAGS)
 $(BUILD)/tools/%.o: tools/%.c
 	$(say) CC $<
 	$(Q)mkdir -p $(dir $@)
-	$(Q)$(CC) $(ALL_CPPFLAGS) -Itools/common $(EXR_CFLAGS) $(PNG_CFLAGS) $(ALL_CFLAGS) $(DEPFLAGS) -c $< -o $@
+	$(Q)$(CC) $(TOOL_CPPFLAGS) $(ALL_CFLAGS) $(DEPFLAGS) -c $< -o $@
 
-$(BINDIR_B)/%: $(BUILD)/tools/%.o $(COMMON_OBJ) $(LIBA)
-	$(say) LD $@
-	$(Q)mkdir -p $(dir $@)
-	$(Q)$(CC) $(ALL_CFLAGS) $(LDFLAGS) $^ $(TOOL_LIBS) -o $@
+define tool_part_rule
+$(call part_lib,$(1)): $(patsubst %.c,$(BUILD)/%.o,$(call part_src,$(1)))
+	$$(say) AR $$@
+	$$(Q)mkdir -p $$(dir $$@)
+	$$(Q)rm -f $$@ && $$(AR) rcs $$@ $$^
+endef
+$(foreach p,$(TOOL_PARTS),$(eval $(call tool_part_rule,$(p))))
+
+define tool_rule
+$(BINDIR_B)/$(1): $(BUILD)/tools/$(1).o $(foreach p,$(PARTS_$(1)),$(call part_lib,$(p))) $(LIBA)
+	$$(say) LD $$@
+	$$(Q)mkdir -p $$(dir $$@)
+	$$(Q)$$(CC) $$(ALL_CFLAGS) $$(LDFLAGS) $$^ $(call tool_sys_libs,$(1)) -o $$@
+endef
+$(foreach t,$(TOOLS),$(eval $(call tool_rule,$(t))))
 
 $(BUILD)/tests/%.o: tests/%.c
 	$(say) CC $<
 	$(Q)mkdir -p $(dir $@)
-	$(Q)$(CC) $(ALL_CPPFLAGS) -Itools/common -Itests/support $(EXR_CFLAGS) $(PNG_CFLAGS) $(ALL_CFLAGS) $(DEPFLAGS) -c $< -o $@
+	$(Q)$(CC) $(TOOL_CPPFLAGS) -Ilib -Itests/support $(ALL_CFLAGS) $(DEPFLAGS) -c $< -o $@
 
-$(BUILD)/tests/test_%: $(BUILD)/tests/test_%.o $(TEST_SUPPORT_OBJ) $(COMMON_OBJ) $(LIBA)
+$(BUILD)/tests/test_%: $(BUILD)/tests/test_%.o $(TEST_SUPPORT_OBJ) $(ALL_PARTS_A) $(LIBA)
 	$(say) LD $@
 	$(Q)$(CC) $(ALL_CFLAGS) $(LDFLAGS) $^ $(CMOCKA_LIBS) $(TOOL_LIBS) -o $@
 
@@ -194,8 +224,8 @@ BENCH_BIN := $(BENCH_SRC:bench/%.c=$(BUILD)/bench/%)
 $(BUILD)/bench/%.o: bench/%.c
 	$(say) CC $<
 	$(Q)mkdir -p $(dir $@)
-	$(Q)$(CC) $(ALL_CPPFLAGS) -Itools/common $(EXR_CFLAGS) $(PNG_CFLAGS) $(ALL_CFLAGS) -O3 $(DEPFLAGS) -c $< -o $@
-$(BUILD)/bench/bench_%: $(BUILD)/bench/bench_%.o $(COMMON_OBJ) $(LIBA)
+	$(Q)$(CC) $(TOOL_CPPFLAGS) -Ilib $(ALL_CFLAGS) -O3 $(DEPFLAGS) -c $< -o $@
+$(BUILD)/bench/bench_%: $(BUILD)/bench/bench_%.o $(ALL_PARTS_A) $(LIBA)
 	$(say) LD $@
 	$(Q)$(CC) $(ALL_CFLAGS) $(LDFLAGS) $^ $(TOOL_LIBS) -o $@
 bench-bin: $(BENCH_BIN)
@@ -217,7 +247,7 @@ FUZZ_OBJ     := $(LIB_SRC:%.c=$(FUZZ_BUILD)/%.o) $(COMMON_SRC:%.c=$(FUZZ_BUILD)/
 $(FUZZ_BUILD)/%.o: %.c
 	$(say) FUZZCC $<
 	$(Q)mkdir -p $(dir $@)
-	$(Q)$(FUZZ_CC) $(ALL_CPPFLAGS) -Itools/common $(EXR_CFLAGS) $(PNG_CFLAGS) $(FUZZ_CFLAGS) -fsanitize=fuzzer-no-link $(if $(findstring _avx2,$*),-fno-sanitize=undefined) $(DEPFLAGS) -c $< -o $@
+	$(Q)$(FUZZ_CC) $(TOOL_CPPFLAGS) -Ilib $(FUZZ_CFLAGS) -fsanitize=fuzzer-no-link $(if $(findstring _avx2,$*),-fno-sanitize=undefined) $(DEPFLAGS) -c $< -o $@
 $(FUZZ_BUILD)/fuzz_%: $(FUZZ_BUILD)/tests/fuzz/fuzz_%.o $(FUZZ_OBJ)
 	$(say) LD $@
 	$(Q)$(FUZZ_CC) $(FUZZ_CFLAGS) -fsanitize=fuzzer $^ $(TOOL_LIBS) $(if $(findstring opts_,$*),-Wl$(comma)--wrap=exit) -o $@

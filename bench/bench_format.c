@@ -3,7 +3,8 @@
  * (%.15g, %.16g, %.17g until strtod reads it back); then the point-set text
  * writer's and reader's throughput, and the .f64 writer's.
  * Usage: bench_format [N] (numbers per kind, default 2000000). */
-#include "pointio.h"
+#include "pointio/pointio.h"
+#include "common/format_double.h"
 
 #include <math.h>
 #include <stdint.h>

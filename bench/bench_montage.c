@@ -4,8 +4,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli.h"
-#include "imageio.h"
+#include "common/cli.h"
+#include "imageio/imageio.h"
 
 int main(int argc, char **argv)
 {

@@ -7,9 +7,9 @@
 
 #include "timing.h"
 
-#include "film.h"
+#include "render/film.h"
 #include "sampling.h"
-#include "scene.h"
+#include "scene/scene.h"
 
 #define cpu bench_cpu
 

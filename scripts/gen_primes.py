@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
-"""Writes lib/prime_table.c: the first 1024 primes (Halton's bases), once.
+"""Writes lib/sequence/prime_table.c: the first 1024 primes (Halton's bases), once.
 
-    python3 scripts/gen_primes.py > lib/prime_table.c
+    python3 scripts/gen_primes.py > lib/sequence/prime_table.c
 """
 COUNT = 1024
 primes, n = [], 2

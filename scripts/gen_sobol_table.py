@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Converts the Joe-Kuo direction numbers (new-joe-kuo-6.21201) into
-lib/sobol_table.c, once; the generated file is committed.
+lib/sequence/sobol_table.c, once; the generated file is committed.
 
-    python3 scripts/gen_sobol_table.py new-joe-kuo-6.21201 > lib/sobol_table.c
+    python3 scripts/gen_sobol_table.py new-joe-kuo-6.21201 > lib/sequence/sobol_table.c
 """
 import sys
 

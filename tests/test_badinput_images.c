@@ -13,7 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "exrio.h"
+#include "exr/exrio.h"
 
 enum { SCENE, REF, SPECTRUM, USES };
 

@@ -14,7 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "exrio.h"
+#include "exr/exrio.h"
 
 enum { DISCREP, RECON, SPECTRUM, TOOLS };
 

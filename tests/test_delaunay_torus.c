@@ -1,4 +1,4 @@
-/* The Delaunay triangulation of the torus (lib/delaunay_torus.c) against
+/* The Delaunay triangulation of the torus (lib/stratified/bluenoise/delaunay_torus.c) against
  * its definition: every triangle counterclockwise, 2 n triangles for n
  * points (Euler's formula on the torus, V - E + F = 0 with E = 3F/2), every
  * edge met by its twin across it, areas summing to the square's, and no
@@ -11,8 +11,8 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "../lib/delaunay_torus.h"
-#include "../lib/exact_predicates.h"
+#include "stratified/bluenoise/delaunay_torus.h"
+#include "stratified/bluenoise/exact_predicates.h"
 
 static uint64_t rng_state;
 

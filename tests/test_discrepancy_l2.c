@@ -8,7 +8,7 @@
 #include <string.h>
 
 #include "sampling.h"
-#include "../lib/discrepancy_l2_impl.h"   /* the two instruction sets, the clamp */
+#include "discrepancy/discrepancy_l2_impl.h"   /* the two instruction sets, the clamp */
 
 static double l2sq(enum smp_l2_kind k, const double *x, size_t n, unsigned d)
 {

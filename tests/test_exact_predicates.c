@@ -12,7 +12,7 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "../lib/exact_predicates.h"
+#include "stratified/bluenoise/exact_predicates.h"
 
 /* Points in grid units (multiples of 2^-52), as the predicates see them. */
 struct gp { int64_t x, y; };

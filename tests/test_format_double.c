@@ -5,7 +5,8 @@
  * and the edge cases: zeros, subnormals, DBL_MIN/MAX, every power of 2, the
  * powers of 10, integers up to 2^53. */
 #include "check.h"
-#include "pointio.h"
+#include "pointio/pointio.h"
+#include "common/format_double.h"
 
 #include <float.h>
 #include <math.h>

@@ -10,10 +10,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "filter_spec.h"
-#include "imageio.h"
-#include "pointio.h"
-#include "scene.h"
+#include "common/filter_spec.h"
+#include "imageio/imageio.h"
+#include "pointio/pointio.h"
+#include "scene/scene.h"
 
 static struct smp_filter filter(const char *spec)
 {

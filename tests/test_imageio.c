@@ -2,7 +2,7 @@
  * files written here independently (tiled, half, other compressions, 16-bit
  * and palette PNG), and damaged files refused with one line. */
 #include "check.h"
-#include "imageio.h"
+#include "imageio/imageio.h"
 
 #include <math.h>
 #include <openexr.h>

@@ -3,7 +3,7 @@
  * their conventions say; damaged input is refused with one line naming the
  * file (and, for text, the line). */
 #include "check.h"
-#include "pointio.h"
+#include "pointio/pointio.h"
 
 #include <float.h>
 #include <math.h>

@@ -9,10 +9,10 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "film.h"
-#include "imageio.h"
+#include "render/film.h"
+#include "imageio/imageio.h"
 #include "sampling.h"
-#include "scene.h"
+#include "scene/scene.h"
 
 static char dir[400], out[512], err[512];
 

@@ -8,7 +8,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "imageio.h"
+#include "imageio/imageio.h"
 #include "sampling.h"
 
 static char dir[400], out[512], err[512];

@@ -7,7 +7,7 @@
 #include <math.h>
 #include <unistd.h>
 
-#include "pointio.h"
+#include "pointio/pointio.h"
 
 static char out[512], err[512];
 

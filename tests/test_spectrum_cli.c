@@ -1,7 +1,7 @@
 /* spectrum end to end: usage and data errors, no partial output, radial
  * columns of known spectra, the same bytes whatever the thread count. */
 #include "check.h"
-#include "imageio.h"
+#include "imageio/imageio.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -15,7 +15,7 @@
 #include <stdlib.h>
 
 #include "sampling.h"
-#include "../lib/best_candidate.h"
+#include "stratified/bluenoise/best_candidate.h"
 
 /* The test's own generator: SplitMix64 (Steele, Lea, Flood 2014). */
 static uint64_t sm_state;

@@ -9,7 +9,7 @@
 #include <string.h>
 
 #include "sampling.h"
-#include "../lib/strata.h"
+#include "stratified/strata.h"
 
 static double *make_points(const char *name, unsigned dims, uint64_t n, uint64_t seed,
                            double jitter)

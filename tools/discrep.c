@@ -11,8 +11,9 @@
 #include <unistd.h>
 
 #include "sampling.h"
-#include "cli.h"
-#include "pointio.h"
+#include "common/cli.h"
+#include "common/format_double.h"
+#include "pointio/pointio.h"
 
 static const char usage_text[] =
 "usage: discrep [-m MEASURE[,MEASURE...]|all] [--squared] [--torus]\n"

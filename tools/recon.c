@@ -7,14 +7,14 @@
 #include <time.h>
 
 #include "sampling.h"
-#include "cli.h"
-#include "film.h"
-#include "filter_spec.h"
-#include "imageio.h"
-#include "pixel_sampler.h"
-#include "pointio.h"
-#include "render.h"
-#include "scene.h"
+#include "common/cli.h"
+#include "render/film.h"
+#include "common/filter_spec.h"
+#include "imageio/imageio.h"
+#include "render/pixel_sampler.h"
+#include "pointio/pointio.h"
+#include "render/render.h"
+#include "scene/scene.h"
 
 static const char usage_text[] =
 "usage: recon [--scene NAME[:k=v,...]] [-r WxH] [-f FILTER[:k=v,...]]\n"

@@ -8,8 +8,8 @@
 #include <unistd.h>
 
 #include "sampling.h"
-#include "cli.h"
-#include "pointio.h"
+#include "common/cli.h"
+#include "pointio/pointio.h"
 
 static const char usage_text[] =
 "usage: sampgen [-s SAMPLER] [-n N] [-d D] [-m SETS] [--seed S]\n"

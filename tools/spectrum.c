@@ -10,10 +10,11 @@
 #include <unistd.h>
 
 #include "sampling.h"
-#include "cli.h"
-#include "filter_spec.h"
-#include "imageio.h"
-#include "pointio.h"
+#include "common/cli.h"
+#include "common/format_double.h"
+#include "common/filter_spec.h"
+#include "imageio/imageio.h"
+#include "pointio/pointio.h"
 
 static const char usage_text[] =
 "usage: spectrum [-r RES] [--fmax F] [--dims I[,J[,K]]] [--nodc] [-o OUT.exr|OUT.png]\n"

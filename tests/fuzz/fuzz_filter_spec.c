@@ -6,7 +6,7 @@
 #include <math.h>
 
 #include "fuzz_common.h"
-#include "filter_spec.h"
+#include "common/filter_spec.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 

@@ -1,6 +1,6 @@
 /* Fuzzes the image readers: .exr and .png, chosen by the first byte. */
 #include "fuzz_common.h"
-#include "imageio.h"
+#include "imageio/imageio.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 

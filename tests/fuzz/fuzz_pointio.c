@@ -1,7 +1,7 @@
 /* Fuzzes the point-set readers: text, .f64, UTK .bin and EXR, chosen by the
  * low two bits of the first byte, with and without the range check. */
 #include "fuzz_common.h"
-#include "pointio.h"
+#include "pointio/pointio.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 

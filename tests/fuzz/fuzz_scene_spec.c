@@ -7,7 +7,7 @@
 #include <math.h>
 
 #include "fuzz_common.h"
-#include "scene.h"
+#include "scene/scene.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 

@@ -19,7 +19,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "cli.h"
+#include "common/cli.h"
 
 int TOOL_MAIN(int argc, char **argv);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);

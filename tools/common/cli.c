@@ -1,5 +1,5 @@
 /* Messages, exit codes, strict number parsing and atomic output files. */
-#include "cli.h"
+#include "common/cli.h"
 
 #include <ctype.h>
 #include <errno.h>

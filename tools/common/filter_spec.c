@@ -1,11 +1,11 @@
 /* Filters from command-line specifications. */
-#include "filter_spec.h"
+#include "common/filter_spec.h"
 
 #include <stdio.h>
 #include <string.h>
 
-#include "cli.h"
-#include "spec.h"
+#include "common/cli.h"
+#include "common/spec.h"
 
 static double *number_key(struct smp_filter *f, const char *key)
 {

@@ -14,13 +14,13 @@
  * "0.0001", "1234.5", "100", "9007199254740992").  Exponents have a sign and
  * at least two digits, as C's.  "-0" keeps its sign; nan and inf are written
  * "nan", "inf", "-inf" (they never reach a point-set file). */
-#include "pointio.h"
+#include "common/format_double.h"
 
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
 
-#include "pow10_table.h"
+#include "common/pow10_table.h"
 
 __extension__ typedef unsigned __int128 u128;
 

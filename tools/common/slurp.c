@@ -1,5 +1,5 @@
 /* Whole files into memory. */
-#include "slurp.h"
+#include "common/slurp.h"
 
 #include <errno.h>
 #include <stdlib.h>

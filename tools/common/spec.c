@@ -1,5 +1,5 @@
 /* Parsing of "NAME:k=v,k=v" specifications. */
-#include "spec.h"
+#include "common/spec.h"
 
 #include <stdio.h>
 #include <string.h>

@@ -1,0 +1,145 @@
+/* The generic sampler object: registry look-up, parameter checks, dispatch. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/sampler_impl.h"
+
+const char *smp_strerror(int status)
+{
+    switch (status) {
+    case SMP_OK: return "success";
+    case SMP_EINVAL: return "invalid argument";
+    case SMP_ENOMEM: return "out of memory";
+    case SMP_ENOTSUP: return "not supported by this sampler";
+    case SMP_ERANGE: return "beyond the sampler's limits";
+    case SMP_EFULL: return "could not place all points";
+    default: return "unknown error";
+    }
+}
+
+static const char *const scramble_names[SMP_SCRAMBLE_COUNT] = {
+    "none", "shift", "xor", "owen", "fastowen"
+};
+
+const char *smp_scramble_name(enum smp_scramble s)
+{
+    return (unsigned)s < SMP_SCRAMBLE_COUNT ? scramble_names[s] : NULL;
+}
+
+int smp_scramble_from_name(const char *name)
+{
+    for (int s = 0; s < SMP_SCRAMBLE_COUNT; s++)
+        if (strcmp(name, scramble_names[s]) == 0)
+            return s;
+    return -1;
+}
+
+void smp_params_default(struct smp_params *p)
+{
+    memset(p, 0, sizeof *p);
+    p->dims = 2;
+    p->n = 1024;
+    p->seed = 1;
+    p->scramble = SMP_SCRAMBLE_NONE;
+    p->jitter = 1.0;
+}
+
+size_t smp_sampler_list_count(void)
+{
+    return smp_family_count;
+}
+
+const struct smp_sampler_info *smp_sampler_list_at(size_t k)
+{
+    return k < smp_family_count ? &smp_families[k]->info : NULL;
+}
+
+static const struct smp_family *find_family(const char *name)
+{
+    for (size_t k = 0; k < smp_family_count; k++) {
+        const struct smp_sampler_info *in = &smp_families[k]->info;
+        if (strcmp(in->name, name) == 0 || (in->alias && strcmp(in->alias, name) == 0))
+            return smp_families[k];
+    }
+    return NULL;
+}
+
+const struct smp_sampler_info *smp_sampler_find(const char *name)
+{
+    const struct smp_family *f = find_family(name);
+    return f ? &f->info : NULL;
+}
+
+int smp_sampler_create(const char *name, const struct smp_params *p, smp_sampler **out)
+{
+    *out = NULL;
+    const struct smp_family *f = find_family(name);
+    if (!f || !p || p->dims == 0)
+        return SMP_EINVAL;
+    if (p->dims > f->info.max_dims)
+        return SMP_ERANGE;
+    if ((unsigned)p->scramble >= SMP_SCRAMBLE_COUNT)
+        return SMP_EINVAL;
+    if (!(f->info.scrambles & SMP_SCRAMBLE_BIT(p->scramble)))
+        return SMP_ENOTSUP;
+    if (f->info.needs_n && (p->n == 0 || p->n > f->info.max_n))
+        return p->n == 0 ? SMP_EINVAL : SMP_ERANGE;
+    if (!(p->jitter >= 0.0 && p->jitter <= 1.0))
+        return SMP_EINVAL;
+    smp_sampler *s = calloc(1, sizeof *s);
+    if (!s)
+        return SMP_ENOMEM;
+    s->family = f;
+    s->params = *p;
+    s->count = f->info.needs_n ? p->n : f->info.max_n;
+    int rc = f->init ? f->init(s) : SMP_OK;
+    if (rc != SMP_OK && rc != SMP_EFULL) {
+        smp_sampler_free(s);
+        return rc;
+    }
+    *out = s;
+    return rc;
+}
+
+void smp_sampler_free(smp_sampler *s)
+{
+    if (!s)
+        return;
+    if (s->family->fini)
+        s->family->fini(s);
+    else
+        free(s->state);
+    free(s);
+}
+
+const struct smp_sampler_info *smp_sampler_get_info(const smp_sampler *s)
+{
+    return &s->family->info;
+}
+
+uint64_t smp_sampler_count(const smp_sampler *s)
+{
+    return s->count;
+}
+
+double smp_sampler_value(const smp_sampler *s, uint64_t i, unsigned dim)
+{
+    return s->family->value(s, i, dim);
+}
+
+int smp_sampler_fill(const smp_sampler *s, uint64_t start, uint64_t count, double *out)
+{
+    if (count == 0)
+        return SMP_OK;
+    if (start >= s->count || count > s->count - start)
+        return SMP_ERANGE;
+    if (s->family->fill) {
+        s->family->fill(s, start, count, out);
+        return SMP_OK;
+    }
+    unsigned d = s->params.dims;
+    for (uint64_t k = 0; k < count; k++)
+        for (unsigned j = 0; j < d; j++)
+            out[k * d + j] = s->family->value(s, start + k, j);
+    return SMP_OK;
+}

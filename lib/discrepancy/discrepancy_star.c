@@ -1,0 +1,392 @@
+/* The exact star discrepancy D*_N = sup over anchored boxes of |volume -
+ * fraction of points inside|, with both open boxes [0,q) (where the volume
+ * exceeds the count) and closed boxes [0,q] (where the count exceeds it).
+ *
+ * d = 1: after sorting, max_i max(i/N - x_(i), x_(i) - (i-1)/N) (Niederreiter
+ * 1992, Thm. 2.6).  d = 2: the Dobkin-Eppstein sweep over x: for every upper
+ * corner a in x, max over b of (a b - C(a, b)/N) is a maximum of lines in a,
+ * one per critical b, whose intercepts change by a range update each time
+ * the sweep passes a point: a kinetic segment tree (de Berg et al.'s
+ * "kinetic heap" on a segment tree, Dobkin, Eppstein and Mitchell 1996's
+ * 2-D step) answers it in O(N log^2 N).  d >= 3: Dobkin, Eppstein and
+ * Mitchell's cells over the first d - 1 axes with a sweep of the last
+ * (discrepancy_star_dem.c), seeded with a threshold-accepting lower bound so
+ * that branch and bound drops more cells.  (Past 2^32 points, d >= 3 falls
+ * back on sweeping the last coordinate over the 2-D solver, O(N^(d-1)
+ * log^2 N).) */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sampling.h"
+#include "discrepancy/star_grid.h"
+
+/* ---- Kinetic segment tree: max over lines k_j t + b_j, t increasing ------ */
+struct kst {
+    size_t m;
+    double t;
+    double *k, *b, *lazy, *melt;   /* best line of a node, pending shift, next change */
+};
+
+static void kst_pull(struct kst *s, size_t v)
+{
+    size_t l = 2 * v, r = 2 * v + 1;
+    double vl = s->k[l] * s->t + s->b[l], vr = s->k[r] * s->t + s->b[r];
+    int left = vl > vr || (vl == vr && s->k[l] >= s->k[r]);
+    size_t win = left ? l : r, lose = left ? r : l;
+    double melt = s->melt[l] < s->melt[r] ? s->melt[l] : s->melt[r];
+    if (s->k[lose] > s->k[win]) {   /* the loser overtakes at this time */
+        double tx = (s->b[win] - s->b[lose]) / (s->k[lose] - s->k[win]);
+        if (tx < melt)
+            melt = tx;
+    }
+    s->k[v] = s->k[win];
+    s->b[v] = s->b[win];
+    s->melt[v] = melt;
+}
+
+static void kst_shift(struct kst *s, size_t v, double delta)
+{
+    s->b[v] += delta;
+    s->lazy[v] += delta;
+}
+
+static void kst_push(struct kst *s, size_t v)
+{
+    if (s->lazy[v] != 0) {
+        kst_shift(s, 2 * v, s->lazy[v]);
+        kst_shift(s, 2 * v + 1, s->lazy[v]);
+        s->lazy[v] = 0;
+    }
+}
+
+static void kst_build(struct kst *s, size_t v, size_t lo, size_t hi, const double *slope)
+{
+    s->lazy[v] = 0;
+    if (lo == hi) {
+        s->k[v] = slope[lo];
+        s->b[v] = 0;
+        s->melt[v] = INFINITY;
+        return;
+    }
+    size_t mid = lo + (hi - lo) / 2;
+    kst_build(s, 2 * v, lo, mid, slope);
+    kst_build(s, 2 * v + 1, mid + 1, hi, slope);
+    kst_pull(s, v);
+}
+
+/* Brings every node whose best line changed by time s->t up to date. */
+static void kst_heaten(struct kst *s, size_t v, size_t lo, size_t hi)
+{
+    if (lo == hi || s->melt[v] > s->t)
+        return;
+    kst_push(s, v);
+    size_t mid = lo + (hi - lo) / 2;
+    kst_heaten(s, 2 * v, lo, mid);
+    kst_heaten(s, 2 * v + 1, mid + 1, hi);
+    kst_pull(s, v);
+}
+
+/* Adds delta to the intercepts of lines [l, r]. */
+static void kst_add(struct kst *s, size_t v, size_t lo, size_t hi, size_t l, size_t r, double delta)
+{
+    if (r < lo || hi < l)
+        return;
+    if (l <= lo && hi <= r) {
+        kst_shift(s, v, delta);
+        return;
+    }
+    kst_push(s, v);
+    size_t mid = lo + (hi - lo) / 2;
+    kst_add(s, 2 * v, lo, mid, l, r, delta);
+    kst_add(s, 2 * v + 1, mid + 1, hi, l, r, delta);
+    kst_pull(s, v);
+}
+
+static double kst_max_at(struct kst *s, double t)
+{
+    s->t = t;
+    kst_heaten(s, 1, 0, s->m - 1);
+    return s->k[1] * t + s->b[1];
+}
+
+/* ---- The weighted 2-D problem ------------------------------------------- */
+/* Scratch for one 2-D solve of up to cap points. */
+struct star2 {
+    size_t cap;
+    double *bvals, *slope;
+    size_t *order;
+    struct kst tree;
+};
+
+static int star2_init(struct star2 *w, size_t cap)
+{
+    size_t nodes = 4 * (cap + 1) + 4;
+    w->cap = cap;
+    w->bvals = malloc((cap + 1) * sizeof *w->bvals);
+    w->slope = malloc((cap + 1) * sizeof *w->slope);
+    w->order = malloc(cap * sizeof *w->order);
+    w->tree.k = malloc(4 * nodes * sizeof(double));
+    if (!w->bvals || !w->slope || !w->order || !w->tree.k)
+        return SMP_ENOMEM;
+    w->tree.b = w->tree.k + nodes;
+    w->tree.lazy = w->tree.b + nodes;
+    w->tree.melt = w->tree.lazy + nodes;
+    return SMP_OK;
+}
+
+static void star2_free(struct star2 *w)
+{
+    free(w->bvals);
+    free(w->slope);
+    free(w->order);
+    free(w->tree.k);
+}
+
+static int cmp_double(const void *pa, const void *pb)
+{
+    double a = *(const double *)pa, b = *(const double *)pb;
+    return (a > b) - (a < b);
+}
+
+/* Sorted distinct second coordinates (plus 1 for open boxes); returns count. */
+static size_t critical_b(struct star2 *w, const double *p, size_t m, unsigned stride, int open)
+{
+    for (size_t i = 0; i < m; i++)
+        w->bvals[i] = p[i * stride + 1];
+    size_t cnt = m;
+    if (open)
+        w->bvals[cnt++] = 1.0;
+    qsort(w->bvals, cnt, sizeof *w->bvals, cmp_double);
+    size_t u = 0;
+    for (size_t i = 0; i < cnt; i++)
+        if (u == 0 || w->bvals[i] != w->bvals[u - 1])
+            w->bvals[u++] = w->bvals[i];
+    return u;
+}
+
+/* First index j with bvals[j] > y (strict) or >= y. */
+static size_t first_above(const double *bv, size_t nb, double y, int strict)
+{
+    size_t lo = 0, hi = nb;
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (strict ? bv[mid] > y : bv[mid] >= y)
+            hi = mid;
+        else
+            lo = mid + 1;
+    }
+    return lo;
+}
+
+/* The m points p (stride doubles apart; coordinates 0 and 1 used), sorted by
+ * coordinate 0.  open: max over a, b of w a b - #{x < a, y < b}/N;
+ * closed: max of #{x <= a, y <= b}/N - w a b.  The lines are kept N times
+ * larger, N w b t -+ count, so that the intercepts are exact integer counts:
+ * adding 1/N a point instead rounded at every step, up to N ulps (two
+ * points, both at the origin, and 21 copies gave D* = 1 + 2^-51). */
+static double star2_solve(struct star2 *s, const double *p, size_t m, unsigned stride,
+                          double w, double n, int open)
+{
+    if (m == 0)
+        return open ? w : 0.0;
+    size_t nb = critical_b(s, p, m, stride, open);
+    for (size_t j = 0; j < nb; j++)
+        s->slope[j] = (open ? w : -w) * s->bvals[j] * n;
+    s->tree.m = nb;
+    s->tree.t = 0;
+    kst_build(&s->tree, 1, 0, nb - 1, s->slope);
+    double best = 0;
+    for (size_t i = 0; i < m;) {
+        double a = p[i * stride];
+        if (open) {
+            double v = kst_max_at(&s->tree, a);
+            best = v > best ? v : best;
+        } else {
+            s->tree.t = a;
+            kst_heaten(&s->tree, 1, 0, nb - 1);
+        }
+        for (; i < m && p[i * stride] == a; i++) {
+            size_t j = first_above(s->bvals, nb, p[i * stride + 1], open);
+            if (j < nb)
+                kst_add(&s->tree, 1, 0, nb - 1, j, nb - 1, open ? -1.0 : 1.0);
+        }
+        if (!open) {
+            double v = kst_max_at(&s->tree, a);
+            best = v > best ? v : best;
+        }
+    }
+    if (open && p[(m - 1) * stride] < 1.0) {
+        double v = kst_max_at(&s->tree, 1.0);
+        best = v > best ? v : best;
+    }
+    return best / n;
+}
+
+/* ---- Sorting points by one coordinate ------------------------------------ */
+struct keyed { double key; size_t index; };
+
+static int by_key(const void *pa, const void *pb)
+{
+    const struct keyed *a = pa, *b = pb;
+    if (a->key != b->key)
+        return a->key < b->key ? -1 : 1;
+    return (a->index > b->index) - (a->index < b->index);
+}
+
+/* dst = the m points of src (stride doubles each) in increasing coordinate c. */
+static void sort_points(const double *src, size_t m, unsigned stride, unsigned c, double *dst,
+                        struct keyed *tmp)
+{
+    for (size_t i = 0; i < m; i++)
+        tmp[i] = (struct keyed){src[i * stride + c], i};
+    qsort(tmp, m, sizeof *tmp, by_key);
+    for (size_t i = 0; i < m; i++)
+        memcpy(dst + i * stride, src + tmp[i].index * stride, stride * sizeof *dst);
+}
+
+/* ---- d >= 2: sweep the last coordinate, recurse -------------------------- */
+struct star_ctx {
+    unsigned d;
+    double n, inv_n;
+    double *level;          /* d levels of n * d doubles: the sorted points of each */
+    struct keyed *keys;
+    struct star2 two;
+    const struct smp_progress *progress;
+    double done;            /* fraction of the top-level sweep finished */
+    int stopped;
+};
+
+/* Max over boxes of the m points p (first dc coordinates free, the others
+ * fixed with volume w) of the open or closed local discrepancy. */
+static double star_rec(struct star_ctx *c, const double *p, size_t m, unsigned dc, double w,
+                       int open, double best)
+{
+    double *q = c->level + (size_t)(dc - 1) * (c->two.cap * c->d);
+    if (dc == 2) {
+        sort_points(p, m, c->d, 0, q, c->keys);
+        return star2_solve(&c->two, q, m, c->d, w, c->n, open);
+    }
+    sort_points(p, m, c->d, dc - 1, q, c->keys);
+    for (size_t i = 0; i <= m && !c->stopped;) {
+        double v = i < m ? q[i * c->d + dc - 1] : 1.0;
+        size_t e = i;
+        while (e < m && q[e * c->d + dc - 1] == v)
+            e++;
+        /* open: points strictly below v, volume at most w v; closed: points up
+         * to v, count at most e / N.  Skip what cannot beat the best. */
+        if (open && w * v > best)
+            best = fmax(best, star_rec(c, q, i, dc - 1, w * v, 1, best));
+        if (!open && i < m && e * c->inv_n > best)
+            best = fmax(best, star_rec(c, q, e, dc - 1, w * v, 0, best));
+        if (i == m || v == 1.0)
+            break;
+        i = e;
+        if (dc == c->d)
+            c->done = (open ? 0.0 : 0.5) + 0.5 * (double)i / (double)m;
+        /* Asked at every level, so that a time limit is kept even when one
+         * subproblem is large. */
+        if (c->progress && c->progress->report && c->progress->report(c->progress->ctx, c->done))
+            c->stopped = 1;
+    }
+    return best;
+}
+
+static double star_1d(double *x, size_t n)
+{
+    qsort(x, n, sizeof *x, cmp_double);
+    double best = 0;
+    for (size_t i = 0; i < n; i++) {
+        double above = (double)(i + 1) / (double)n - x[i];   /* closed [0, x_i] */
+        double below = x[i] - (double)i / (double)n;         /* open [0, x_i) */
+        best = fmax(best, fmax(above, below));
+    }
+    return best;
+}
+
+/* Predicted seconds, t_ref (N / n_ref)^a, fitted to the scrambled Sobol'
+ * times of `make bench FULL=1` of 2026-12-14 (bench/results/star.md: one
+ * core of an idle 2-core AMD EPYC, the slower of the two kinds of set):
+ * t_ref at the largest N that finished within 10 s; a from the last two
+ * sizes that did (d = 3..6), rounded up by about 0.5 at d = 5 (the growth
+ * steepens with N); at d = 7 and 8, where only N = 100 finished, a between
+ * that lower bound (300 stopped) and DEM's 1 + d/2.  d = 2 from the
+ * 2^16..2^20 times of discrep.md. */
+double smp_star_cost(size_t n, unsigned d)
+{
+    static const double t_ref[] = {0, 0, 0, 3.85, 8.55, 1.69, 9.72, 0.43, 1.13};
+    static const double n_ref[] = {0, 0, 0, 3000, 1000, 300, 300, 100, 100};
+    static const double a[] = {0, 0, 0, 2.25, 3.2, 2.8, 3.3, 4.0, 4.5};
+    double nn = (double)n + 2, lg = log2(nn);
+    if (d <= 1)
+        return 1e-8 * nn * lg;
+    if (d == 2)
+        return 2.5e-8 * nn * lg * lg;
+    if (d <= 8)
+        return t_ref[d] * pow(nn / n_ref[d], a[d]);
+    return t_ref[8] * pow(10.0, d - 8.0) * pow(nn / 100.0, 1.0 + d / 2.0);
+}
+
+/* Threshold-accepting steps for the seed (measured: 20000 beat 2000 by a
+ * third at d = 5..8, N = 100..300, and 10^5 gained nothing more; at d <= 4
+ * the search is short and 2000 do), fewer for large sets so that the seed
+ * stays near a tenth of a second. */
+static uint64_t seed_steps(size_t n, unsigned d)
+{
+    double steps = 2e7 / ((double)n * d), most = d >= 5 ? 20000 : 2000;
+    return steps > most ? (uint64_t)most : steps < 500 ? 500 : (uint64_t)steps;
+}
+
+static int star_by_cells(const double *x, size_t n, unsigned d,
+                         const struct smp_progress *progress, double *value)
+{
+    struct smp_star_grid_store s;
+    int rc = smp_star_grid_build(&s, x, n, d), stopped = 0;
+    double open = 0, closed = 0;
+    const struct smp_star_grid grid = s.grid;
+    /* A good corner found up front lets the decomposition drop more cells. */
+    double lower = 0;
+    if (rc == SMP_OK && d <= 255)
+        rc = smp_star_lower(x, n, d, seed_steps(n, d), 1, &lower);
+    for (int pass = 1; pass >= 0 && rc == SMP_OK && !stopped; pass--) {
+        double *out = pass ? &open : &closed, seen = pass ? lower : open;
+        rc = smp_star_dem(n, d, pass, seen, &grid, progress, out, &stopped);
+    }
+    smp_star_grid_free(&s);
+    if (rc == SMP_OK && stopped)
+        rc = SMP_ERANGE;
+    *value = fmax(open, closed);
+    return rc;
+}
+
+int smp_star_discrepancy(const double *x, size_t n, unsigned d,
+                         const struct smp_progress *progress, double *value)
+{
+    if (!x || n == 0 || d == 0 || !value)
+        return SMP_EINVAL;
+    if (d == 1) {
+        double *s = malloc(n * sizeof *s);
+        if (!s)
+            return SMP_ENOMEM;
+        memcpy(s, x, n * sizeof *s);
+        *value = star_1d(s, n);
+        free(s);
+        return SMP_OK;
+    }
+    if (d >= 3 && d <= 65 && n < UINT32_MAX)
+        return star_by_cells(x, n, d, progress, value);
+    struct star_ctx c = {.d = d, .n = (double)n, .inv_n = 1.0 / (double)n, .progress = progress};
+    c.level = malloc((size_t)d * n * d * sizeof *c.level);
+    c.keys = malloc(n * sizeof *c.keys);
+    int rc = c.level && c.keys ? star2_init(&c.two, n) : SMP_ENOMEM;
+    if (rc == SMP_OK) {
+        double open = star_rec(&c, x, n, d, 1.0, 1, 0.0);
+        double closed = star_rec(&c, x, n, d, 1.0, 0, 0.0);
+        *value = fmax(open, closed);
+        rc = c.stopped ? SMP_ERANGE : SMP_OK;
+    }
+    star2_free(&c.two);
+    free(c.level);
+    free(c.keys);
+    return rc;
+}

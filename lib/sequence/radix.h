@@ -1,0 +1,99 @@
+/* Internal: how a radical inverse in base b is summed, shared by the pure
+ * functions (lib/sequence/radical_inverse.c) and the Halton family's odometer.
+ *
+ * The D digit positions (D = smp_radical_inverse_digits(b)) split in a head,
+ * positions 1 .. J with b^J <= 2^53, and a tail, positions J+1 .. D.  Both
+ * are summed as exact integers, head = sum d_k b^(J-k) < 2^53 and
+ * tail = sum d_k b^(D-k) < b^(D-J) <= b^2 2^11.  The value is head / b^J,
+ * one correctly rounded division, when the tail is zero (every unscrambled
+ * index below b^J, i.e. below 2^53 in base 2); otherwise an approximate
+ * quotient plus (remainder + tail / b^(D-J)) / b^J, the remainder found
+ * (almost always exactly) by a two-product: one final rounding, within half
+ * an ulp and a tiny fraction more of the exact D-digit sum. */
+#ifndef SMP_RADIX_H
+#define SMP_RADIX_H
+
+#include <stdint.h>
+
+#include "sampling.h"
+
+#define SMP_RADIX_MAX_DIGITS 64
+
+struct smp_radix {
+    unsigned base;
+    unsigned digits;            /* D */
+    unsigned head;              /* J */
+    double head_scale;          /* b^J */
+    double tail_scale;          /* b^(D-J) */
+    double hs_hi, hs_lo;        /* b^J split in two 26-bit halves (Veltkamp) */
+    double inv_head_scale, inv_tail_scale;
+    uint64_t weight[SMP_RADIX_MAX_DIGITS]; /* weight of position k at [k-1] */
+    /* digits by reciprocal multiplication in chunks below 2^31 (Granlund and
+     * Montgomery 1994): chunk = b^chunk_digits, q = (a * recip) >> recip_shift */
+    unsigned chunk_digits, recip_shift;
+    uint64_t chunk, recip;
+};
+
+/* base in 2 .. 65535. */
+void smp_radix_init(struct smp_radix *r, unsigned base);
+
+/* head - q b^J for q close to head / b^J: Dekker's two-product (Veltkamp
+ * splits; b^J's split once in hs_hi, hs_lo) gives q b^J = p + err exactly
+ * with no fma, and head - p is exact (Sterbenz), so only the last
+ * subtraction rounds, if at all.  The same on every IEEE platform (C11
+ * mode: no contraction). */
+static inline double smp_radix_remainder(double head, double q, double hs, double hs_hi,
+                                         double hs_lo)
+{
+    double c = 134217729.0 * q, q_hi = c - (c - q), q_lo = q - q_hi;
+    double p = q * hs;
+    double err = ((q_hi * hs_hi - p) + q_hi * hs_lo + q_lo * hs_hi) + q_lo * hs_lo;
+    return (head - p) - err;
+}
+
+/* The value from the two sums (see above); scalars so loops keep them in
+ * registers.  With a tail, q = head / b^J by the reciprocal, corrected by
+ * (remainder + tail / b^(D-J)) / b^J: the correction's own rounding is far
+ * below q's ulp. */
+static inline double smp_radix_value_of(const struct smp_radix *r, uint64_t head, uint64_t tail)
+{
+    double h = (double)(int64_t)head;   /* exact: head < 2^53 */
+    double q;
+    if (!tail) {
+        q = h / r->head_scale;
+    } else {
+        q = h * r->inv_head_scale;
+        double rem = smp_radix_remainder(h, q, r->head_scale, r->hs_hi, r->hs_lo);
+        q += (rem + (double)(int64_t)tail * r->inv_tail_scale) * r->inv_head_scale;
+    }
+    return q < SMP_ONE_MINUS_EPSILON ? q : SMP_ONE_MINUS_EPSILON;
+}
+
+static inline double smp_radix_value(const struct smp_radix *r, uint64_t head, uint64_t tail)
+{
+    return smp_radix_value_of(r, head, tail);
+}
+
+/* Adds digit value d at position k (1-based) to the head or tail sums. */
+static inline void smp_radix_add(const struct smp_radix *r, unsigned k, uint64_t d,
+                                 uint64_t *head, uint64_t *tail)
+{
+    if (k <= r->head)
+        *head += d * r->weight[k - 1];
+    else
+        *tail += d * r->weight[k - 1];
+}
+
+/* The D digits of i, least significant first (d[k-1] is digit k of Phi). */
+void smp_radix_digits(const struct smp_radix *r, uint64_t i, unsigned *d);
+
+/* The variants of lib/sequence/radical_inverse.c on a prepared radix. */
+double smp_radix_plain(const struct smp_radix *r, uint64_t i);
+double smp_radix_permuted(const struct smp_radix *r, uint64_t i, const uint16_t *perm);
+double smp_radix_folded(const struct smp_radix *r, uint64_t i);
+double smp_radix_owen(const struct smp_radix *r, uint64_t i, uint64_t seed);
+
+/* A keyed bijection of 0 .. base-1 (Owen scrambling in base b). */
+unsigned smp_hashed_digit_permute(unsigned d, unsigned base, uint64_t key);
+
+#endif

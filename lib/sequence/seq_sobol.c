@@ -1,0 +1,545 @@
+/* The Sobol' sampler and the (0,2)-sequence sampler built on it.  Matrices
+ * are built at creation for the dimensions asked only; every randomization is
+ * a base-2 digital one applied to the 64-bit fraction, so the value is its top
+ * 53 bits (exact) and scrambled 2^m-point nets stay nets. */
+#include <stdbool.h>
+#include <stdlib.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+/* An AVX2 conversion, chosen at run time (GCC and Clang on x86-64; build
+ * with -DSMP_NO_AVX2 to leave it out and exercise the SSE2 one). */
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(SMP_NO_AVX2)
+#include <immintrin.h>
+#define SOBOL_AVX2_PATH 1
+#endif
+
+#include "core/hash.h"
+#include "sequence/owen.h"
+#include "core/sampler_impl.h"
+
+struct sobol_dim {
+    uint64_t col[SMP_SOBOL_COLUMNS];
+    uint64_t step[SMP_SOBOL_COLUMNS]; /* col[0] ^ .. ^ col[k]: from i to i+1 */
+    uint64_t rstep[SMP_SOBOL_COLUMNS];/* the same bit-reversed, for fastowen */
+    uint64_t key;                     /* shift, xor mask, or scramble seed */
+    uint64_t mul;                     /* fastowen's odd multiplier */
+    uint64_t *owen_top;               /* scrambled values of the top L bits, by slot */
+};
+
+struct sobol_state {
+    unsigned dims, owen_levels;
+    enum smp_scramble scramble;
+    struct sobol_dim d[];
+};
+
+/* Owen-scrambled values of every value whose set bits lie in its top L bits are
+ * cached per dimension: 2^L words (a cache of smp_owen_scramble64: the same
+ * bits).  L <= 17 within 2 MiB in all; when p.n asks for more than 2^21
+ * points, up to L = 20 while the cache stays within 16 MiB in all and
+ * 1/16 of the n * dims doubles asked for (each level more saves half a
+ * hash a point at or beyond 2^L). */
+static unsigned owen_levels_for(unsigned dims, uint64_t n)
+{
+    /* p.n, when given, says how many points to expect: 2^L >= n suffices
+     * (a smaller table stays in a nearer cache) */
+    unsigned levels = 17;
+    while (n && levels > 1 && (UINT64_C(1) << (levels - 1)) >= n)
+        levels--;
+    while (levels > 0 && (uint64_t)dims << (levels + 3) > (UINT64_C(2) << 20))
+        levels--;
+    while (n > (UINT64_C(1) << 21) && levels < 20 && (UINT64_C(1) << (levels + 1)) <= n / 16 &&
+           (uint64_t)dims << (levels + 4) <= (UINT64_C(16) << 20))
+        levels++;
+    return levels;
+}
+
+/*
+ * The cache is indexed by the top L bits of a value mirrored (the low L bits
+ * of the reversed value): consecutive Sobol' indices vary the top bits of
+ * the value first, so an aligned run of 2^k points reads 2^k adjacent
+ * entries instead of one per cache line (the batch keeps the reversed
+ * value as well, so the slot costs one XOR a point).
+ */
+static inline size_t owen_slot(uint64_t x, unsigned levels)
+{
+    return (size_t)(smp_reverse64_inline(x) & ((UINT64_C(1) << levels) - 1));
+}
+
+/* Entry s is the scrambled value v ^ flips(v) of v = the slot mirrored, so
+ * that a point below 2^L is one look-up.  Slot s > 0 is the slot of its
+ * highest set bit cleared, that is, v without its last set bit b, with one
+ * more run after b: one hash an entry (smp_owen_flips64 takes popcount + 1). */
+static int build_owen_top(struct sobol_dim *sd, unsigned levels)
+{
+    size_t n = (size_t)1 << levels;
+    uint64_t *top = sd->owen_top = malloc(n * sizeof *sd->owen_top);
+    if (!top)
+        return SMP_ENOMEM;
+    top[0] = smp_owen_flips64(0, sd->key, 0);
+    for (size_t s = 1; s < n; s++) {
+        unsigned hb = smp_top_bit64(s), b = 63 - hb, len = hb + 1;
+        uint64_t v = smp_reverse64_inline(s), below = (UINT64_C(1) << b) - 1;
+        uint64_t q = (v >> (64 - len)) | (UINT64_C(1) << len);
+        uint64_t parent = top[s ^ ((size_t)1 << hb)] ^ (v ^ (UINT64_C(1) << b));
+        top[s] = ((parent & ~below) | (smp_owen_coins(q ^ sd->key) & below)) ^ v;
+    }
+    return SMP_OK;
+}
+
+static int build_dim(struct sobol_state *st, unsigned j, unsigned sobol_dim, uint64_t seed)
+{
+    struct sobol_dim *sd = &st->d[j];
+    smp_sobol_matrix(sobol_dim, sd->col);
+    uint64_t acc = 0;
+    for (unsigned k = 0; k < SMP_SOBOL_COLUMNS; k++) {
+        sd->step[k] = acc ^= sd->col[k];
+        sd->rstep[k] = smp_reverse_bits64(acc);
+    }
+    sd->key = smp_hash3(seed, j, 0x736f626f6cu);
+    sd->mul = smp_mix64(sd->key) | 1u;
+    if (st->scramble != SMP_SCRAMBLE_OWEN)
+        return SMP_OK;
+    sd->key = smp_owen_key64(sd->key);   /* as smp_owen_scramble64(x, key) */
+    return st->owen_levels > 0 ? build_owen_top(sd, st->owen_levels) : SMP_OK;
+}
+
+static void sobol_free_state(struct sobol_state *st)
+{
+    if (!st)
+        return;
+    for (unsigned j = 0; j < st->dims; j++)
+        free(st->d[j].owen_top);
+    free(st);
+}
+
+/* dim_of(j): the Sobol' dimension behind output dimension j. */
+static int sobol_state_new(smp_sampler *s, unsigned count, unsigned (*dim_of)(unsigned))
+{
+    struct sobol_state *st = calloc(1, sizeof *st + (size_t)count * sizeof st->d[0]);
+    if (!st)
+        return SMP_ENOMEM;
+    st->dims = count;
+    st->scramble = s->params.scramble;
+    st->owen_levels = owen_levels_for(count, s->params.n);
+    s->state = st;
+    for (unsigned j = 0; j < count; j++) {
+        int rc = build_dim(st, j, dim_of(j), s->params.seed);
+        if (rc != SMP_OK)
+            return rc;
+    }
+    return SMP_OK;
+}
+
+/* The cached flips; below the top L bits, the cached run ends at the first
+ * set bit and the runs after it are hashed. */
+static inline uint64_t owen_cached(const struct sobol_dim *sd, unsigned levels, uint64_t x)
+{
+    if (levels == 0)
+        return x ^ smp_owen_flips64(x, sd->key, 0);
+    uint64_t flips = sd->owen_top[owen_slot(x, levels)] ^ (x & ~(~UINT64_C(0) >> levels));
+    uint64_t rest = x & (~UINT64_C(0) >> levels);
+    if (rest) {
+        unsigned b = smp_top_bit64(rest);
+        flips = (flips & ~((UINT64_C(1) << b) - 1)) | smp_owen_flips64(x, sd->key, 64 - b);
+    }
+    return x ^ flips;
+}
+
+static inline uint64_t scramble_bits(const struct sobol_state *st, const struct sobol_dim *sd,
+                                     uint64_t x)
+{
+    switch (st->scramble) {
+    case SMP_SCRAMBLE_SHIFT: return x + sd->key;   /* Cranley-Patterson mod 1 */
+    case SMP_SCRAMBLE_XOR: return x ^ sd->key;     /* random digital shift */
+    case SMP_SCRAMBLE_OWEN: return owen_cached(sd, st->owen_levels, x);
+    case SMP_SCRAMBLE_FASTOWEN:
+        return smp_reverse_bits64(smp_fastowen_reversed64(smp_reverse_bits64(x), sd->key, sd->mul));
+    default: return x;
+    }
+}
+
+static unsigned identity_dim(unsigned j)
+{
+    return j;
+}
+
+static int sobol_init(smp_sampler *s)
+{
+    return sobol_state_new(s, s->params.dims, identity_dim);
+}
+
+static double sobol_value(const smp_sampler *s, uint64_t i, unsigned dim)
+{
+    const struct sobol_state *st = s->state;
+    if (dim >= st->dims)
+        return 0.0;
+    const struct sobol_dim *sd = &st->d[dim];
+    return smp_bits_to_unit_inline(scramble_bits(st, sd, smp_sobol_bits(sd->col, i)));
+}
+
+/* Consecutive indices: i -> i+1 flips bits 0 .. ctz(i+1), one XOR a point;
+ * one loop per scramble so the branch leaves the loop. */
+static inline void fill_dim(const struct sobol_state *st, const struct sobol_dim *sd,
+                            enum smp_scramble sc, uint64_t i, uint64_t count, double *o)
+{
+    uint64_t x = smp_sobol_bits(sd->col, i);
+    for (uint64_t n = 0; n < count; n++, o += st->dims) {
+        uint64_t y = sc == SMP_SCRAMBLE_SHIFT ? x + sd->key
+                   : sc == SMP_SCRAMBLE_XOR ? x ^ sd->key
+                   : sc == SMP_SCRAMBLE_OWEN ? owen_cached(sd, st->owen_levels, x) : x;
+        *o = smp_bits_to_unit_inline(y);
+        if (++i)
+            x ^= sd->step[smp_low_bit64(i)];
+    }
+}
+
+/* Points in chunks, every dimension of a chunk while it is in cache. */
+enum { FILL_CHUNK = 512 };
+
+#if defined(__SSE2__)
+/* Two 64-bit lanes mirrored: word order by shuffles, then bytes, nibbles,
+ * pairs and bits by masked shifts (SSE2 has no byte shuffle). */
+static inline __m128i mirror2(__m128i v)
+{
+    const __m128i m4 = _mm_set1_epi8(0x0f), m2 = _mm_set1_epi8(0x33), m1 = _mm_set1_epi8(0x55);
+    v = _mm_shufflehi_epi16(_mm_shufflelo_epi16(v, _MM_SHUFFLE(0, 1, 2, 3)), _MM_SHUFFLE(0, 1, 2, 3));
+    v = _mm_or_si128(_mm_slli_epi16(v, 8), _mm_srli_epi16(v, 8));
+    v = _mm_or_si128(_mm_and_si128(_mm_srli_epi16(v, 4), m4), _mm_slli_epi16(_mm_and_si128(v, m4), 4));
+    v = _mm_or_si128(_mm_and_si128(_mm_srli_epi16(v, 2), m2), _mm_slli_epi16(_mm_and_si128(v, m2), 2));
+    return _mm_or_si128(_mm_and_si128(_mm_srli_epi16(v, 1), m1), _mm_slli_epi16(_mm_and_si128(v, m1), 1));
+}
+
+/* smp_bits_to_unit_inline on two lanes, exact: the top 53 bits split into
+ * 21 + 32, each made a double by the 2^52 exponent trick, then summed (the
+ * sum has 53 bits: one exact result, the same as the scalar conversion). */
+static inline __m128d units2(__m128i v)
+{
+    const __m128i exp52 = _mm_set1_epi64x(0x4330000000000000);
+    const __m128d two52 = _mm_set1_pd(0x1p52);
+    __m128i q = _mm_srli_epi64(v, 11);
+    __m128i hi = _mm_or_si128(_mm_srli_epi64(q, 32), exp52);
+    __m128i lo = _mm_or_si128(_mm_srli_epi64(_mm_slli_epi64(q, 32), 32), exp52);
+    __m128d dhi = _mm_sub_pd(_mm_castsi128_pd(hi), two52);
+    __m128d dlo = _mm_sub_pd(_mm_castsi128_pd(lo), two52);
+    return _mm_add_pd(_mm_mul_pd(dhi, _mm_set1_pd(0x1p-21)), _mm_mul_pd(dlo, _mm_set1_pd(0x1p-53)));
+}
+#endif
+
+#if defined(SOBOL_AVX2_PATH)
+
+/* Four lanes with AVX2, chosen at run time: bits mirrored within each byte
+ * by two nibble look-ups, bytes by one shuffle; then units2's conversion. */
+__attribute__((target("avx2")))
+static void units_from_bits_avx2(const uint64_t *y, uint64_t count, bool mirror, double *o,
+                                 unsigned stride)
+{
+    const __m256i nib = _mm256_set1_epi8(0x0f);
+    const __m256i rev_lo = _mm256_setr_epi8(0x0, 0x8, 0x4, 0xc, 0x2, 0xa, 0x6, 0xe,
+                                            0x1, 0x9, 0x5, 0xd, 0x3, 0xb, 0x7, 0xf,
+                                            0x0, 0x8, 0x4, 0xc, 0x2, 0xa, 0x6, 0xe,
+                                            0x1, 0x9, 0x5, 0xd, 0x3, 0xb, 0x7, 0xf);
+    const __m256i rev_hi = _mm256_slli_epi16(rev_lo, 4);
+    const __m256i bytes = _mm256_setr_epi8(7, 6, 5, 4, 3, 2, 1, 0, 15, 14, 13, 12, 11, 10, 9, 8,
+                                           7, 6, 5, 4, 3, 2, 1, 0, 15, 14, 13, 12, 11, 10, 9, 8);
+    const __m256i exp52 = _mm256_set1_epi64x(0x4330000000000000);
+    const __m256d two52 = _mm256_set1_pd(0x1p52);
+    uint64_t n = 0;
+    for (; n + 4 <= count; n += 4, o += 4 * (size_t)stride) {
+        __m256i v = _mm256_loadu_si256((const __m256i *)(const void *)(y + n));
+        if (mirror) {
+            __m256i lo = _mm256_shuffle_epi8(rev_hi, _mm256_and_si256(v, nib));
+            __m256i hi = _mm256_shuffle_epi8(rev_lo, _mm256_and_si256(_mm256_srli_epi16(v, 4), nib));
+            v = _mm256_shuffle_epi8(_mm256_or_si256(lo, hi), bytes);
+        }
+        __m256i q = _mm256_srli_epi64(v, 11);
+        __m256i hi = _mm256_or_si256(_mm256_srli_epi64(q, 32), exp52);
+        __m256i lo = _mm256_or_si256(_mm256_srli_epi64(_mm256_slli_epi64(q, 32), 32), exp52);
+        __m256d d = _mm256_add_pd(_mm256_mul_pd(_mm256_sub_pd(_mm256_castsi256_pd(hi), two52),
+                                                _mm256_set1_pd(0x1p-21)),
+                                  _mm256_mul_pd(_mm256_sub_pd(_mm256_castsi256_pd(lo), two52),
+                                                _mm256_set1_pd(0x1p-53)));
+        __m128d d01 = _mm256_castpd256_pd128(d), d23 = _mm256_extractf128_pd(d, 1);
+        _mm_storel_pd(o, d01);
+        _mm_storeh_pd(o + stride, d01);
+        _mm_storel_pd(o + 2 * (size_t)stride, d23);
+        _mm_storeh_pd(o + 3 * (size_t)stride, d23);
+    }
+    for (; n < count; n++, o += stride)
+        *o = smp_bits_to_unit_inline(mirror ? smp_reverse64_inline(y[n]) : y[n]);
+}
+#endif
+
+/* y[0 .. count-1] (mirrored first if asked) to units at o, o + stride, ... */
+static void units_from_bits(const uint64_t *y, uint64_t count, bool mirror, double *o,
+                            unsigned stride)
+{
+#if defined(SOBOL_AVX2_PATH)
+    if (__builtin_cpu_supports("avx2")) {
+        units_from_bits_avx2(y, count, mirror, o, stride);
+        return;
+    }
+#endif
+    uint64_t n = 0;
+#if defined(__SSE2__)
+    for (; n + 2 <= count; n += 2, o += 2 * (size_t)stride) {
+        __m128i v = _mm_loadu_si128((const __m128i *)(const void *)(y + n));
+        __m128d d = units2(mirror ? mirror2(v) : v);
+        _mm_storel_pd(o, d);
+        _mm_storeh_pd(o + stride, d);
+    }
+#endif
+    for (; n < count; n++, o += stride)
+        *o = smp_bits_to_unit_inline(mirror ? smp_reverse64_inline(y[n]) : y[n]);
+}
+
+/* fastowen hashes the bit-reversed value: keep the reversed value instead;
+ * the hashes go to a buffer, mirrored back and converted two at a time. */
+static void fill_dim_fastowen(const struct sobol_state *st, const struct sobol_dim *sd,
+                              uint64_t i, uint64_t count, double *o)
+{
+    uint64_t y[FILL_CHUNK];
+    uint64_t xr = smp_reverse_bits64(smp_sobol_bits(sd->col, i));
+    for (uint64_t n = 0; n < count; n++) {
+        y[n] = smp_fastowen_reversed64(xr, sd->key, sd->mul);
+        if (++i)
+            xr ^= sd->rstep[smp_low_bit64(i)];
+    }
+    units_from_bits(y, count, true, o, st->dims);
+}
+
+/*
+ * Owen's flips over an aligned block of 2^L consecutive indices.  Sobol'
+ * matrices are upper triangular (index bit k moves output bits 0 .. k from
+ * the top), so within such a block the bits below the top L are one
+ * constant, rest: its set bits, hence the runs that smp_owen_flips64
+ * hashes, are the same for every point, and only the top L bits differ.
+ * The cached entry covers the runs down to the first set bit of rest; each
+ * later run is the node (top L bits, rest's bits above it), hashed for all
+ * points of the block in one branch-free loop.  The same bits as
+ * owen_cached.  x[k] are the values, slot[k] their cache slots.
+ */
+static void owen_block(const struct sobol_dim *sd, unsigned levels, uint64_t rest /* != 0 */,
+                       uint64_t *x, const uint32_t *slot, size_t m)
+{
+    /* the runs below the cache: at most 64 - L of them */
+    unsigned shift[64], runs = 0, b = smp_top_bit64(rest);
+    uint64_t tail[64], mask[64], keep = ~((UINT64_C(1) << b) - 1);
+    for (unsigned len = 64 - b; len < 64; runs++) {
+        uint64_t open = ~UINT64_C(0) >> len, below = rest & open;
+        unsigned next = below ? smp_top_bit64(below) : 0;
+        mask[runs] = below ? open & ~((UINT64_C(1) << next) - 1) : open;
+        /* the node's prefix: the top L bits, then rest's bits above the run, marked */
+        tail[runs] = ((rest >> (64 - len)) | (UINT64_C(1) << len)) ^ sd->key;
+        shift[runs] = len - levels;
+        len = below ? 64 - next : 64;
+    }
+    for (size_t k = 0; k < m; k++) {
+        uint64_t t = x[k] >> (64 - levels);
+        uint64_t flips = (sd->owen_top[slot[k]] ^ (t << (64 - levels))) & keep;
+        for (unsigned r = 0; r < runs; r++)
+            flips |= smp_owen_coins((t << shift[r]) ^ tail[r]) & mask[r];
+        x[k] ^= flips;
+    }
+}
+
+/* Owen with the cache, block by block (a chunk of at most FILL_CHUNK
+ * points spans few blocks).  Where rest is zero (every block below 2^L) a
+ * point is its cached scrambled value: the walk keeps only the mirror vr,
+ * whose low L bits are the slot.  Elsewhere it keeps the value v as well. */
+static void fill_dim_owen(const struct sobol_state *st, const struct sobol_dim *sd,
+                          uint64_t i, uint64_t count, double *o)
+{
+    uint64_t x[FILL_CHUNK];
+    uint32_t slot[FILL_CHUNK];
+    unsigned levels = st->owen_levels;
+    uint64_t low = ~UINT64_C(0) >> levels, smask = (UINT64_C(1) << levels) - 1;
+    for (uint64_t n = 0; n < count;) {
+        uint64_t left = (UINT64_C(1) << levels) - (i & smask);
+        uint64_t m = count - n < left ? count - n : left;
+        uint64_t v = smp_sobol_bits(sd->col, i), vr = smp_reverse64_inline(v), rest = v & low;
+        double *out = o + n * st->dims;
+        if (!rest) {
+            for (uint64_t k = 0; k < m; k++, out += st->dims) {
+                *out = smp_bits_to_unit_inline(sd->owen_top[vr & smask]);
+                if (++i)
+                    vr ^= sd->rstep[smp_low_bit64(i)];
+            }
+        } else {
+            for (uint64_t k = 0; k < m; k++) {
+                x[k] = v;
+                slot[k] = (uint32_t)(vr & smask);
+                if (++i) {
+                    unsigned c = smp_low_bit64(i);
+                    v ^= sd->step[c];
+                    vr ^= sd->rstep[c];
+                }
+            }
+            owen_block(sd, levels, rest, x, slot, (size_t)m);
+            units_from_bits(x, m, false, out, st->dims);
+        }
+        n += m;
+    }
+}
+
+static void fill_chunk(const struct sobol_state *st, uint64_t start, uint64_t count, double *out)
+{
+    for (unsigned j = 0; j < st->dims; j++) {
+        const struct sobol_dim *sd = &st->d[j];
+        switch (st->scramble) {
+        case SMP_SCRAMBLE_SHIFT: fill_dim(st, sd, SMP_SCRAMBLE_SHIFT, start, count, out + j); break;
+        case SMP_SCRAMBLE_XOR: fill_dim(st, sd, SMP_SCRAMBLE_XOR, start, count, out + j); break;
+        case SMP_SCRAMBLE_OWEN:
+            if (st->owen_levels > 0)
+                fill_dim_owen(st, sd, start, count, out + j);
+            else
+                fill_dim(st, sd, SMP_SCRAMBLE_OWEN, start, count, out + j);
+            break;
+        case SMP_SCRAMBLE_FASTOWEN: fill_dim_fastowen(st, sd, start, count, out + j); break;
+        default: fill_dim(st, sd, SMP_SCRAMBLE_NONE, start, count, out + j); break;
+        }
+    }
+}
+
+static void sobol_fill(const smp_sampler *s, uint64_t start, uint64_t count, double *out)
+{
+    const struct sobol_state *st = s->state;
+    for (uint64_t done = 0; done < count; done += FILL_CHUNK) {
+        uint64_t n = count - done < FILL_CHUNK ? count - done : FILL_CHUNK;
+        fill_chunk(st, start + done, n, out + done * st->dims);
+    }
+}
+
+static void sobol_fini(smp_sampler *s)
+{
+    sobol_free_state(s->state);
+}
+
+#define SOBOL_SCRAMBLES (SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE) | SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_SHIFT) | \
+    SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_XOR) | SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_OWEN) | \
+    SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_FASTOWEN))
+
+const struct smp_family smp_family_sobol = {
+    .info = { "sobol", NULL, "Sobol' sequence, Joe-Kuo direction numbers (21201 dimensions)",
+              SMP_KIND_SEQUENCE, SMP_SOBOL_MAX_DIMS, 0, 1, SOBOL_SCRAMBLES, UINT64_MAX },
+    .init = sobol_init,
+    .value = sobol_value,
+    .fill = sobol_fill,
+    .fini = sobol_fini,
+};
+
+/*
+ * zerotwo: Kollig and Keller, "Efficient Multidimensional Sampling" (2002),
+ * as in pbrt-v3's ZeroTwoSequenceSampler.  Dimensions go in pairs (2k, 2k+1);
+ * every pair is Sobol' dimensions 0 and 1, a (0,2)-sequence, scrambled with
+ * its own seed and with its points shuffled within each aligned block of 2^m
+ * indices (2^m >= N), so the pairs are decorrelated while each block of each
+ * pair stays a (0,m,2)-net.
+ */
+struct zerotwo_state {
+    unsigned block_bits;
+    struct sobol_state *sobol;
+};
+
+static unsigned zerotwo_dim(unsigned j)
+{
+    return j & 1u;
+}
+
+static int zerotwo_init(smp_sampler *s)
+{
+    struct zerotwo_state *zt = calloc(1, sizeof *zt);
+    if (!zt)
+        return SMP_ENOMEM;
+    s->state = zt;
+    while ((UINT64_C(1) << zt->block_bits) < s->params.n)
+        zt->block_bits++;
+    smp_sampler tmp = *s;
+    int rc = sobol_state_new(&tmp, s->params.dims, zerotwo_dim);
+    zt->sobol = tmp.state;
+    return rc;
+}
+
+/* A keyed bijection of m-bit integers: three rounds of xor, odd multiply
+ * and xorshift, their keys drawn from the (pair, block) hash. */
+struct shuffle_key { uint64_t round[3]; };
+
+static struct shuffle_key shuffle_key_of(uint64_t seed, unsigned pair, uint64_t block)
+{
+    struct shuffle_key k;
+    uint64_t h = smp_hash3(seed, pair, block);
+    for (int r = 0; r < 3; r++)
+        k.round[r] = h = smp_mix64(h);
+    return k;
+}
+
+static inline uint64_t shuffle_index(uint64_t v, unsigned m, const struct shuffle_key *k)
+{
+    if (m == 0)
+        return v;
+    uint64_t mask = (UINT64_C(1) << m) - 1;
+    for (int r = 0; r < 3; r++) {
+        v = ((v ^ k->round[r]) * ((k->round[r] >> 17) | 1u)) & mask;
+        v ^= v >> ((m + 1) / 2);
+    }
+    return v;
+}
+
+/* Pair member dim of point i: the Sobol' point of the shuffled index. */
+static inline double zerotwo_at(const struct zerotwo_state *zt, unsigned dim, uint64_t i,
+                                const struct shuffle_key *k)
+{
+    const struct sobol_state *st = zt->sobol;
+    unsigned m = zt->block_bits;
+    uint64_t j = (i >> m << m) | shuffle_index(i & ((UINT64_C(1) << m) - 1), m, k);
+    const struct sobol_dim *sd = &st->d[dim];
+    /* Sobol' dimension 0 is the identity matrix: its bits are j reversed */
+    uint64_t x = dim & 1u ? smp_sobol_bits(sd->col, j) : smp_reverse_bits64(j);
+    return smp_bits_to_unit_inline(scramble_bits(st, sd, x));
+}
+
+static double zerotwo_value(const smp_sampler *s, uint64_t i, unsigned dim)
+{
+    const struct zerotwo_state *zt = s->state;
+    if (dim >= zt->sobol->dims)
+        return 0.0;
+    struct shuffle_key k = shuffle_key_of(s->params.seed, dim >> 1, i >> zt->block_bits);
+    return zerotwo_at(zt, dim, i, &k);
+}
+
+/* The keys change once a block: draw them once per (pair, block). */
+static void zerotwo_fill(const smp_sampler *s, uint64_t start, uint64_t count, double *out)
+{
+    const struct zerotwo_state *zt = s->state;
+    unsigned dims = zt->sobol->dims, m = zt->block_bits;
+    for (unsigned dim = 0; dim < dims; dim++) {
+        uint64_t block = start >> m;
+        struct shuffle_key k = shuffle_key_of(s->params.seed, dim >> 1, block);
+        for (uint64_t n = 0; n < count; n++) {
+            uint64_t i = start + n;
+            if (i >> m != block)
+                k = shuffle_key_of(s->params.seed, dim >> 1, block = i >> m);
+            out[n * dims + dim] = zerotwo_at(zt, dim, i, &k);
+        }
+    }
+}
+
+static void zerotwo_fini(smp_sampler *s)
+{
+    struct zerotwo_state *zt = s->state;
+    if (zt)
+        sobol_free_state(zt->sobol);
+    free(zt);
+}
+
+#define ZEROTWO_SCRAMBLES (SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE) | SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_XOR) | \
+    SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_OWEN) | SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_FASTOWEN))
+
+const struct smp_family smp_family_zerotwo = {
+    .info = { "zerotwo", "02", "(0,2)-sequence in shuffled, scrambled pairs (Kollig-Keller 2002)",
+              SMP_KIND_SEQUENCE, 65536, 1, 0, ZEROTWO_SCRAMBLES, UINT64_C(1) << 62 },
+    .init = zerotwo_init,
+    .value = zerotwo_value,
+    .fill = zerotwo_fill,
+    .fini = zerotwo_fini,
+};

@@ -1,0 +1,170 @@
+/* bridson: Poisson-disk sampling in O(N) (Bridson 2007, "Fast Poisson disk
+ * sampling in arbitrary dimensions"), in its boundary variant.  From a
+ * random first point, keep an active list; take an active point, try K
+ * candidates on the circle of radius 2r(1 + 1e-7) around it, evenly spaced
+ * in angle from a random start (K = --max-attempts, default 7); accept the
+ * first with no point closer than 2r (background grid, O(1)), else retire
+ * the active point (picked among the most recent, see bridson_grow).
+ * Bridson's K tries leave small holes; a final maximal fill (disk_grid.c)
+ * closes them, so the set is maximal.  Since the front grows from one
+ * point, stopping at N would leave part of the square empty: the whole
+ * square is filled and, when more than N fit, N of them are kept at
+ * random.  With -r 0 the radius is derived from N so that a filled square
+ * holds just over N points (N pi r^2 = 0.615; filled, N pi r^2 measures
+ * 0.621-0.623 on the torus and 0.623-0.625 in the square at N = 10^5, wider
+ * for small N), shrunk by 3% and retried if short (small N, now and then). */
+#include <math.h>
+#include <stdlib.h>
+
+#include "stratified/bluenoise/disk_grid.h"
+#include "stratified/strata.h"
+#include "stratified/bluenoise/whole_set.h"
+
+static double wrap01(double t)
+{
+    if (t < 0)
+        t += 1;
+    if (t >= 1)
+        t -= 1;
+    return t;
+}
+
+/* The candidate point (px + dx, py + dy), wrapped on the torus; 0 when it
+ * falls outside the square (no torus). */
+static int place_candidate(const struct disk_grid *dg, double px, double py, double dx,
+                           double dy, double *x, double *y)
+{
+    *x = px + dx;
+    *y = py + dy;
+    if (dg->torus) {
+        *x = wrap01(*x);
+        *y = wrap01(*y);
+        return 1;
+    }
+    return *x >= 0 && *x < 1 && *y >= 0 && *y < 1;
+}
+
+/* A uniform direction (c, s), c^2 + s^2 = 1: a point uniform in the unit
+ * disk by rejection from its square, normalised (no sin or cos). */
+static void random_direction(struct smp_pcg32 *rng, double *c, double *s)
+{
+    double u, v, q;
+    do {
+        u = 0x1p-31 * ((double)smp_pcg32_next(rng) - 0x1p31);
+        v = 0x1p-31 * ((double)smp_pcg32_next(rng) - 0x1p31);
+        q = u * u + v * v;
+    } while (q > 1 || q < 0x1p-20);
+    q = 1 / sqrt(q);
+    *c = u * q;
+    *s = v * q;
+}
+
+/* Bridson's growth in the boundary variant (the "improved" Bridson
+ * sampler: candidates on the circle of radius 2r(1 + eps) around the
+ * active point, K of them evenly spaced in angle from a random start,
+ * tried in sequence).  A candidate just outside the disk of its parent
+ * packs the front tightly, so far fewer candidates are wasted than with
+ * Bridson's uniform annulus [2r, 4r); the minimum distance is still that of
+ * the exact test smp_dg_conflict, never of the circle's radius.  The active
+ * point is drawn at random among the 64 most recent rather than among all:
+ * the grid is then read where it was just written, so it stays in cache (a
+ * uniform pick costs a cache miss per test on a 10^6-point grid). */
+static int bridson_grow(struct disk_grid *dg, struct smp_pcg32 *rng, unsigned k)
+{
+    enum { WINDOW = 64 };
+    uint32_t *active = malloc((size_t)dg->g * dg->g * sizeof *active);
+    if (!active)
+        return -1;
+    /* eps = 1e-7: outside the parent's disk by far more than a rounding */
+    double rho = 2 * dg->r * (1 + 1e-7), step = 6.283185307179586477 / k;
+    double rc = cos(step), rs = sin(step);
+    size_t live = 1;
+    smp_dg_insert(dg, smp_pcg32_unit(rng), smp_pcg32_unit(rng));
+    active[0] = 0;
+    while (live) {
+        size_t a = live - 1 - (size_t)smp_bounded((uint64_t)smp_pcg32_next(rng) << 32,
+                                                    live < WINDOW ? live : WINDOW);
+        const double *p = dg->pts + 2 * (size_t)active[a];
+        double px = p[0], py = p[1], x, y, c, s;
+        random_direction(rng, &c, &s);
+        c *= rho;
+        s *= rho;
+        unsigned t;
+        for (t = 0; t < k; t++) {
+            if (place_candidate(dg, px, py, c, s, &x, &y) && !smp_dg_conflict(dg, x, y))
+                break;
+            double c2 = c * rc - s * rs;     /* rotate by 2 pi / K */
+            s = c * rs + s * rc;
+            c = c2;
+        }
+        if (t < k) {
+            active[live++] = (uint32_t)dg->count;
+            smp_dg_insert(dg, x, y);
+        } else {
+            active[a] = active[--live];
+        }
+    }
+    free(active);
+    return 0;
+}
+
+/* Keeps n of the count points, chosen uniformly (partial Fisher-Yates). */
+static void keep_random_subset(double *xy, uint64_t count, uint64_t n, struct smp_pcg32 *rng)
+{
+    for (uint64_t k = 0; k < n; k++) {
+        uint64_t bits = ((uint64_t)smp_pcg32_next(rng) << 32) | smp_pcg32_next(rng);
+        uint64_t j = k + smp_bounded(bits, count - k);
+        double tx = xy[2 * k], ty = xy[2 * k + 1];
+        xy[2 * k] = xy[2 * j];
+        xy[2 * k + 1] = xy[2 * j + 1];
+        xy[2 * j] = tx;
+        xy[2 * j + 1] = ty;
+    }
+}
+
+static int bridson_run(smp_sampler *s, double r, double **pts)
+{
+    const struct smp_params *p = &s->params;
+    struct disk_grid dg;
+    if (smp_dg_init(&dg, r, p->torus))
+        return SMP_ERANGE;
+    struct smp_pcg32 rng;
+    smp_pcg32_seed(&rng, p->seed, 0x62726964u);
+    if (bridson_grow(&dg, &rng, p->max_attempts ? p->max_attempts : 7) ||
+        smp_dg_fill_maximal(&dg, &rng, UINT64_MAX, 1, 1)) {
+        smp_dg_free(&dg);
+        return SMP_ENOMEM;
+    }
+    if (dg.count > p->n)
+        keep_random_subset(dg.pts, dg.count, p->n, &rng);
+    s->count = dg.count < p->n ? dg.count : p->n;
+    *pts = dg.pts;
+    dg.pts = NULL;
+    smp_dg_free(&dg);
+    return s->count == p->n ? SMP_OK : SMP_EFULL;
+}
+
+static int bridson_init(smp_sampler *s)
+{
+    if (s->params.dims != 2 || !(s->params.radius >= 0 && s->params.radius < 0.5))
+        return SMP_EINVAL;
+    int derived = s->params.radius == 0;
+    double r = derived ? radius_for_density(s->params.n, 0.615) : s->params.radius;
+    for (int tries = 0;; tries++) {
+        double *pts = NULL;
+        int rc = bridson_run(s, r, &pts);
+        free(s->state);
+        s->state = pts;
+        if (rc != SMP_EFULL || !derived || tries == 40)
+            return rc;
+        r *= 0.97;
+    }
+}
+
+const struct smp_family smp_family_bridson = {
+    .info = { "bridson", NULL, "Poisson disk, Bridson's O(N) algorithm, maximal",
+              SMP_KIND_WHOLE_SET, 2, 1, 0, SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE),
+              (uint64_t)1 << 26 },
+    .init = bridson_init,
+    .value = whole_set_value,
+};

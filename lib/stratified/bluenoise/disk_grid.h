@@ -1,0 +1,53 @@
+/* Internal: the background grid of the Poisson-disk samplers (poisson,
+ * bridson).  Cells of side at most 2r / sqrt(2), so a cell holds at most one
+ * point and a conflict test looks at the 5 x 5 cells around a candidate:
+ * O(1).  Distances are plain or toroidal.  Also the maximal fill (Ebeida et
+ * al. 2011) that throws darts only where a point can still go. */
+#ifndef SMP_DISK_GRID_H
+#define SMP_DISK_GRID_H
+
+#include <stdint.h>
+
+#include "core/hash.h"
+
+/* A border of DG_PAD cells (>= any reach, r < 1/2) around the grid, so a
+ * test needs no bounds checks and no wrapping. */
+enum { DG_PAD = 3 };
+#define DG_EMPTY 1e30
+
+struct disk_grid {
+    double r, min_d2;      /* the seed's r: points at least 2r apart; (2r)^2 */
+    double cell;           /* cell side, 1 / g */
+    uint32_t g;            /* cells per side */
+    uint32_t stride;       /* g + 2 * DG_PAD: cells per padded row */
+    int reach;             /* cells within 2r of a cell: ceil(2r g) */
+    int noff;              /* neighbour offsets that can hold a conflict, */
+    int8_t off[128][2];    /* nearest first (reach <= 3 since r < 1/2) */
+    int torus;
+    double *cellxy;        /* per padded cell its point (x, y), DG_EMPTY if
+                            * none; on the torus the pad holds the images */
+    int64_t delta[128];    /* off[] as index steps in the padded grid */
+    double *pts;           /* xy pairs, capacity g * g points */
+    uint64_t count;
+};
+
+/* 0, or -1 on allocation failure (or a grid too large). */
+int smp_dg_init(struct disk_grid *dg, double r, int torus);
+void smp_dg_free(struct disk_grid *dg);
+
+/* 1 when a point lies closer than 2r to (x, y). */
+int smp_dg_conflict(const struct disk_grid *dg, double x, double y);
+/* Adds (x, y); the caller has checked smp_dg_conflict. */
+void smp_dg_insert(struct disk_grid *dg, double x, double y);
+
+/* Dart throwing restricted to the squares not yet covered by a disk of
+ * radius 2r: `attempts` darts per live square and level, then each square is
+ * split in four and the covered quarters dropped, until no square is left
+ * (the set is maximal) or `stop` points are placed.  `sweep`: squares in
+ * grid order instead of at random (see throw_darts), and no darts in whole
+ * cells (for the few holes left by bridson's growth).  0, or -1 on
+ * allocation failure. */
+int smp_dg_fill_maximal(struct disk_grid *dg, struct smp_pcg32 *rng, uint64_t stop,
+                    unsigned attempts, int sweep);
+
+#endif

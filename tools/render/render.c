@@ -1,0 +1,140 @@
+/* Rendering loops of recon. */
+#include "render/render.h"
+
+#include <math.h>
+
+/* One sample of pixel (px, py) from u: splatted at its position, or, with
+ * filter importance sampling, u[0], u[1] drawn through the filter and the
+ * sample credited to this pixel only with the filter's weight. */
+static double take_sample(struct render *r, struct film *fm, int px, int py, double *u)
+{
+    double v, w;
+    if (r->fis) {
+        double dx, dy;
+        w = smp_filter_sample(r->fis, u[0], u[1], &dx, &dy);
+        double x = px + 0.5 + dx, y = py + 0.5 + dy;
+        /* Outside the image plane: clamp to the border (the scene is
+         * defined on [0,1) only). */
+        u[0] = fmin(fmax(x / fm->w, 0.0), SMP_ONE_MINUS_EPSILON);
+        u[1] = fmin(fmax(y / fm->h, 0.0), SMP_ONE_MINUS_EPSILON);
+        v = scene_eval(r->scene, u);
+        film_add(fm, px, py, w, &v);
+    } else {
+        /* The position in pixels is splatted as is; the scene gets it in
+         * [0,1) (a product, clamped below 1, instead of a division). */
+        double x = px + u[0], y = py + u[1];
+        u[0] = x * r->inv_w;
+        u[1] = y * r->inv_h;
+        u[0] = u[0] < 1.0 ? u[0] : SMP_ONE_MINUS_EPSILON;
+        u[1] = u[1] < 1.0 ? u[1] : SMP_ONE_MINUS_EPSILON;
+        v = scene_eval(r->scene, u);
+        film_splat(fm, x, y, &v);
+    }
+    r->samples++;
+    return v;
+}
+
+/* Samples of one pixel in batches: all positions, then all scene values,
+ * then all splats.  Each stage's iterations are independent, so the
+ * processor overlaps them (one sample at a time, the long dependency chain
+ * of a scene value would stall the splat behind it). */
+enum { BATCH = 32, MAXD = 16 };
+
+static void uniform_pixel(struct render *r, struct film *fm, int px, int py, const double *shift)
+{
+    double u[BATCH][MAXD], xs[BATCH], ys[BATCH], vs[BATCH];
+    for (unsigned j0 = 0; j0 < r->spp; j0 += BATCH) {
+        unsigned n = r->spp - j0 < BATCH ? r->spp - j0 : BATCH;
+        for (unsigned k = 0; k < n; k++) {
+            pixel_sampler_get(r->ps, shift, j0 + k, u[k]);
+            xs[k] = px + u[k][0];
+            ys[k] = py + u[k][1];
+            u[k][0] = xs[k] * r->inv_w < 1.0 ? xs[k] * r->inv_w : SMP_ONE_MINUS_EPSILON;
+            u[k][1] = ys[k] * r->inv_h < 1.0 ? ys[k] * r->inv_h : SMP_ONE_MINUS_EPSILON;
+        }
+        for (unsigned k = 0; k < n; k++)
+            vs[k] = scene_eval(r->scene, u[k]);
+        film_splat_pixel(fm, px, py, (int)n, xs, ys, vs);
+        r->samples += n;
+    }
+}
+
+void render_uniform(struct render *r, struct film *fm)
+{
+    double shift[16], u[16];
+    r->inv_w = 1.0 / fm->w;
+    r->inv_h = 1.0 / fm->h;
+    for (int py = 0; py < fm->h; py++)
+        for (int px = 0; px < fm->w; px++) {
+            pixel_sampler_shift(r->ps, (uint64_t)py * fm->w + px, shift);
+            if (!r->fis) {
+                uniform_pixel(r, fm, px, py, shift);
+                continue;
+            }
+            for (unsigned j = 0; j < r->spp; j++) {
+                pixel_sampler_get(r->ps, shift, j, u);
+                take_sample(r, fm, px, py, u);
+            }
+        }
+}
+
+void render_adaptive(struct render *r, struct film *fm)
+{
+    r->inv_w = 1.0 / fm->w;
+    r->inv_h = 1.0 / fm->h;
+    double shift[16], u[16];
+    unsigned first = r->spp < 4 ? r->spp : 4;
+    for (int py = 0; py < fm->h; py++)
+        for (int px = 0; px < fm->w; px++) {
+            pixel_sampler_shift(r->ps, (uint64_t)py * fm->w + px, shift);
+            double mean = 0, m2 = 0, lo = INFINITY, hi = -INFINITY;
+            unsigned n = 0, target = first;
+            for (;;) {
+                for (; n < target; n++) {
+                    pixel_sampler_get(r->ps, shift, n, u);
+                    double v = take_sample(r, fm, px, py, u);
+                    /* Welford's running mean and variance. */
+                    double d = v - mean;
+                    mean += d / (n + 1);
+                    m2 += d * (v - mean);
+                    lo = fmin(lo, v);
+                    hi = fmax(hi, v);
+                }
+                /* The standard error, but never below the range seen over n
+                 * (a pixel whose few samples disagree is refined even when
+                 * the variance estimate is small). */
+                double se = sqrt(m2 / (n > 1 ? n - 1 : 1) / n);
+                double est = fmax(se, (hi - lo) / n);
+                if (est <= r->tol || n >= r->spp)
+                    break;
+                target = 2 * n < r->spp ? 2 * n : r->spp;
+            }
+        }
+}
+
+void render_reference(const struct scene *s, unsigned k, uint64_t seed, struct film *fm)
+{
+    unsigned m = (unsigned)ceil(sqrt((double)k)), dims = s->kind->dims;
+    double u[16];
+    for (int py = 0; py < fm->h; py++)
+        for (int px = 0; px < fm->w; px++) {
+            uint64_t pix = (uint64_t)py * fm->w + px;
+            if (s->kind->box && fm->f.kind == SMP_FILTER_BOX && fm->f.radius == 0.5 &&
+                fm->f.shape == SMP_FILTER_SEPARABLE) {
+                double v = s->kind->box(s, px, py);
+                film_add(fm, px, py, 1.0, &v);
+                continue;
+            }
+            for (unsigned j = 0; j < m * m; j++) {
+                /* Jittered grid in the pixel; hashed further dimensions. */
+                u[0] = (px + (j % m + pixel_hash_unit(seed, pix, 2 * j)) / m) / fm->w;
+                u[1] = (py + (j / m + pixel_hash_unit(seed, pix, 2 * j + 1)) / m) / fm->h;
+                for (unsigned d = 2; d < dims; d++)
+                    u[d] = pixel_hash_unit(seed ^ 0x5bd1e995u, pix * 64 + d, j);
+                u[0] = fmin(u[0], SMP_ONE_MINUS_EPSILON);
+                u[1] = fmin(u[1], SMP_ONE_MINUS_EPSILON);
+                double v = scene_eval(s, u);
+                film_splat(fm, u[0] * fm->w, u[1] * fm->h, &v);
+            }
+        }
+}
