@@ -23,16 +23,16 @@ static double unit_on_grid(void)
 }
 
 /* The checks of the header over the first n points. */
-static void check_triangulation(const struct smp_dt *dt, const double *xy, size_t n)
+static void check_triangulation(const struct smpi_dt *dt, const double *xy, size_t n)
 {
     assert_int_equal(dt->count, 2 * n);
     double area = 0;
     for (size_t t = 0; t < dt->count; t++) {
-        const struct smp_dt_tri *tr = dt->t + t;
+        const struct smpi_dt_tri *tr = dt->t + t;
         double p[3][2];
         for (int k = 0; k < 3; k++)
-            smp_dt_vertex(dt, (int32_t)t, k, p[k]);
-        assert_int_equal(smp_orient2d_sign(p[0], p[1], p[2]), 1);
+            smpi_dt_vertex(dt, (int32_t)t, k, p[k]);
+        assert_int_equal(smpi_orient2d_sign(p[0], p[1], p[2]), 1);
         area += ((p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[1][1] - p[0][1]) * (p[2][0] - p[0][0])) / 2;
         for (int e = 0; e < 3; e++) {
             int32_t nb = tr->nbr[e];
@@ -40,10 +40,10 @@ static void check_triangulation(const struct smp_dt *dt, const double *xy, size_
             assert_int_equal(dt->t[nb].nbr[tr->nbr_e[e]], (int32_t)t);
             /* the shared edge, reversed, at the same place once shifted */
             int s[2], j = tr->nbr_e[e];
-            smp_dt_nbr_shift(dt, (int32_t)t, e, s);
+            smpi_dt_nbr_shift(dt, (int32_t)t, e, s);
             double a[2], b[2];
-            smp_dt_vertex(dt, nb, (j + 2) % 3, a);
-            smp_dt_vertex(dt, nb, (j + 1) % 3, b);
+            smpi_dt_vertex(dt, nb, (j + 2) % 3, a);
+            smpi_dt_vertex(dt, nb, (j + 1) % 3, b);
             assert_double_eq(a[0] + s[0], p[(e + 1) % 3][0]);
             assert_double_eq(a[1] + s[1], p[(e + 1) % 3][1]);
             assert_double_eq(b[0] + s[0], p[(e + 2) % 3][0]);
@@ -53,7 +53,7 @@ static void check_triangulation(const struct smp_dt *dt, const double *xy, size_
             for (int dx = -1; dx <= 1; dx++)
                 for (int dy = -1; dy <= 1; dy++) {
                     double q[2] = { xy[2 * i] + dx, xy[2 * i + 1] + dy };
-                    if (smp_incircle_sign(p[0], p[1], p[2], q) > 0)
+                    if (smpi_incircle_sign(p[0], p[1], p[2], q) > 0)
                         fail_msg("point %zu (%+d, %+d) inside the circle of triangle %zu", i, dx, dy, t);
                 }
     }
@@ -68,16 +68,16 @@ static void random_points(void **state)
     rng_state = 12345;
     for (size_t i = 0; i < 2 * N; i++)
         xy[i] = unit_on_grid();
-    struct smp_dt dt;
-    assert_int_equal(smp_dt_build(&dt, xy, FIRST, N), 0);
+    struct smpi_dt dt;
+    assert_int_equal(smpi_dt_build(&dt, xy, FIRST, N), 0);
     check_triangulation(&dt, xy, FIRST);
     for (size_t i = FIRST; i < N; i++) {
-        assert_int_equal(smp_dt_insert(&dt, (int32_t)i, (int32_t)(i % dt.count)), 0);
+        assert_int_equal(smpi_dt_insert(&dt, (int32_t)i, (int32_t)(i % dt.count)), 0);
         /* the bookkeeping of the insertion: two triangles more */
         assert_int_equal(dt.ncreated, dt.nkilled + 2);
     }
     check_triangulation(&dt, xy, N);
-    smp_dt_free(&dt);
+    smpi_dt_free(&dt);
     free(xy);
 }
 
@@ -93,12 +93,12 @@ static void cocircular_grid(void **state)
         xy[2 * (FIRST + i)] = (double)(i % G) / G + 1.0 / 64;     /* exact */
         xy[2 * (FIRST + i) + 1] = (double)(i / G) / G + 1.0 / 64;
     }
-    struct smp_dt dt;
-    assert_int_equal(smp_dt_build(&dt, xy, FIRST, N), 0);
+    struct smpi_dt dt;
+    assert_int_equal(smpi_dt_build(&dt, xy, FIRST, N), 0);
     for (size_t i = FIRST; i < N; i++)
-        assert_int_equal(smp_dt_insert(&dt, (int32_t)i, 0), 0);
+        assert_int_equal(smpi_dt_insert(&dt, (int32_t)i, 0), 0);
     check_triangulation(&dt, xy, N);
-    smp_dt_free(&dt);
+    smpi_dt_free(&dt);
     free(xy);
 }
 
@@ -107,8 +107,8 @@ static void sparse_points_refused(void **state)
 {
     (void)state;
     double xy[6] = { 0.1, 0.1, 0.6, 0.3, 0.3, 0.7 };
-    struct smp_dt dt;
-    assert_int_equal(smp_dt_build(&dt, xy, 3, 3), 1);
+    struct smpi_dt dt;
+    assert_int_equal(smpi_dt_build(&dt, xy, 3, 3), 1);
 }
 
 int main(void)

@@ -312,9 +312,9 @@ static void same_bits_on_either_instruction_set(void **state)
         x[4 * d] = x[5 * d];
         for (int k = 0; k < SMP_L2_KIND_COUNT; k++)
             for (int plain = 0; plain <= (k != SMP_L2_DIAPHONY); plain++) {
-                smp_dd a, b;
-                assert_int_equal(smp_l2_pairs_offdiag((enum smp_l2_kind)k, x, n, d, NULL, 0, plain, &a, NULL), 0);
-                assert_int_equal(smp_l2_pairs_offdiag((enum smp_l2_kind)k, x, n, d, NULL, 1, plain, &b, NULL), 0);
+                smpi_dd a, b;
+                assert_int_equal(smpi_l2_pairs_offdiag((enum smp_l2_kind)k, x, n, d, NULL, 0, plain, &a, NULL), 0);
+                assert_int_equal(smpi_l2_pairs_offdiag((enum smp_l2_kind)k, x, n, d, NULL, 1, plain, &b, NULL), 0);
                 assert_double_eq(a.hi, b.hi);
                 assert_double_eq(a.lo, b.lo);
             }
@@ -356,7 +356,7 @@ static void heinrich_agrees_with_pairs(void **state)
     for (unsigned d = 3; d <= 4; d++) {
         make_set(x, n, d, 1, d);
         for (int k = 0; k < SMP_L2_KIND_COUNT; k++) {
-            if (!smp_l2_heinrich_applies((enum smp_l2_kind)k, d))
+            if (!smpi_l2_heinrich_applies((enum smp_l2_kind)k, d))
                 continue;
             double a, b;
             assert_int_equal(smp_l2_discrepancy((enum smp_l2_kind)k, x, n, d, SMP_L2_SWEEP, NULL, &a, NULL), 0);
@@ -502,13 +502,13 @@ static void negative_square_clamped(void **state)
 {
     (void)state;
     unsigned fl = 0;
-    assert_double_eq(smp_l2_clamp((smp_dd){-1e-30, 0}, &fl), 0.0);
+    assert_double_eq(smpi_l2_clamp((smpi_dd){-1e-30, 0}, &fl), 0.0);
     assert_true(fl & SMP_L2_CLAMPED);
     fl = 0;
-    assert_double_eq(smp_l2_clamp((smp_dd){NAN, 0}, &fl), 0.0);
+    assert_double_eq(smpi_l2_clamp((smpi_dd){NAN, 0}, &fl), 0.0);
     assert_true(fl & SMP_L2_CLAMPED);
     fl = 0;
-    assert_double_eq(smp_l2_clamp((smp_dd){0x1p-60, 0x1p-120}, &fl), 0x1p-60);
+    assert_double_eq(smpi_l2_clamp((smpi_dd){0x1p-60, 0x1p-120}, &fl), 0x1p-60);
     assert_int_equal(fl, 0);
 }
 

@@ -1,4 +1,4 @@
-/* smp_orient2d_sign, smp_incircle_sign: exact signs checked against closed
+/* smpi_orient2d_sign, smpi_incircle_sign: exact signs checked against closed
  * forms (collinear points c = a + q u, Pythagorean points on a circle, one
  * grid step in or out), against a reference written here (the 3 x 3 and
  * 4 x 4 determinants with rows (x, y, 1) and (x, y, x^2 + y^2, 1) of the
@@ -60,7 +60,7 @@ static int orient(struct gp a, struct gp b, struct gp c)
     to_xy(a, pa);
     to_xy(b, pb);
     to_xy(c, pc);
-    return smp_orient2d_sign(pa, pb, pc);
+    return smpi_orient2d_sign(pa, pb, pc);
 }
 
 static int incircle(struct gp a, struct gp b, struct gp c, struct gp d)
@@ -70,7 +70,7 @@ static int incircle(struct gp a, struct gp b, struct gp c, struct gp d)
     to_xy(b, pb);
     to_xy(c, pc);
     to_xy(d, pd);
-    return smp_incircle_sign(pa, pb, pc, pd);
+    return smpi_incircle_sign(pa, pb, pc, pd);
 }
 
 /* The determinants evaluated plainly in double: what a filter-only

@@ -71,13 +71,13 @@ static double brute_next(double *pts, uint64_t count, uint64_t cands)
 
 /* The settings of the library's work for the next library_points, NULL:
  * its own. */
-static const struct smp_bc_tuning *tuning;
+static const struct smpi_bc_tuning *tuning;
 
 /* The library's points 0..n-1 for a seed and k. */
 static void library_points(uint64_t n, unsigned k, uint64_t seed, double *pts)
 {
     if (tuning) {
-        assert_int_equal(smp_best_candidate(n, k, seed, tuning, pts), SMP_OK);
+        assert_int_equal(smpi_best_candidate(n, k, seed, tuning, pts), SMP_OK);
         return;
     }
     struct smp_params p;
@@ -191,7 +191,7 @@ static void bands_match_mitchell(void **state)
 {
     (void)state;
     uint64_t seen = 0;
-    struct smp_bc_tuning banded = { 2.0, 1.0, 4, &seen }, whole = { 2.0, 1.0, 0, &seen };
+    struct smpi_bc_tuning banded = { 2.0, 1.0, 4, &seen }, whole = { 2.0, 1.0, 0, &seen };
     static const struct { uint64_t i; unsigned k; int whole; } cases[] = {
         { 60, 10, 0 }, { 150, 4, 0 }, { 60, 10, 1 } };
     for (size_t t = 0; t < sizeof cases / sizeof cases[0]; t++) {

@@ -298,10 +298,10 @@ static void extremes_stay_below_one(void **state)
 {
     (void)state;
     uint64_t cells = (uint64_t)1 << 40;
-    assert_unit(smp_stratum_value(cells - 1, SMP_ONE_MINUS_EPSILON, cells));
-    assert_unit(smp_stratum_value(0, 0, 1));
-    assert_double_eq(smp_jitter_offset(1.0, ~(uint64_t)0), SMP_ONE_MINUS_EPSILON);
-    assert_double_eq(smp_jitter_offset(0.0, ~(uint64_t)0), 0.5);
+    assert_unit(smpi_stratum_value(cells - 1, SMP_ONE_MINUS_EPSILON, cells));
+    assert_unit(smpi_stratum_value(0, 0, 1));
+    assert_double_eq(smpi_jitter_offset(1.0, ~(uint64_t)0), SMP_ONE_MINUS_EPSILON);
+    assert_double_eq(smpi_jitter_offset(0.0, ~(uint64_t)0), 0.5);
     /* the largest N accepted, the last index */
     const char *names[] = { "jitter", "nrooks", "cmj", "grid" };
     for (size_t k = 0; k < 4; k++) {

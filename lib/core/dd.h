@@ -7,10 +7,10 @@
 
 #include <math.h>
 
-typedef struct { double hi, lo; } smp_dd;
+typedef struct { double hi, lo; } smpi_dd;
 
 /* a + b = s + e exactly (Knuth, branch-free). */
-static inline double smp_two_sum(double a, double b, double *e)
+static inline double smpi_two_sum(double a, double b, double *e)
 {
     double s = a + b, bb = s - a;
     *e = (a - (s - bb)) + (b - bb);
@@ -18,7 +18,7 @@ static inline double smp_two_sum(double a, double b, double *e)
 }
 
 /* a + b = s + e exactly when |a| >= |b| (Dekker). */
-static inline double smp_fast_two_sum(double a, double b, double *e)
+static inline double smpi_fast_two_sum(double a, double b, double *e)
 {
     double s = a + b;
     *e = b - (s - a);
@@ -26,93 +26,93 @@ static inline double smp_fast_two_sum(double a, double b, double *e)
 }
 
 /* a * b = p + e exactly (one FMA). */
-static inline double smp_two_prod(double a, double b, double *e)
+static inline double smpi_two_prod(double a, double b, double *e)
 {
     double p = a * b;
     *e = fma(a, b, -p);
     return p;
 }
 
-static inline smp_dd smp_dd_add(smp_dd a, smp_dd b)
+static inline smpi_dd smpi_dd_add(smpi_dd a, smpi_dd b)
 {
-    double e, f, s = smp_two_sum(a.hi, b.hi, &e);
-    double t = smp_two_sum(a.lo, b.lo, &f);
+    double e, f, s = smpi_two_sum(a.hi, b.hi, &e);
+    double t = smpi_two_sum(a.lo, b.lo, &f);
     e += t;
-    s = smp_fast_two_sum(s, e, &e);
+    s = smpi_fast_two_sum(s, e, &e);
     e += f;
-    smp_dd r;
-    r.hi = smp_fast_two_sum(s, e, &r.lo);
+    smpi_dd r;
+    r.hi = smpi_fast_two_sum(s, e, &r.lo);
     return r;
 }
 
 /* a + b for a and b of one sign (or zero): one TwoSum of the highs, the lows
  * added plainly (Hida, Li and Bailey 2001, QD's "sloppy" add).  Nothing
  * cancels, so the result keeps about 2^-104 of itself; with opposite signs
- * it would not (use smp_dd_add). */
-static inline smp_dd smp_dd_add_same_sign(smp_dd a, smp_dd b)
+ * it would not (use smpi_dd_add). */
+static inline smpi_dd smpi_dd_add_same_sign(smpi_dd a, smpi_dd b)
 {
-    double e, s = smp_two_sum(a.hi, b.hi, &e);
+    double e, s = smpi_two_sum(a.hi, b.hi, &e);
     e += a.lo + b.lo;
-    smp_dd r;
-    r.hi = smp_fast_two_sum(s, e, &r.lo);
+    smpi_dd r;
+    r.hi = smpi_fast_two_sum(s, e, &r.lo);
     return r;
 }
 
-static inline smp_dd smp_dd_add_d(smp_dd a, double b)
+static inline smpi_dd smpi_dd_add_d(smpi_dd a, double b)
 {
-    double e, s = smp_two_sum(a.hi, b, &e);
+    double e, s = smpi_two_sum(a.hi, b, &e);
     e += a.lo;
-    smp_dd r;
-    r.hi = smp_fast_two_sum(s, e, &r.lo);
+    smpi_dd r;
+    r.hi = smpi_fast_two_sum(s, e, &r.lo);
     return r;
 }
 
-static inline smp_dd smp_dd_mul(smp_dd a, smp_dd b)
+static inline smpi_dd smpi_dd_mul(smpi_dd a, smpi_dd b)
 {
-    double e, p = smp_two_prod(a.hi, b.hi, &e);
+    double e, p = smpi_two_prod(a.hi, b.hi, &e);
     e += a.hi * b.lo + a.lo * b.hi;
-    smp_dd r;
-    r.hi = smp_fast_two_sum(p, e, &r.lo);
+    smpi_dd r;
+    r.hi = smpi_fast_two_sum(p, e, &r.lo);
     return r;
 }
 
-static inline smp_dd smp_dd_mul_d(smp_dd a, double b)
+static inline smpi_dd smpi_dd_mul_d(smpi_dd a, double b)
 {
-    double e, p = smp_two_prod(a.hi, b, &e);
+    double e, p = smpi_two_prod(a.hi, b, &e);
     e += a.lo * b;
-    smp_dd r;
-    r.hi = smp_fast_two_sum(p, e, &r.lo);
+    smpi_dd r;
+    r.hi = smpi_fast_two_sum(p, e, &r.lo);
     return r;
 }
 
-static inline smp_dd smp_dd_make(double hi) { smp_dd r = {hi, 0.0}; return r; }
-static inline smp_dd smp_dd_neg(smp_dd a) { smp_dd r = {-a.hi, -a.lo}; return r; }
+static inline smpi_dd smpi_dd_make(double hi) { smpi_dd r = {hi, 0.0}; return r; }
+static inline smpi_dd smpi_dd_neg(smpi_dd a) { smpi_dd r = {-a.hi, -a.lo}; return r; }
 
 /* p / q as a double-double, for small integers p, q (exact constants). */
-static inline smp_dd smp_dd_ratio(double p, double q)
+static inline smpi_dd smpi_dd_ratio(double p, double q)
 {
-    smp_dd r;
+    smpi_dd r;
     r.hi = p / q;
     r.lo = fma(-r.hi, q, p) / q;
     return r;
 }
 
 /* a / b, one Newton correction: relative error about 2^-104. */
-static inline smp_dd smp_dd_div(smp_dd a, smp_dd b)
+static inline smpi_dd smpi_dd_div(smpi_dd a, smpi_dd b)
 {
     double q1 = a.hi / b.hi;
-    smp_dd r = smp_dd_add(a, smp_dd_neg(smp_dd_mul_d(b, q1)));
+    smpi_dd r = smpi_dd_add(a, smpi_dd_neg(smpi_dd_mul_d(b, q1)));
     double q2 = r.hi / b.hi;
-    smp_dd out;
-    out.hi = smp_fast_two_sum(q1, q2, &out.lo);
+    smpi_dd out;
+    out.hi = smpi_fast_two_sum(q1, q2, &out.lo);
     return out;
 }
 
-static inline smp_dd smp_dd_pow(smp_dd a, unsigned n)
+static inline smpi_dd smpi_dd_pow(smpi_dd a, unsigned n)
 {
-    smp_dd r = smp_dd_make(1.0);
+    smpi_dd r = smpi_dd_make(1.0);
     while (n--)
-        r = smp_dd_mul(r, a);
+        r = smpi_dd_mul(r, a);
     return r;
 }
 

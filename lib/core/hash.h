@@ -7,7 +7,7 @@
 
 /* The 64-bit finalizer of SplitMix64 (Steele, Lea, Flood 2014): a bijection
  * with full avalanche, used to turn (seed, counter) into independent bits. */
-static inline uint64_t smp_mix64(uint64_t x)
+static inline uint64_t smpi_mix64(uint64_t x)
 {
     x ^= x >> 30;
     x *= 0xbf58476d1ce4e5b9u;
@@ -18,22 +18,22 @@ static inline uint64_t smp_mix64(uint64_t x)
 }
 
 /* Hash of a seed and two counters, e.g. (seed, dimension, index). */
-static inline uint64_t smp_hash3(uint64_t seed, uint64_t a, uint64_t b)
+static inline uint64_t smpi_hash3(uint64_t seed, uint64_t a, uint64_t b)
 {
-    return smp_mix64(smp_mix64(smp_mix64(seed + 0x9e3779b97f4a7c15u) ^ a) + b);
+    return smpi_mix64(smpi_mix64(smpi_mix64(seed + 0x9e3779b97f4a7c15u) ^ a) + b);
 }
 
 /* The top 53 bits as a double in [0,1): exact, never 1.0.  Converted through
  * int64_t (the value fits in 53 bits): one instruction on x86-64, where an
  * unsigned 64-bit conversion takes a branch and several. */
-static inline double smp_unit_from_bits(uint64_t bits)
+static inline double smpi_unit_from_bits(uint64_t bits)
 {
     return (double)(int64_t)(bits >> 11) * 0x1p-53;
 }
 
 /* A uniform integer in [0, bound) from 64 random bits, by the multiply-shift
  * method (Lemire 2019) without rejection: bias below bound / 2^64. */
-static inline uint64_t smp_bounded(uint64_t bits, uint64_t bound)
+static inline uint64_t smpi_bounded(uint64_t bits, uint64_t bound)
 {
     uint64_t hi = bits >> 32, lo = bits & 0xffffffffu;
     uint64_t bh = bound >> 32, bl = bound & 0xffffffffu;
@@ -45,9 +45,9 @@ static inline uint64_t smp_bounded(uint64_t bits, uint64_t bound)
 }
 
 /* PCG32 (O'Neill 2014), for whole-set samplers that draw sequentially. */
-struct smp_pcg32 { uint64_t state, inc; };
+struct smpi_pcg32 { uint64_t state, inc; };
 
-static inline uint32_t smp_pcg32_next(struct smp_pcg32 *g)
+static inline uint32_t smpi_pcg32_next(struct smpi_pcg32 *g)
 {
     uint64_t old = g->state;
     g->state = old * 6364136223846793005u + g->inc;
@@ -56,20 +56,20 @@ static inline uint32_t smp_pcg32_next(struct smp_pcg32 *g)
     return (xorshifted >> rot) | (xorshifted << ((32 - rot) & 31));
 }
 
-static inline void smp_pcg32_seed(struct smp_pcg32 *g, uint64_t seed, uint64_t stream)
+static inline void smpi_pcg32_seed(struct smpi_pcg32 *g, uint64_t seed, uint64_t stream)
 {
     g->state = 0;
     g->inc = (stream << 1) | 1u;
-    smp_pcg32_next(g);
+    smpi_pcg32_next(g);
     g->state += seed;
-    smp_pcg32_next(g);
+    smpi_pcg32_next(g);
 }
 
 /* A double in [0,1) with 53 random bits from two draws. */
-static inline double smp_pcg32_unit(struct smp_pcg32 *g)
+static inline double smpi_pcg32_unit(struct smpi_pcg32 *g)
 {
-    uint64_t hi = smp_pcg32_next(g), lo = smp_pcg32_next(g);
-    return smp_unit_from_bits((hi << 32) | lo);
+    uint64_t hi = smpi_pcg32_next(g), lo = smpi_pcg32_next(g);
+    return smpi_unit_from_bits((hi << 32) | lo);
 }
 
 #endif

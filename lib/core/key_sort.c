@@ -20,12 +20,12 @@ static uint64_t key_bits(double key)
     return b;
 }
 
-int smp_sort_keyed(struct smp_keyed *s, size_t n)
+int smpi_sort_keyed(struct smpi_keyed *s, size_t n)
 {
     if (n < 2)
         return 0;
     enum { W = 11, P = 6 };      /* 6 digits of 11 bits cover the 64 */
-    struct smp_keyed *tmp = malloc(n * sizeof *tmp);
+    struct smpi_keyed *tmp = malloc(n * sizeof *tmp);
     size_t (*count)[1 << W] = calloc(P, sizeof *count);   /* on the heap: 96 KiB */
     if (!tmp || !count) {
         free(tmp);
@@ -37,7 +37,7 @@ int smp_sort_keyed(struct smp_keyed *s, size_t n)
         for (int d = 0; d < P; d++)
             count[d][(b >> (W * d)) & ((1u << W) - 1)]++;
     }
-    struct smp_keyed *from = s, *to = tmp;
+    struct smpi_keyed *from = s, *to = tmp;
     for (int d = 0; d < P; d++) {
         size_t *c = count[d], sum = 0;
         if (c[(key_bits(s[0].key) >> (W * d)) & ((1u << W) - 1)] == n)
@@ -49,7 +49,7 @@ int smp_sort_keyed(struct smp_keyed *s, size_t n)
         }
         for (size_t i = 0; i < n; i++)
             to[c[(key_bits(from[i].key) >> (W * d)) & ((1u << W) - 1)]++] = from[i];
-        struct smp_keyed *t = from;
+        struct smpi_keyed *t = from;
         from = to;
         to = t;
     }

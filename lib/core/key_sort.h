@@ -5,12 +5,12 @@
 
 #include <stddef.h>
 
-struct smp_keyed { double key; size_t index; };
+struct smpi_keyed { double key; size_t index; };
 
 /* Sorts s[0..n) by key, stably (records with equal keys keep their order,
  * so records made in index order come out with ties by index).  Keys are
  * coordinates: >= 0 or -0 (taken as 0), never NaN.  0, or -1 when out of
  * memory (s unchanged). */
-int smp_sort_keyed(struct smp_keyed *s, size_t n);
+int smpi_sort_keyed(struct smpi_keyed *s, size_t n);
 
 #endif

@@ -46,34 +46,34 @@ void smp_params_default(struct smp_params *p)
 
 size_t smp_sampler_list_count(void)
 {
-    return smp_family_count;
+    return smpi_family_count;
 }
 
 const struct smp_sampler_info *smp_sampler_list_at(size_t k)
 {
-    return k < smp_family_count ? &smp_families[k]->info : NULL;
+    return k < smpi_family_count ? &smpi_families[k]->info : NULL;
 }
 
-static const struct smp_family *find_family(const char *name)
+static const struct smpi_family *find_family(const char *name)
 {
-    for (size_t k = 0; k < smp_family_count; k++) {
-        const struct smp_sampler_info *in = &smp_families[k]->info;
+    for (size_t k = 0; k < smpi_family_count; k++) {
+        const struct smp_sampler_info *in = &smpi_families[k]->info;
         if (strcmp(in->name, name) == 0 || (in->alias && strcmp(in->alias, name) == 0))
-            return smp_families[k];
+            return smpi_families[k];
     }
     return NULL;
 }
 
 const struct smp_sampler_info *smp_sampler_find(const char *name)
 {
-    const struct smp_family *f = find_family(name);
+    const struct smpi_family *f = find_family(name);
     return f ? &f->info : NULL;
 }
 
 int smp_sampler_create(const char *name, const struct smp_params *p, smp_sampler **out)
 {
     *out = NULL;
-    const struct smp_family *f = find_family(name);
+    const struct smpi_family *f = find_family(name);
     if (!f || !p || p->dims == 0)
         return SMP_EINVAL;
     if (p->dims > f->info.max_dims)

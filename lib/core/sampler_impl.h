@@ -4,7 +4,7 @@
 
 #include "sampling.h"
 
-struct smp_family {
+struct smpi_family {
     struct smp_sampler_info info;
     /* Validates p (already checked against info.max_dims, needs_n and scrambles)
      * and builds s->state.  Whole-set families generate their points here and
@@ -19,14 +19,14 @@ struct smp_family {
 };
 
 struct smp_sampler {
-    const struct smp_family *family;
+    const struct smpi_family *family;
     struct smp_params params;
     uint64_t count;       /* points available */
     void *state;          /* the family's own */
 };
 
 /* The registry, in lib/core/registry.c. */
-extern const struct smp_family *const smp_families[];
-extern const size_t smp_family_count;
+extern const struct smpi_family *const smpi_families[];
+extern const size_t smpi_family_count;
 
 #endif

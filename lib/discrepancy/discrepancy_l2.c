@@ -37,13 +37,13 @@ static int minmax_kernel(enum smp_l2_kind kind)
 int smp_l2_sweep_applies(enum smp_l2_kind kind, unsigned d)
 {
     return (d >= 1 && d <= 2 && (unsigned)kind < SMP_L2_KIND_COUNT) ||
-           smp_l2_heinrich_applies(kind, d);
+           smpi_l2_heinrich_applies(kind, d);
 }
 
-static smp_dd pi_squared(void)
+static smpi_dd pi_squared(void)
 {
-    const smp_dd pi = {3.141592653589793, 1.2246467991473532e-16};
-    return smp_dd_mul(pi, pi);
+    const smpi_dd pi = {3.141592653589793, 1.2246467991473532e-16};
+    return smpi_dd_mul(pi, pi);
 }
 
 /* One-point factor g1(v) = a0 + a1 v + a2 v^2, v = x or |x - 1/2|. */
@@ -61,84 +61,84 @@ static const struct g1_poly g1_table[SMP_L2_KIND_COUNT] = {
 };
 
 /* |x - 1/2| exactly, as a double-double. */
-static smp_dd centred_abs(double x)
+static smpi_dd centred_abs(double x)
 {
-    smp_dd u;
-    u.hi = smp_two_sum(x, -0.5, &u.lo);
-    return u.hi < 0 ? smp_dd_neg(u) : u;
+    smpi_dd u;
+    u.hi = smpi_two_sum(x, -0.5, &u.lo);
+    return u.hi < 0 ? smpi_dd_neg(u) : u;
 }
 
-static smp_dd g1_value(const struct g1_poly *g, double x)
+static smpi_dd g1_value(const struct g1_poly *g, double x)
 {
-    smp_dd v = g->centred ? centred_abs(x) : smp_dd_make(x);
-    smp_dd r = smp_dd_mul_d(smp_dd_mul(v, v), g->a2);
-    r = smp_dd_add(r, smp_dd_mul_d(v, g->a1));
-    return smp_dd_add(r, smp_dd_ratio(g->a0p, g->a0q));
+    smpi_dd v = g->centred ? centred_abs(x) : smpi_dd_make(x);
+    smpi_dd r = smpi_dd_mul_d(smpi_dd_mul(v, v), g->a2);
+    r = smpi_dd_add(r, smpi_dd_mul_d(v, g->a1));
+    return smpi_dd_add(r, smpi_dd_ratio(g->a0p, g->a0q));
 }
 
 /* sum_i prod_k g1(x_ik). */
-static smp_dd one_point_sum(enum smp_l2_kind kind, const double *x, size_t n, unsigned d)
+static smpi_dd one_point_sum(enum smp_l2_kind kind, const double *x, size_t n, unsigned d)
 {
     const struct g1_poly *g = &g1_table[kind];
-    smp_dd s = smp_dd_make(0);
+    smpi_dd s = smpi_dd_make(0);
     for (size_t i = 0; i < n; i++) {
-        smp_dd p = g1_value(g, x[i * d]);
+        smpi_dd p = g1_value(g, x[i * d]);
         for (unsigned k = 1; k < d; k++)
-            p = smp_dd_mul(p, g1_value(g, x[i * d + k]));
-        s = smp_dd_add(s, p);
+            p = smpi_dd_mul(p, g1_value(g, x[i * d + k]));
+        s = smpi_dd_add(s, p);
     }
     return s;
 }
 
-smp_dd smp_l2_diag_factor(enum smp_l2_kind kind, double a)
+smpi_dd smpi_l2_diag_factor(enum smp_l2_kind kind, double a)
 {
-    smp_dd one_minus = {0, 0};
-    one_minus.hi = smp_fast_two_sum(1.0, -a, &one_minus.lo);
+    smpi_dd one_minus = {0, 0};
+    one_minus.hi = smpi_fast_two_sum(1.0, -a, &one_minus.lo);
     switch (kind) {
     case SMP_L2_STAR: return one_minus;
-    case SMP_L2_GENERALIZED: return smp_dd_add_d(one_minus, 1.0);
-    case SMP_L2_UNANCHORED: return smp_dd_mul_d(one_minus, a);
-    case SMP_L2_CENTERED: return smp_dd_add_d(centred_abs(a), 1.0);
+    case SMP_L2_GENERALIZED: return smpi_dd_add_d(one_minus, 1.0);
+    case SMP_L2_UNANCHORED: return smpi_dd_mul_d(one_minus, a);
+    case SMP_L2_CENTERED: return smpi_dd_add_d(centred_abs(a), 1.0);
     case SMP_L2_MIXTURE:
-        return smp_dd_add(smp_dd_ratio(15, 8), smp_dd_mul_d(centred_abs(a), -0.5));
-    case SMP_L2_WRAP: return smp_dd_make(1.5);
-    case SMP_L2_SYMMETRIC: return smp_dd_make(2.0);
+        return smpi_dd_add(smpi_dd_ratio(15, 8), smpi_dd_mul_d(centred_abs(a), -0.5));
+    case SMP_L2_WRAP: return smpi_dd_make(1.5);
+    case SMP_L2_SYMMETRIC: return smpi_dd_make(2.0);
     case SMP_L2_DIAPHONY: /* 1 + 2 pi^2 B2(0) = 1 + pi^2/3 */
-        return smp_dd_add_d(smp_dd_div(pi_squared(), smp_dd_make(3)), 1.0);
-    default: return smp_dd_make(0);
+        return smpi_dd_add_d(smpi_dd_div(pi_squared(), smpi_dd_make(3)), 1.0);
+    default: return smpi_dd_make(0);
     }
 }
 
-static smp_dd diagonal_sum(enum smp_l2_kind kind, const double *x, size_t n, unsigned d)
+static smpi_dd diagonal_sum(enum smp_l2_kind kind, const double *x, size_t n, unsigned d)
 {
-    smp_dd s = smp_dd_make(0);
+    smpi_dd s = smpi_dd_make(0);
     for (size_t i = 0; i < n; i++) {
-        smp_dd p = smp_dd_make(1);
+        smpi_dd p = smpi_dd_make(1);
         for (unsigned k = 0; k < d; k++)
-            p = smp_dd_mul(p, smp_l2_diag_factor(kind, x[i * d + k]));
-        s = smp_dd_add(s, p);
+            p = smpi_dd_mul(p, smpi_l2_diag_factor(kind, x[i * d + k]));
+        s = smpi_dd_add(s, p);
     }
     return s;
 }
 
 /* c0 = integral of K over both arguments: the mean of the kernel. */
-static smp_dd constant_term(enum smp_l2_kind kind, unsigned d)
+static smpi_dd constant_term(enum smp_l2_kind kind, unsigned d)
 {
     static const double ratio[SMP_L2_KIND_COUNT][2] = {
         [SMP_L2_STAR] = {1, 3}, [SMP_L2_CENTERED] = {13, 12}, [SMP_L2_WRAP] = {4, 3},
         [SMP_L2_MIXTURE] = {19, 12}, [SMP_L2_SYMMETRIC] = {4, 3},
         [SMP_L2_GENERALIZED] = {4, 3}, [SMP_L2_UNANCHORED] = {1, 12}, [SMP_L2_DIAPHONY] = {1, 1},
     };
-    return smp_dd_pow(smp_dd_ratio(ratio[kind][0], ratio[kind][1]), d);
+    return smpi_dd_pow(smpi_dd_ratio(ratio[kind][0], ratio[kind][1]), d);
 }
 
 /* Diaphony's normalisation 1 / ((1 + pi^2/3)^d - 1); 1 for the others. */
-static smp_dd scale_factor(enum smp_l2_kind kind, unsigned d)
+static smpi_dd scale_factor(enum smp_l2_kind kind, unsigned d)
 {
     if (kind != SMP_L2_DIAPHONY)
-        return smp_dd_make(1);
-    smp_dd base = smp_dd_add_d(smp_dd_div(pi_squared(), smp_dd_make(3)), 1.0);
-    return smp_dd_div(smp_dd_make(1), smp_dd_add_d(smp_dd_pow(base, d), -1.0));
+        return smpi_dd_make(1);
+    smpi_dd base = smpi_dd_add_d(smpi_dd_div(pi_squared(), smpi_dd_make(3)), 1.0);
+    return smpi_dd_div(smpi_dd_make(1), smpi_dd_add_d(smpi_dd_pow(base, d), -1.0));
 }
 
 /* Heinrich's algorithm against the pair sum, measured on one thread against
@@ -167,14 +167,14 @@ static int use_sweep(enum smp_l2_kind kind, size_t n, unsigned d, enum smp_l2_al
 }
 
 /* D^2 from the three parts, in double-double. */
-static smp_dd assemble(enum smp_l2_kind kind, const double *x, size_t n, unsigned d, smp_dd off)
+static smpi_dd assemble(enum smp_l2_kind kind, const double *x, size_t n, unsigned d, smpi_dd off)
 {
-    smp_dd nn = smp_dd_make((double)n);
-    smp_dd pair = smp_dd_add(diagonal_sum(kind, x, n, d), smp_dd_mul_d(off, 2.0));
-    smp_dd pair_mean = smp_dd_div(smp_dd_div(pair, nn), nn);
-    smp_dd one_mean = smp_dd_mul_d(smp_dd_div(one_point_sum(kind, x, n, d), nn), 2.0);
-    smp_dd r = smp_dd_add(smp_dd_add(constant_term(kind, d), smp_dd_neg(one_mean)), pair_mean);
-    return smp_dd_mul(r, scale_factor(kind, d));
+    smpi_dd nn = smpi_dd_make((double)n);
+    smpi_dd pair = smpi_dd_add(diagonal_sum(kind, x, n, d), smpi_dd_mul_d(off, 2.0));
+    smpi_dd pair_mean = smpi_dd_div(smpi_dd_div(pair, nn), nn);
+    smpi_dd one_mean = smpi_dd_mul_d(smpi_dd_div(one_point_sum(kind, x, n, d), nn), 2.0);
+    smpi_dd r = smpi_dd_add(smpi_dd_add(constant_term(kind, d), smpi_dd_neg(one_mean)), pair_mean);
+    return smpi_dd_mul(r, scale_factor(kind, d));
 }
 
 /* Roundings in the plain factor of each kernel (factor_plain in
@@ -206,13 +206,13 @@ static const unsigned plain_roundings[SMP_L2_KIND_COUNT] = {
  * The smaller bound, doubled for the two halves of the pair mean and
  * divided by N^2, is set against D^2. */
 static int plain_pass(enum smp_l2_kind kind, const double *x, size_t m, unsigned d,
-                      const struct smp_parallel *par, smp_dd *off, double *ratio)
+                      const struct smp_parallel *par, smpi_dd *off, double *ratio)
 {
-    struct smp_l2_plain_info info;
-    int rc = smp_l2_pairs_offdiag(kind, x, m, d, par, 0, 1, off, &info);
+    struct smpi_l2_plain_info info;
+    int rc = smpi_l2_pairs_offdiag(kind, x, m, d, par, 0, 1, off, &info);
     if (rc != SMP_OK)
         return rc;
-    smp_dd r = assemble(kind, x, m, d, *off);
+    smpi_dd r = assemble(kind, x, m, d, *off);
     double rounds = (plain_roundings[kind] + 1.0) * d, u = 0x1p-53;
     double worst = rounds * u / (1 - rounds * u) * (off->hi + off->lo);
     double likely = info.exact_points ? 10 * u * sqrt(rounds * info.sumsq) : worst;
@@ -236,7 +236,7 @@ static int plain_pass(enum smp_l2_kind kind, const double *x, size_t m, unsigned
 #define PLAIN_PROBE_MIN 256
 
 static int pair_sum(enum smp_l2_kind kind, const double *x, size_t n, unsigned d,
-                    const struct smp_parallel *par, smp_dd *off)
+                    const struct smp_parallel *par, smpi_dd *off)
 {
     if (plain_roundings[kind] > 0) {
         int rc = SMP_OK;
@@ -253,12 +253,12 @@ static int pair_sum(enum smp_l2_kind kind, const double *x, size_t n, unsigned d
         if (rc != SMP_OK || r <= 1)
             return rc;
     }
-    return smp_l2_pairs_offdiag(kind, x, n, d, par, 0, 0, off, NULL);
+    return smpi_l2_pairs_offdiag(kind, x, n, d, par, 0, 0, off, NULL);
 }
 
 /* D^2 is a sum of squares, so a value below zero is a rounding of a D^2
  * near zero: 0, flagged. */
-double smp_l2_clamp(smp_dd r, unsigned *flags)
+double smpi_l2_clamp(smpi_dd r, unsigned *flags)
 {
     double v = r.hi + r.lo;
     if (v >= 0)
@@ -275,17 +275,17 @@ int smp_l2_discrepancy(enum smp_l2_kind kind, const double *x, size_t n, unsigne
         (algo == SMP_L2_SWEEP && !smp_l2_sweep_applies(kind, d)))
         return SMP_EINVAL;
     unsigned fl = 0;
-    smp_dd off;
+    smpi_dd off;
     int sweep = use_sweep(kind, n, d, algo);
     int rc = !sweep ? pair_sum(kind, x, n, d, par, &off)
-             : d >= 3 ? smp_l2_heinrich_offdiag(kind, x, n, d, &off)
-             : minmax_kernel(kind) ? smp_l2_sweep_offdiag(kind, x, n, d, &off)
-             : smp_l2_poly_sweep_offdiag(kind, x, n, d, &off);
+             : d >= 3 ? smpi_l2_heinrich_offdiag(kind, x, n, d, &off)
+             : minmax_kernel(kind) ? smpi_l2_sweep_offdiag(kind, x, n, d, &off)
+             : smpi_l2_poly_sweep_offdiag(kind, x, n, d, &off);
     if (rc != SMP_OK)
         return rc;
     if (sweep)
         fl |= SMP_L2_USED_SWEEP;
-    *squared = smp_l2_clamp(assemble(kind, x, n, d, off), &fl);
+    *squared = smpi_l2_clamp(assemble(kind, x, n, d, off), &fl);
     if (flags)
         *flags = fl;
     return SMP_OK;

@@ -18,7 +18,7 @@
 
 #include <stdlib.h>
 
-struct item { size_t idx, rank; smp_dd w; int side; };
+struct item { size_t idx, rank; smpi_dd w; int side; };
 
 struct heinrich {
     enum smp_l2_kind kind;
@@ -73,26 +73,26 @@ static int sort_by(struct heinrich *h, struct item *it, size_t n, unsigned k)
 }
 
 /* prod over coordinates k.. of alpha(min) beta(max), for two points. */
-static smp_dd kernel_from(const struct heinrich *h, size_t i, size_t j, unsigned k)
+static smpi_dd kernel_from(const struct heinrich *h, size_t i, size_t j, unsigned k)
 {
-    smp_dd p = smp_dd_make(1);
+    smpi_dd p = smpi_dd_make(1);
     for (; k < h->d; k++) {
         double a = h->x[i * h->d + k], b = h->x[j * h->d + k];
         double mn = a < b ? a : b, mx = a < b ? b : a;
-        p = smp_dd_mul(p, smp_dd_mul(smp_l2_alpha(h->kind, mn), smp_l2_beta(h->kind, mx)));
+        p = smpi_dd_mul(p, smpi_dd_mul(smpi_l2_alpha(h->kind, mn), smpi_l2_beta(h->kind, mx)));
     }
     return p;
 }
 
 /* Pair by pair: all pairs (mono) or the pairs of different sides. */
-static smp_dd direct(const struct heinrich *h, const struct item *it, size_t n, unsigned k,
+static smpi_dd direct(const struct heinrich *h, const struct item *it, size_t n, unsigned k,
                      int mono)
 {
-    smp_dd s = smp_dd_make(0);
+    smpi_dd s = smpi_dd_make(0);
     for (size_t a = 0; a < n; a++)
         for (size_t b = a + 1; b < n; b++)
             if (mono || it[a].side != it[b].side)
-                s = smp_dd_add(s, smp_dd_mul(smp_dd_mul(it[a].w, it[b].w),
+                s = smpi_dd_add(s, smpi_dd_mul(smpi_dd_mul(it[a].w, it[b].w),
                                              kernel_from(h, it[a].idx, it[b].idx, k)));
     return s;
 }
@@ -104,129 +104,129 @@ static smp_dd direct(const struct heinrich *h, const struct item *it, size_t n, 
  * kept per side in a Fenwick tree of pairs over the ranks of y (a: the
  * first weight, b: the second).  trees: scratch of 2 n pairs, side s at
  * trees + s n. */
-static smp_dd sweep_2d(struct heinrich *h, struct item *it, size_t n, unsigned k, int sorted,
-                       struct smp_fenwick_dd2 *trees)
+static smpi_dd sweep_2d(struct heinrich *h, struct item *it, size_t n, unsigned k, int sorted,
+                       struct smpi_fenwick_dd2 *trees)
 {
     struct sort_key *keys = (struct sort_key *)(trees + 2 * n);
     order_by(h, it, n, k + 1, keys);
     for (size_t m = 0; m < n; m++)
         it[keys[m].pos].rank = m;
     if (!sorted && sort_by(h, it, n, k) != 0)
-        return smp_dd_make(0);
+        return smpi_dd_make(0);
     for (size_t m = 0; m < 2 * n; m++)
-        trees[m] = (struct smp_fenwick_dd2){ smp_dd_make(0), smp_dd_make(0) };
-    smp_dd total = smp_dd_make(0), upper_total[2] = {smp_dd_make(0), smp_dd_make(0)};
+        trees[m] = (struct smpi_fenwick_dd2){ smpi_dd_make(0), smpi_dd_make(0) };
+    smpi_dd total = smpi_dd_make(0), upper_total[2] = {smpi_dd_make(0), smpi_dd_make(0)};
     for (size_t m = 0; m < n; m++) {
         const struct item *p = &it[m];
         double xk = h->x[p->idx * h->d + k], y = h->x[p->idx * h->d + k + 1];
         int o = !p->side;   /* the other side's trees */
-        struct smp_fenwick_dd2 pre = smp_fenwick_dd2_prefix(trees + (size_t)o * n, p->rank + 1);
-        smp_dd below = pre.a;
-        smp_dd above = smp_dd_add(upper_total[o], smp_dd_neg(pre.b));
-        smp_dd f = smp_dd_add(smp_dd_mul(below, smp_l2_beta(h->kind, y)),
-                              smp_dd_mul(above, smp_l2_alpha(h->kind, y)));
-        total = smp_dd_add(total, smp_dd_mul(smp_dd_mul(p->w, smp_l2_beta(h->kind, xk)), f));
-        smp_dd wa = smp_dd_mul(p->w, smp_l2_alpha(h->kind, xk));
-        smp_dd wb = smp_dd_mul(wa, smp_l2_beta(h->kind, y));
-        smp_fenwick_dd2_add(trees + (size_t)p->side * n, n, p->rank,
-                            smp_dd_mul(wa, smp_l2_alpha(h->kind, y)), wb);
-        upper_total[p->side] = smp_dd_add(upper_total[p->side], wb);
+        struct smpi_fenwick_dd2 pre = smpi_fenwick_dd2_prefix(trees + (size_t)o * n, p->rank + 1);
+        smpi_dd below = pre.a;
+        smpi_dd above = smpi_dd_add(upper_total[o], smpi_dd_neg(pre.b));
+        smpi_dd f = smpi_dd_add(smpi_dd_mul(below, smpi_l2_beta(h->kind, y)),
+                              smpi_dd_mul(above, smpi_l2_alpha(h->kind, y)));
+        total = smpi_dd_add(total, smpi_dd_mul(smpi_dd_mul(p->w, smpi_l2_beta(h->kind, xk)), f));
+        smpi_dd wa = smpi_dd_mul(p->w, smpi_l2_alpha(h->kind, xk));
+        smpi_dd wb = smpi_dd_mul(wa, smpi_l2_beta(h->kind, y));
+        smpi_fenwick_dd2_add(trees + (size_t)p->side * n, n, p->rank,
+                            smpi_dd_mul(wa, smpi_l2_alpha(h->kind, y)), wb);
+        upper_total[p->side] = smpi_dd_add(upper_total[p->side], wb);
     }
     return total;
 }
 
-static smp_dd bichromatic(struct heinrich *h, struct item *it, size_t n, unsigned k, int sorted);
+static smpi_dd bichromatic(struct heinrich *h, struct item *it, size_t n, unsigned k, int sorted);
 
 /* The items of side `want_a` (0 or 1: A) from one half and of B from the
  * other, with the coordinate-k factor folded in: alpha for the half below
  * the split, beta for the one above. */
-static smp_dd crossing(struct heinrich *h, const struct item *below, size_t nb,
+static smpi_dd crossing(struct heinrich *h, const struct item *below, size_t nb,
                        const struct item *above, size_t na, unsigned k, int below_side)
 {
     struct item *c = malloc((nb + na) * sizeof *c);
     if (!c) {
         h->failed = 1;
-        return smp_dd_make(0);
+        return smpi_dd_make(0);
     }
     size_t m = 0;
     for (size_t q = 0; q < nb; q++)
         if (below[q].side == below_side) {
             c[m] = below[q];
-            c[m++].w = smp_dd_mul(below[q].w, smp_l2_alpha(h->kind, h->x[below[q].idx * h->d + k]));
+            c[m++].w = smpi_dd_mul(below[q].w, smpi_l2_alpha(h->kind, h->x[below[q].idx * h->d + k]));
         }
     for (size_t q = 0; q < na; q++)
         if (above[q].side != below_side) {
             c[m] = above[q];
-            c[m++].w = smp_dd_mul(above[q].w, smp_l2_beta(h->kind, h->x[above[q].idx * h->d + k]));
+            c[m++].w = smpi_dd_mul(above[q].w, smpi_l2_beta(h->kind, h->x[above[q].idx * h->d + k]));
         }
-    smp_dd s = bichromatic(h, c, m, k + 1, 0);
+    smpi_dd s = bichromatic(h, c, m, k + 1, 0);
     free(c);
     return s;
 }
 
 /* sum over pairs of different sides of w_i w_j prod_{k' >= k} k1; sorted:
  * the items are in order of coordinate k already (the halves of a split). */
-static smp_dd bichromatic(struct heinrich *h, struct item *it, size_t n, unsigned k, int sorted)
+static smpi_dd bichromatic(struct heinrich *h, struct item *it, size_t n, unsigned k, int sorted)
 {
     size_t na = 0;
     for (size_t m = 0; m < n; m++)
         na += it[m].side == 0;
     if (na == 0 || na == n || h->failed)
-        return smp_dd_make(0);
+        return smpi_dd_make(0);
     if (n <= DIRECT)
         return direct(h, it, n, k, 0);
     if (k + 2 == h->d) {   /* trees, and the sort keys after them */
-        struct smp_fenwick_dd2 *trees = malloc(2 * n * sizeof *trees + n * sizeof(struct sort_key));
+        struct smpi_fenwick_dd2 *trees = malloc(2 * n * sizeof *trees + n * sizeof(struct sort_key));
         if (!trees) {
             h->failed = 1;
-            return smp_dd_make(0);
+            return smpi_dd_make(0);
         }
-        smp_dd s = sweep_2d(h, it, n, k, sorted, trees);
+        smpi_dd s = sweep_2d(h, it, n, k, sorted, trees);
         free(trees);
         return s;
     }
     if (!sorted && sort_by(h, it, n, k) != 0)
-        return smp_dd_make(0);
+        return smpi_dd_make(0);
     size_t half = n / 2;
-    smp_dd s = smp_dd_add(bichromatic(h, it, half, k, 1), bichromatic(h, it + half, n - half, k, 1));
-    s = smp_dd_add(s, crossing(h, it, half, it + half, n - half, k, 0));
-    return smp_dd_add(s, crossing(h, it, half, it + half, n - half, k, 1));
+    smpi_dd s = smpi_dd_add(bichromatic(h, it, half, k, 1), bichromatic(h, it + half, n - half, k, 1));
+    s = smpi_dd_add(s, crossing(h, it, half, it + half, n - half, k, 0));
+    return smpi_dd_add(s, crossing(h, it, half, it + half, n - half, k, 1));
 }
 
 /* sum over all pairs of the items, coordinates 0.. (the top level). */
-static smp_dd monochromatic(struct heinrich *h, struct item *it, size_t n, int sorted)
+static smpi_dd monochromatic(struct heinrich *h, struct item *it, size_t n, int sorted)
 {
     if (n <= DIRECT || h->failed)
         return direct(h, it, n, 0, 1);
     if (!sorted && sort_by(h, it, n, 0) != 0)
-        return smp_dd_make(0);
+        return smpi_dd_make(0);
     size_t half = n / 2;
-    smp_dd s = smp_dd_add(monochromatic(h, it, half, 1), monochromatic(h, it + half, n - half, 1));
+    smpi_dd s = smpi_dd_add(monochromatic(h, it, half, 1), monochromatic(h, it + half, n - half, 1));
     for (size_t m = 0; m < n; m++)
         it[m].side = m >= half;   /* below: A, above: B */
-    s = smp_dd_add(s, crossing(h, it, half, it + half, n - half, 0, 0));
+    s = smpi_dd_add(s, crossing(h, it, half, it + half, n - half, 0, 0));
     for (size_t m = 0; m < n; m++)
         it[m].side = 0;
     return s;
 }
 
-int smp_l2_heinrich_offdiag(enum smp_l2_kind kind, const double *x, size_t n, unsigned d,
-                            smp_dd *sum)
+int smpi_l2_heinrich_offdiag(enum smp_l2_kind kind, const double *x, size_t n, unsigned d,
+                            smpi_dd *sum)
 {
-    if (d < 3 || !smp_l2_heinrich_applies(kind, d))
+    if (d < 3 || !smpi_l2_heinrich_applies(kind, d))
         return SMP_EINVAL;
     struct item *it = malloc(n * sizeof *it);
     if (!it)
         return SMP_ENOMEM;
     for (size_t m = 0; m < n; m++)
-        it[m] = (struct item){.idx = m, .w = smp_dd_make(1)};
+        it[m] = (struct item){.idx = m, .w = smpi_dd_make(1)};
     struct heinrich h = {kind, x, d, 0};
     *sum = monochromatic(&h, it, n, 0);
     free(it);
     return h.failed ? SMP_ENOMEM : SMP_OK;
 }
 
-int smp_l2_heinrich_applies(enum smp_l2_kind kind, unsigned d)
+int smpi_l2_heinrich_applies(enum smp_l2_kind kind, unsigned d)
 {
     return d >= 3 && (kind == SMP_L2_STAR || kind == SMP_L2_GENERALIZED ||
                       kind == SMP_L2_UNANCHORED);

@@ -14,41 +14,41 @@
 /* What the plain pass reports for its error bound: the sum of squared terms,
  * and whether every per-point value the factors use is exact in double (then
  * each rounding depends on the pair, none on one point alone). */
-struct smp_l2_plain_info { double sumsq; int exact_points; };
+struct smpi_l2_plain_info { double sumsq; int exact_points; };
 
 /* The pair sum over i < j (each unordered pair once) as a double-double, by
  * the blocked O(N^2 d) loop, its blocks spread over par.  isa: 0 the best the
  * CPU has, 1 the portable path (the same bits, for the tests).  plain: the
  * uncompensated pass (not for diaphony), its error bounded in discrepancy_l2.c. */
-int smp_l2_pairs_offdiag(enum smp_l2_kind kind, const double *x, size_t n, unsigned d,
-                         const struct smp_parallel *par, int isa, int plain, smp_dd *sum,
-                         struct smp_l2_plain_info *info);
+int smpi_l2_pairs_offdiag(enum smp_l2_kind kind, const double *x, size_t n, unsigned d,
+                         const struct smp_parallel *par, int isa, int plain, smpi_dd *sum,
+                         struct smpi_l2_plain_info *info);
 
 /* The one-coordinate factor of l2star, gl2 and ul2 is alpha(min) beta(max):
  * alpha = 1 (t for ul2), beta = 1 - t (2 - t for gl2), beta as an exact
  * double-double.  Shared by the sweep and Heinrich's algorithm. */
-static inline smp_dd smp_l2_alpha(enum smp_l2_kind kind, double t)
+static inline smpi_dd smpi_l2_alpha(enum smp_l2_kind kind, double t)
 {
-    return smp_dd_make(kind == SMP_L2_UNANCHORED ? t : 1.0);
+    return smpi_dd_make(kind == SMP_L2_UNANCHORED ? t : 1.0);
 }
 
-static inline smp_dd smp_l2_beta(enum smp_l2_kind kind, double t)
+static inline smpi_dd smpi_l2_beta(enum smp_l2_kind kind, double t)
 {
-    smp_dd r;
-    r.hi = smp_fast_two_sum(kind == SMP_L2_GENERALIZED ? 2.0 : 1.0, -t, &r.lo);
+    smpi_dd r;
+    r.hi = smpi_fast_two_sum(kind == SMP_L2_GENERALIZED ? 2.0 : 1.0, -t, &r.lo);
     return r;
 }
 
 /* The same sum by the sort-and-Fenwick sweep (d <= 2, kernels of the form
  * alpha(min) * beta(max) in each coordinate). */
-int smp_l2_sweep_offdiag(enum smp_l2_kind kind, const double *x, size_t n, unsigned d,
-                         smp_dd *sum);
+int smpi_l2_sweep_offdiag(enum smp_l2_kind kind, const double *x, size_t n, unsigned d,
+                         smpi_dd *sum);
 
 /* The same sum by Heinrich's divide and conquer, O(N log^(d-1) N), for the
  * alpha(min) beta(max) kernels in d >= 3 (discrepancy_l2_heinrich.c). */
-int smp_l2_heinrich_offdiag(enum smp_l2_kind kind, const double *x, size_t n, unsigned d,
-                            smp_dd *sum);
-int smp_l2_heinrich_applies(enum smp_l2_kind kind, unsigned d);
+int smpi_l2_heinrich_offdiag(enum smp_l2_kind kind, const double *x, size_t n, unsigned d,
+                            smpi_dd *sum);
+int smpi_l2_heinrich_applies(enum smp_l2_kind kind, unsigned d);
 
 /* The pair-sum loop's data: up to five per-point arrays, coordinate-major
  * (k * stride + i, padded with SMP_PAIR_PAD zeros per coordinate), chosen per
@@ -60,29 +60,29 @@ struct pair_data {
     unsigned d;
     int plain;            /* the first pass: plain double factors and products */
     double *a[5];
-    smp_dd *block_sum;
+    smpi_dd *block_sum;
     double *block_sq;
     int exact_points;
     int lows;             /* some relative low of a per-point value is not 0 */
-    smp_dd diaph_c;       /* 1/(2 pi^2) - 1/12, for diaphony */
+    smpi_dd diaph_c;       /* 1/(2 pi^2) - 1/12, for diaphony */
 };
 
 #if (defined(__GNUC__) || defined(__clang__)) && defined(__x86_64__)
 #define SMP_HAVE_AVX2_PAIRS 1
 /* Rows [r0, r1) of the pair sum with AVX2 + FMA (the CPU must have both). */
-void smp_l2_row_block_avx2(const struct pair_data *c, size_t r0, size_t r1, smp_dd *out,
+void smpi_l2_row_block_avx2(const struct pair_data *c, size_t r0, size_t r1, smpi_dd *out,
                            double *sq);
 #endif
 
 /* The same for the kernels polynomial in |a - b| and |b - 1/2| (centred,
  * wrap-around, mixture, symmetric, diaphony), d <= 2. */
-int smp_l2_poly_sweep_offdiag(enum smp_l2_kind kind, const double *x, size_t n, unsigned d,
-                              smp_dd *sum);
+int smpi_l2_poly_sweep_offdiag(enum smp_l2_kind kind, const double *x, size_t n, unsigned d,
+                              smpi_dd *sum);
 
 /* The double nearest r, or 0 with SMP_L2_CLAMPED added to *flags when r < 0. */
-double smp_l2_clamp(smp_dd r, unsigned *flags);
+double smpi_l2_clamp(smpi_dd r, unsigned *flags);
 
 /* The factor k1(a, b) of the diagonal term K(x, x), exact to double-double. */
-smp_dd smp_l2_diag_factor(enum smp_l2_kind kind, double a);
+smpi_dd smpi_l2_diag_factor(enum smp_l2_kind kind, double a);
 
 #endif

@@ -197,11 +197,11 @@ static inline __attribute__((always_inline)) void PK(row_tile)(const struct pair
 static inline __attribute__((always_inline)) void PK(row_block)(const struct pair_data *c,
                                                                 enum smp_l2_kind kind, int C,
                                                                 unsigned D, size_t r0, size_t r1,
-                                                                smp_dd *out, double *sq)
+                                                                smpi_dd *out, double *sq)
 {
     double acc_h[TILE + PK_W * PK_U], acc_l[TILE + PK_W * PK_U], acc_q[TILE + PK_W * PK_U];
     double q = 0;
-    smp_dd s = smp_dd_make(0);
+    smpi_dd s = smpi_dd_make(0);
     for (size_t jt = r0; jt < c->n; jt += TILE) {
         size_t jend = jt + TILE < c->n ? jt + TILE : c->n;
         for (size_t t = 0; t < TILE; t++)
@@ -209,7 +209,7 @@ static inline __attribute__((always_inline)) void PK(row_block)(const struct pai
         for (size_t i = r0; i < r1 && i + 1 < jend; i++)
             PK(row_tile)(c, kind, C, D, i, i + 1 > jt ? i + 1 : jt, jend, jt, acc_h, acc_l, acc_q);
         for (size_t t = 0; t < jend - jt; t++) {
-            s = smp_dd_add(s, (smp_dd){acc_h[t], acc_l[t]});
+            s = smpi_dd_add(s, (smpi_dd){acc_h[t], acc_l[t]});
             q += acc_q[t];
         }
     }
@@ -220,7 +220,7 @@ static inline __attribute__((always_inline)) void PK(row_block)(const struct pai
 /* A copy per dimension up to 8 (the product over k unrolls into registers). */
 static inline __attribute__((always_inline)) void PK(row_block_d)(const struct pair_data *c,
                                                                   enum smp_l2_kind kind, int C,
-                                                                  size_t r0, size_t r1, smp_dd *out,
+                                                                  size_t r0, size_t r1, smpi_dd *out,
                                                                   double *sq)
 {
 #ifdef __SANITIZE_ADDRESS__
@@ -245,7 +245,7 @@ static inline __attribute__((always_inline)) void PK(row_block_d)(const struct p
 /* A copy per kernel (the switch in the factor folds away). */
 static inline __attribute__((always_inline)) void PK(row_block_c)(const struct pair_data *c,
                                                                   int C, size_t r0, size_t r1,
-                                                                  smp_dd *out, double *sq)
+                                                                  smpi_dd *out, double *sq)
 {
     switch (c->kind) {
     case SMP_L2_STAR: PK(row_block_d)(c, SMP_L2_STAR, C, r0, r1, out, sq); return;
@@ -256,13 +256,13 @@ static inline __attribute__((always_inline)) void PK(row_block_c)(const struct p
     case SMP_L2_GENERALIZED: PK(row_block_d)(c, SMP_L2_GENERALIZED, C, r0, r1, out, sq); return;
     case SMP_L2_UNANCHORED: PK(row_block_d)(c, SMP_L2_UNANCHORED, C, r0, r1, out, sq); return;
     case SMP_L2_DIAPHONY: PK(row_block_d)(c, SMP_L2_DIAPHONY, C, r0, r1, out, sq); return;
-    default: *out = smp_dd_make(0); *sq = 0; return;
+    default: *out = smpi_dd_make(0); *sq = 0; return;
     }
 }
 
 /* C: 1 the compensated pass; 0 the plain one, 2 the plain one with the
  * relative lows of the per-point values (when some are not 0). */
-static void PK(row_block_any)(const struct pair_data *c, size_t r0, size_t r1, smp_dd *out,
+static void PK(row_block_any)(const struct pair_data *c, size_t r0, size_t r1, smpi_dd *out,
                               double *sq)
 {
     if (!c->plain)

@@ -45,7 +45,7 @@ static void pair_task(void *arg, size_t k)
     size_t r0 = k * ROWS, r1 = r0 + ROWS < c->n ? r0 + ROWS : c->n;
 #ifdef SMP_HAVE_AVX2_PAIRS
     if (job->avx2) {
-        smp_l2_row_block_avx2(c, r0, r1, &c->block_sum[k], &c->block_sq[k]);
+        smpi_l2_row_block_avx2(c, r0, r1, &c->block_sum[k], &c->block_sq[k]);
         return;
     }
 #endif
@@ -53,11 +53,11 @@ static void pair_task(void *arg, size_t k)
 }
 
 /* |x - 1/2| as a double-double (TwoSum: x - 1/2 is inexact below 1/4). */
-static smp_dd centred_abs(double x)
+static smpi_dd centred_abs(double x)
 {
-    smp_dd u;
-    u.hi = smp_two_sum(x, -0.5, &u.lo);
-    return u.hi < 0 ? smp_dd_neg(u) : u;
+    smpi_dd u;
+    u.hi = smpi_two_sum(x, -0.5, &u.lo);
+    return u.hi < 0 ? smpi_dd_neg(u) : u;
 }
 
 /* The per-point values of each kernel's factor (see the kernel header):
@@ -70,14 +70,14 @@ static smp_dd centred_abs(double x)
  * exact. */
 static void point_values(struct pair_data *c, size_t m, double x)
 {
-    smp_dd v = smp_dd_make(0), u = centred_abs(x);
+    smpi_dd v = smpi_dd_make(0), u = centred_abs(x);
     double key = 0;
     switch (c->kind) {
-    case SMP_L2_STAR: case SMP_L2_UNANCHORED: v.hi = smp_fast_two_sum(1.0, -x, &v.lo); break;
-    case SMP_L2_GENERALIZED: v.hi = smp_fast_two_sum(2.0, -x, &v.lo); break;
+    case SMP_L2_STAR: case SMP_L2_UNANCHORED: v.hi = smpi_fast_two_sum(1.0, -x, &v.lo); break;
+    case SMP_L2_GENERALIZED: v.hi = smpi_fast_two_sum(2.0, -x, &v.lo); break;
     case SMP_L2_CENTERED:
         key = x >= 0.5 ? x : -x;
-        v = smp_dd_add_d(u, 1.0);
+        v = smpi_dd_add_d(u, 1.0);
         c->a[0][m] = x - 0.5;   /* only its sign is used */
         c->a[1][m] = key;
         c->a[2][m] = v.hi;
@@ -86,7 +86,7 @@ static void point_values(struct pair_data *c, size_t m, double x)
         c->lows |= v.lo != 0;
         return;
     case SMP_L2_MIXTURE:
-        v = smp_dd_add(smp_dd_ratio(51, 32), smp_dd_mul_d(u, -0.5));
+        v = smpi_dd_add(smpi_dd_ratio(51, 32), smpi_dd_mul_d(u, -0.5));
         c->a[3][m] = u.hi;   /* for the plain pass: exact when u.lo is 0 */
         c->exact_points &= u.lo == 0;
         c->a[0][m] = x;
@@ -96,7 +96,7 @@ static void point_values(struct pair_data *c, size_t m, double x)
     default: break;
     }
     if (c->kind == SMP_L2_SYMMETRIC)
-        v.hi = smp_fast_two_sum(1.0, -x, &v.lo);
+        v.hi = smpi_fast_two_sum(1.0, -x, &v.lo);
     c->a[0][m] = x;
     if (c->a[1]) {
         c->a[1][m] = v.hi;
@@ -134,9 +134,9 @@ static int make_pair_data(struct pair_data *c, enum smp_l2_kind kind, const doub
         return SMP_ENOMEM;
     for (unsigned q = 1; q < na; q++)
         c->a[q] = c->a[0] + q * nd;
-    const smp_dd pi = {3.141592653589793, 1.2246467991473532e-16};
-    smp_dd pi2 = smp_dd_mul_d(smp_dd_mul(pi, pi), 2.0);
-    c->diaph_c = smp_dd_add(smp_dd_div(smp_dd_make(1), pi2), smp_dd_neg(smp_dd_ratio(1, 12)));
+    const smpi_dd pi = {3.141592653589793, 1.2246467991473532e-16};
+    smpi_dd pi2 = smpi_dd_mul_d(smpi_dd_mul(pi, pi), 2.0);
+    c->diaph_c = smpi_dd_add(smpi_dd_div(smpi_dd_make(1), pi2), smpi_dd_neg(smpi_dd_ratio(1, 12)));
     for (size_t i = 0; i < n; i++)
         for (unsigned k = 0; k < d; k++)
             point_values(c, (size_t)k * stride + i, x[i * d + k]);
@@ -154,20 +154,20 @@ static int cpu_has_avx2(void)
 
 /* The factor the kernels leave out: sd's 2, mixture's 1/2 and diaphony's
  * 2 pi^2 per coordinate. */
-static smp_dd left_out_scale(enum smp_l2_kind kind, unsigned d)
+static smpi_dd left_out_scale(enum smp_l2_kind kind, unsigned d)
 {
-    const smp_dd pi = {3.141592653589793, 1.2246467991473532e-16};
+    const smpi_dd pi = {3.141592653589793, 1.2246467991473532e-16};
     switch (kind) {
-    case SMP_L2_SYMMETRIC: return smp_dd_pow(smp_dd_make(2.0), d);
-    case SMP_L2_MIXTURE: return smp_dd_pow(smp_dd_make(0.5), d);
-    case SMP_L2_DIAPHONY: return smp_dd_pow(smp_dd_mul_d(smp_dd_mul(pi, pi), 2.0), d);
-    default: return smp_dd_make(1.0);
+    case SMP_L2_SYMMETRIC: return smpi_dd_pow(smpi_dd_make(2.0), d);
+    case SMP_L2_MIXTURE: return smpi_dd_pow(smpi_dd_make(0.5), d);
+    case SMP_L2_DIAPHONY: return smpi_dd_pow(smpi_dd_mul_d(smpi_dd_mul(pi, pi), 2.0), d);
+    default: return smpi_dd_make(1.0);
     }
 }
 
-int smp_l2_pairs_offdiag(enum smp_l2_kind kind, const double *x, size_t n, unsigned d,
-                         const struct smp_parallel *par, int isa, int plain, smp_dd *sum,
-                         struct smp_l2_plain_info *info)
+int smpi_l2_pairs_offdiag(enum smp_l2_kind kind, const double *x, size_t n, unsigned d,
+                         const struct smp_parallel *par, int isa, int plain, smpi_dd *sum,
+                         struct smpi_l2_plain_info *info)
 {
     struct pair_data c;
     int rc = make_pair_data(&c, kind, x, n, d);
@@ -180,16 +180,16 @@ int smp_l2_pairs_offdiag(enum smp_l2_kind kind, const double *x, size_t n, unsig
         else
             for (size_t k = 0; k < blocks; k++)
                 pair_task(&job, k);
-        smp_dd s = smp_dd_make(0);
+        smpi_dd s = smpi_dd_make(0);
         double q = 0;
         for (size_t k = 0; k < blocks; k++) {
-            s = smp_dd_add(s, c.block_sum[k]);
+            s = smpi_dd_add(s, c.block_sum[k]);
             q += c.block_sq[k];
         }
-        smp_dd scale = left_out_scale(kind, d);
-        *sum = smp_dd_mul(s, scale);
+        smpi_dd scale = left_out_scale(kind, d);
+        *sum = smpi_dd_mul(s, scale);
         if (info)
-            *info = (struct smp_l2_plain_info){q * scale.hi * scale.hi, c.exact_points};
+            *info = (struct smpi_l2_plain_info){q * scale.hi * scale.hi, c.exact_points};
     }
     free(c.a[0]);
     free(c.block_sum);

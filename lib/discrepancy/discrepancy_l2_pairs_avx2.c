@@ -41,7 +41,7 @@ VI M v_live(size_t count)
 }
 #include "discrepancy/discrepancy_l2_pair_kernel.h"
 
-void smp_l2_row_block_avx2(const struct pair_data *c, size_t r0, size_t r1, smp_dd *out,
+void smpi_l2_row_block_avx2(const struct pair_data *c, size_t r0, size_t r1, smpi_dd *out,
                            double *sq)
 {
     avx2_row_block_any(c, r0, r1, out, sq);
@@ -50,5 +50,5 @@ void smp_l2_row_block_avx2(const struct pair_data *c, size_t r0, size_t r1, smp_
 #pragma clang attribute pop
 #endif
 #else
-typedef int smp_no_avx2_pairs;   /* ISO C wants a declaration in every file */
+typedef int smpi_no_avx2_pairs;   /* ISO C wants a declaration in every file */
 #endif

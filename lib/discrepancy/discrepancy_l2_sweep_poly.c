@@ -18,55 +18,55 @@
 
 enum { MOM = 9 };   /* x^p y^q, p, q in 0..2, index 3p + q */
 
-struct kernel_poly { smp_dd a_const; double a_u, b, c, dcoef; };
+struct kernel_poly { smpi_dd a_const; double a_u, b, c, dcoef; };
 
 /* A(a) = a_const + a_u |a - 1/2|, and B, C, D. */
 static struct kernel_poly kernel_of(enum smp_l2_kind kind)
 {
-    const smp_dd pi = {3.141592653589793, 1.2246467991473532e-16};
-    smp_dd pi2 = smp_dd_mul(pi, pi);
-    struct kernel_poly k = {smp_dd_make(0), 0, 0, 0, 0};
+    const smpi_dd pi = {3.141592653589793, 1.2246467991473532e-16};
+    smpi_dd pi2 = smpi_dd_mul(pi, pi);
+    struct kernel_poly k = {smpi_dd_make(0), 0, 0, 0, 0};
     switch (kind) {
-    case SMP_L2_CENTERED: k.a_const = smp_dd_make(1); k.a_u = 0.5; k.b = -0.5; k.dcoef = 0.5; break;
-    case SMP_L2_MIXTURE: k.a_const = smp_dd_make(1.875); k.a_u = -0.25; k.b = -0.75; k.c = 0.5;
+    case SMP_L2_CENTERED: k.a_const = smpi_dd_make(1); k.a_u = 0.5; k.b = -0.5; k.dcoef = 0.5; break;
+    case SMP_L2_MIXTURE: k.a_const = smpi_dd_make(1.875); k.a_u = -0.25; k.b = -0.75; k.c = 0.5;
         k.dcoef = -0.25; break;
-    case SMP_L2_WRAP: k.a_const = smp_dd_make(1.5); k.b = -1; k.c = 1; break;
-    case SMP_L2_SYMMETRIC: k.a_const = smp_dd_make(2); k.b = -2; break;
+    case SMP_L2_WRAP: k.a_const = smpi_dd_make(1.5); k.b = -1; k.c = 1; break;
+    case SMP_L2_SYMMETRIC: k.a_const = smpi_dd_make(2); k.b = -2; break;
     default: break;   /* diaphony: B and C are multiples of pi^2, see poly_coeffs */
     }
     if (kind == SMP_L2_DIAPHONY)
-        k.a_const = smp_dd_add_d(smp_dd_div(pi2, smp_dd_make(3)), 1.0);
+        k.a_const = smpi_dd_add_d(smpi_dd_div(pi2, smpi_dd_make(3)), 1.0);
     return k;
 }
 
 /* c0, c1, c2 of k1(a, .) for order s and side r, as double-doubles. */
 static void poly_coeffs(enum smp_l2_kind kind, const struct kernel_poly *k, double a, int s,
-                        int r, smp_dd c[3])
+                        int r, smpi_dd c[3])
 {
-    smp_dd ua;
-    ua.hi = smp_two_sum(a, -0.5, &ua.lo);
+    smpi_dd ua;
+    ua.hi = smpi_two_sum(a, -0.5, &ua.lo);
     if (ua.hi < 0)
-        ua = smp_dd_neg(ua);
-    smp_dd A = smp_dd_add(k->a_const, smp_dd_mul_d(ua, k->a_u));
-    smp_dd B = smp_dd_make(k->b), C = smp_dd_make(k->c);
+        ua = smpi_dd_neg(ua);
+    smpi_dd A = smpi_dd_add(k->a_const, smpi_dd_mul_d(ua, k->a_u));
+    smpi_dd B = smpi_dd_make(k->b), C = smpi_dd_make(k->c);
     if (kind == SMP_L2_DIAPHONY) {   /* 1 + 2 pi^2 (t^2 - t + 1/6) */
-        const smp_dd pi = {3.141592653589793, 1.2246467991473532e-16};
-        C = smp_dd_mul_d(smp_dd_mul(pi, pi), 2.0);
-        B = smp_dd_neg(C);
+        const smpi_dd pi = {3.141592653589793, 1.2246467991473532e-16};
+        C = smpi_dd_mul_d(smpi_dd_mul(pi, pi), 2.0);
+        B = smpi_dd_neg(C);
     }
-    smp_dd aa = smp_dd_mul_d(smp_dd_make(a), a);
-    c[0] = smp_dd_add(smp_dd_add(A, smp_dd_mul_d(B, -s * a)), smp_dd_mul(C, aa));
-    c[0] = smp_dd_add_d(c[0], -k->dcoef * r * 0.5);
-    c[1] = smp_dd_add_d(smp_dd_add(smp_dd_mul_d(B, s), smp_dd_mul_d(C, -2 * a)), k->dcoef * r);
+    smpi_dd aa = smpi_dd_mul_d(smpi_dd_make(a), a);
+    c[0] = smpi_dd_add(smpi_dd_add(A, smpi_dd_mul_d(B, -s * a)), smpi_dd_mul(C, aa));
+    c[0] = smpi_dd_add_d(c[0], -k->dcoef * r * 0.5);
+    c[1] = smpi_dd_add_d(smpi_dd_add(smpi_dd_mul_d(B, s), smpi_dd_mul_d(C, -2 * a)), k->dcoef * r);
     c[2] = C;
 }
 
-struct moments { smp_dd m[MOM]; };
+struct moments { smpi_dd m[MOM]; };
 
 static void mom_add(struct moments *a, const struct moments *b, int sign)
 {
     for (int q = 0; q < MOM; q++)
-        a->m[q] = smp_dd_add(a->m[q], sign > 0 ? b->m[q] : smp_dd_neg(b->m[q]));
+        a->m[q] = smpi_dd_add(a->m[q], sign > 0 ? b->m[q] : smpi_dd_neg(b->m[q]));
 }
 
 static void fen_add(struct moments *t, size_t n, size_t pos, const struct moments *v)
@@ -84,12 +84,12 @@ static struct moments fen_prefix(const struct moments *t, size_t pos)
 }
 
 /* sum_pq cx_p cy_q M_pq. */
-static smp_dd contract(const smp_dd cx[3], const smp_dd cy[3], const struct moments *m)
+static smpi_dd contract(const smpi_dd cx[3], const smpi_dd cy[3], const struct moments *m)
 {
-    smp_dd s = smp_dd_make(0);
+    smpi_dd s = smpi_dd_make(0);
     for (int p = 0; p < 3; p++)
         for (int q = 0; q < 3; q++)
-            s = smp_dd_add(s, smp_dd_mul(smp_dd_mul(cx[p], cy[q]), m->m[3 * p + q]));
+            s = smpi_dd_add(s, smpi_dd_mul(smpi_dd_mul(cx[p], cy[q]), m->m[3 * p + q]));
     return s;
 }
 
@@ -112,20 +112,20 @@ struct sweep_state {
 };
 
 /* The y factor's coefficients for a y range: order s, side r (1-D: 1). */
-static void y_coeffs(const struct sweep_state *w, double y, int s, int r, smp_dd cy[3])
+static void y_coeffs(const struct sweep_state *w, double y, int s, int r, smpi_dd cy[3])
 {
     if (w->one_d) {
-        cy[0] = smp_dd_make(1);
-        cy[1] = cy[2] = smp_dd_make(0);
+        cy[0] = smpi_dd_make(1);
+        cy[1] = cy[2] = smpi_dd_make(0);
         return;
     }
     poly_coeffs(w->kind, &w->k, y, s, r, cy);
 }
 
 /* Sum over earlier points of side sx (in x) of K(point, earlier point). */
-static smp_dd earlier_sum(const struct sweep_state *w, int sx, double x, double y, size_t rank)
+static smpi_dd earlier_sum(const struct sweep_state *w, int sx, double x, double y, size_t rank)
 {
-    smp_dd cx[3], cy[3], s = smp_dd_make(0);
+    smpi_dd cx[3], cy[3], s = smpi_dd_make(0);
     poly_coeffs(w->kind, &w->k, x, -1, sx, cx);
     /* y ranges: [0, e) below-or-equal, [e, n) above; each split at half. */
     size_t e = rank + 1;
@@ -135,22 +135,22 @@ static smp_dd earlier_sum(const struct sweep_state *w, int sx, double x, double 
     /* below-or-equal y_i: side left = ranks [0, min(e, half)), right = [half, e) */
     if (e <= w->half) {
         y_coeffs(w, y, -1, -1, cy);
-        s = smp_dd_add(s, contract(cx, cy, &pre_e));
+        s = smpi_dd_add(s, contract(cx, cy, &pre_e));
         part = pre_h; mom_add(&part, &pre_e, -1);            /* above, left: [e, half) */
         y_coeffs(w, y, 1, -1, cy);
-        s = smp_dd_add(s, contract(cx, cy, &part));
+        s = smpi_dd_add(s, contract(cx, cy, &part));
         part = *tot; mom_add(&part, &pre_h, -1);             /* above, right: [half, n) */
         y_coeffs(w, y, 1, 1, cy);
-        s = smp_dd_add(s, contract(cx, cy, &part));
+        s = smpi_dd_add(s, contract(cx, cy, &part));
     } else {
         y_coeffs(w, y, -1, -1, cy);
-        s = smp_dd_add(s, contract(cx, cy, &pre_h));          /* below, left: [0, half) */
+        s = smpi_dd_add(s, contract(cx, cy, &pre_h));          /* below, left: [0, half) */
         part = pre_e; mom_add(&part, &pre_h, -1);            /* below, right: [half, e) */
         y_coeffs(w, y, -1, 1, cy);
-        s = smp_dd_add(s, contract(cx, cy, &part));
+        s = smpi_dd_add(s, contract(cx, cy, &part));
         part = *tot; mom_add(&part, &pre_e, -1);             /* above, right: [e, n) */
         y_coeffs(w, y, 1, 1, cy);
-        s = smp_dd_add(s, contract(cx, cy, &part));
+        s = smpi_dd_add(s, contract(cx, cy, &part));
     }
     return s;
 }
@@ -158,16 +158,16 @@ static smp_dd earlier_sum(const struct sweep_state *w, int sx, double x, double 
 static struct moments moments_of(double x, double y)
 {
     struct moments m;
-    smp_dd x2 = smp_dd_mul_d(smp_dd_make(x), x), y2 = smp_dd_mul_d(smp_dd_make(y), y);
-    smp_dd X[3] = {smp_dd_make(1), smp_dd_make(x), x2}, Y[3] = {smp_dd_make(1), smp_dd_make(y), y2};
+    smpi_dd x2 = smpi_dd_mul_d(smpi_dd_make(x), x), y2 = smpi_dd_mul_d(smpi_dd_make(y), y);
+    smpi_dd X[3] = {smpi_dd_make(1), smpi_dd_make(x), x2}, Y[3] = {smpi_dd_make(1), smpi_dd_make(y), y2};
     for (int p = 0; p < 3; p++)
         for (int q = 0; q < 3; q++)
-            m.m[3 * p + q] = smp_dd_mul(X[p], Y[q]);
+            m.m[3 * p + q] = smpi_dd_mul(X[p], Y[q]);
     return m;
 }
 
-int smp_l2_poly_sweep_offdiag(enum smp_l2_kind kind, const double *x, size_t n, unsigned d,
-                              smp_dd *sum)
+int smpi_l2_poly_sweep_offdiag(enum smp_l2_kind kind, const double *x, size_t n, unsigned d,
+                              smpi_dd *sum)
 {
     struct keyed *sx = malloc(n * sizeof *sx), *sy = malloc(n * sizeof *sy);
     size_t *rank = malloc(n * sizeof *rank);
@@ -186,12 +186,12 @@ int smp_l2_poly_sweep_offdiag(enum smp_l2_kind kind, const double *x, size_t n, 
             rank[sy[m].index] = m + 1 < n && sy[m + 1].key == sy[m].key ? rank[sy[m + 1].index] : m;
         while (w.half < n && sy[w.half].key < 0.5)
             w.half++;
-        smp_dd s = smp_dd_make(0);
+        smpi_dd s = smpi_dd_make(0);
         for (size_t m = 0; m < n; m++) {
             size_t i = sx[m].index;
             double xi = x[i * d], yi = d == 2 ? x[i * d + 1] : 0.0;
-            s = smp_dd_add(s, earlier_sum(&w, -1, xi, yi, rank[i]));
-            s = smp_dd_add(s, earlier_sum(&w, 1, xi, yi, rank[i]));
+            s = smpi_dd_add(s, earlier_sum(&w, -1, xi, yi, rank[i]));
+            s = smpi_dd_add(s, earlier_sum(&w, 1, xi, yi, rank[i]));
             struct moments mi = moments_of(xi, yi);
             int side = xi >= 0.5;
             fen_add(w.tree[side], n, rank[i], &mi);

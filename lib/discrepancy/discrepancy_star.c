@@ -340,19 +340,19 @@ static uint64_t seed_steps(size_t n, unsigned d)
 static int star_by_cells(const double *x, size_t n, unsigned d,
                          const struct smp_progress *progress, double *value)
 {
-    struct smp_star_grid_store s;
-    int rc = smp_star_grid_build(&s, x, n, d), stopped = 0;
+    struct smpi_star_grid_store s;
+    int rc = smpi_star_grid_build(&s, x, n, d), stopped = 0;
     double open = 0, closed = 0;
-    const struct smp_star_grid grid = s.grid;
+    const struct smpi_star_grid grid = s.grid;
     /* A good corner found up front lets the decomposition drop more cells. */
     double lower = 0;
     if (rc == SMP_OK && d <= 255)
         rc = smp_star_lower(x, n, d, seed_steps(n, d), 1, &lower);
     for (int pass = 1; pass >= 0 && rc == SMP_OK && !stopped; pass--) {
         double *out = pass ? &open : &closed, seen = pass ? lower : open;
-        rc = smp_star_dem(n, d, pass, seen, &grid, progress, out, &stopped);
+        rc = smpi_star_dem(n, d, pass, seen, &grid, progress, out, &stopped);
     }
-    smp_star_grid_free(&s);
+    smpi_star_grid_free(&s);
     if (rc == SMP_OK && stopped)
         rc = SMP_ERANGE;
     *value = fmax(open, closed);

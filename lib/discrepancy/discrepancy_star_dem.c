@@ -188,7 +188,7 @@ static void dem_split(struct dem *c, size_t list, size_t m, uint64_t cut_axes, u
         if (!(c->arena[list + i].in >> best_k & 1))
             c->scratch[cnt++] = c->rank[(size_t)c->arena[list + i].p * c->d + best_k];
     *axis = best_k;
-    *at = smp_star_select(c->scratch, cnt, cnt / 2);
+    *at = smpi_star_select(c->scratch, cnt, cnt / 2);
 }
 
 static double dem_share(const struct dem *c)
@@ -263,7 +263,7 @@ static void dem_cell(struct dem *c, size_t list, size_t m)
 }
 
 /* The points 0..n-1 in increasing rank of the last axis (counting sort). */
-static int sort_by_last(const struct smp_star_grid *grid, size_t n, unsigned d,
+static int sort_by_last(const struct smpi_star_grid *grid, size_t n, unsigned d,
                         struct entry *out)
 {
     size_t buckets = grid->count[d - 1] + 1;
@@ -281,7 +281,7 @@ static int sort_by_last(const struct smp_star_grid *grid, size_t n, unsigned d,
     return SMP_OK;
 }
 
-int smp_star_dem(size_t n, unsigned d, int open, double best, const struct smp_star_grid *grid,
+int smpi_star_dem(size_t n, unsigned d, int open, double best, const struct smpi_star_grid *grid,
                  const struct smp_progress *progress, double *value, int *stopped)
 {
     if (d < 2 || d > 65)   /* one bit an axis of the first d - 1 */

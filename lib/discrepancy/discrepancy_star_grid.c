@@ -9,7 +9,7 @@
 #include "discrepancy/star_grid.h"
 
 /* The k-th smallest of v[0..m) (quickselect, three-way partition). */
-uint32_t smp_star_select(uint32_t *v, size_t m, size_t k)
+uint32_t smpi_star_select(uint32_t *v, size_t m, size_t k)
 {
     size_t l = 0, h = m;
     while (h - l > 1) {
@@ -37,7 +37,7 @@ uint32_t smp_star_select(uint32_t *v, size_t m, size_t k)
     return v[l];
 }
 
-void smp_star_grid_free(struct smp_star_grid_store *s)
+void smpi_star_grid_free(struct smpi_star_grid_store *s)
 {
     free(s->vals);
     free(s->g);
@@ -51,7 +51,7 @@ static int cmp_double(const void *pa, const void *pb)
     return (a > b) - (a < b);
 }
 
-size_t smp_star_axis_coords(const double *x, size_t n, unsigned d, unsigned k, double *v)
+size_t smpi_star_axis_coords(const double *x, size_t n, unsigned d, unsigned k, double *v)
 {
     for (size_t i = 0; i < n; i++)
         v[i] = x[i * d + k];
@@ -78,9 +78,9 @@ static size_t lower_index(const double *v, size_t u, double y)
     return lo;
 }
 
-int smp_star_grid_build(struct smp_star_grid_store *s, const double *x, size_t n, unsigned d)
+int smpi_star_grid_build(struct smpi_star_grid_store *s, const double *x, size_t n, unsigned d)
 {
-    *s = (struct smp_star_grid_store){0};
+    *s = (struct smpi_star_grid_store){0};
     if (n >= UINT32_MAX)
         return SMP_ERANGE;
     s->vals = malloc((size_t)d * (n + 1) * sizeof *s->vals);
@@ -91,12 +91,12 @@ int smp_star_grid_build(struct smp_star_grid_store *s, const double *x, size_t n
         return SMP_ENOMEM;
     for (unsigned k = 0; k < d; k++) {
         double *v = s->vals + (size_t)k * (n + 1);
-        size_t u = smp_star_axis_coords(x, n, d, k, v);
+        size_t u = smpi_star_axis_coords(x, n, d, k, v);
         s->g[k] = v;
         s->count[k] = u;
         for (size_t i = 0; i < n; i++)
             s->rank[i * d + k] = (uint32_t)lower_index(v, u, x[i * d + k]);
     }
-    s->grid = (struct smp_star_grid){s->g, s->count, s->rank};
+    s->grid = (struct smpi_star_grid){s->g, s->count, s->rank};
     return SMP_OK;
 }

@@ -46,19 +46,19 @@ struct ta {
     double *y, *z;             /* a candidate and its snapped box */
     unsigned char *out;        /* per point, axes keeping it out of the box */
     unsigned *order;
-    struct smp_pcg32 rng;
+    struct smpi_pcg32 rng;
 };
 
 static double unit(struct ta *t)
 {
-    uint64_t bits = (uint64_t)smp_pcg32_next(&t->rng) << 32 | smp_pcg32_next(&t->rng);
-    return smp_unit_from_bits(bits);
+    uint64_t bits = (uint64_t)smpi_pcg32_next(&t->rng) << 32 | smpi_pcg32_next(&t->rng);
+    return smpi_unit_from_bits(bits);
 }
 
 static size_t below(struct ta *t, size_t bound)
 {
-    uint64_t bits = (uint64_t)smp_pcg32_next(&t->rng) << 32 | smp_pcg32_next(&t->rng);
-    return (size_t)smp_bounded(bits, bound);
+    uint64_t bits = (uint64_t)smpi_pcg32_next(&t->rng) << 32 | smpi_pcg32_next(&t->rng);
+    return (size_t)smpi_bounded(bits, bound);
 }
 
 /* The grid value nearest to v from above (open) or below (closed). */
@@ -253,7 +253,7 @@ static int ta_init(struct ta *t, const double *x, size_t n, unsigned d)
     t->z = t->y + d;
     for (unsigned k = 0; k < d; k++) {
         t->grid[k] = vals + (size_t)k * (n + 1);
-        t->count[k] = smp_star_axis_coords(x, n, d, k, t->grid[k]);
+        t->count[k] = smpi_star_axis_coords(x, n, d, k, t->grid[k]);
     }
     return SMP_OK;
 }
@@ -281,7 +281,7 @@ int smp_star_lower(const double *x, size_t n, unsigned d, uint64_t iterations, u
         double best = 0;
         for (int open = 1; open >= 0; open--) {
             t.open = open;
-            smp_pcg32_seed(&t.rng, seed, 0xd15c0 + (uint64_t)open);
+            smpi_pcg32_seed(&t.rng, seed, 0xd15c0 + (uint64_t)open);
             double v = search(&t, iterations, cur, th);
             best = v > best ? v : best;
         }

@@ -15,24 +15,24 @@
  * cache line a node for both).  tree[0..m-1], all zero at the start:
  * position pos gains va (in .a) and vb (in .b), both >= 0; the prefix of
  * positions 0..count-1 gives both sums. */
-struct smp_fenwick_dd2 { smp_dd a, b; };
+struct smpi_fenwick_dd2 { smpi_dd a, b; };
 
-static inline void smp_fenwick_dd2_add(struct smp_fenwick_dd2 *tree, size_t m, size_t pos,
-                                       smp_dd va, smp_dd vb)
+static inline void smpi_fenwick_dd2_add(struct smpi_fenwick_dd2 *tree, size_t m, size_t pos,
+                                       smpi_dd va, smpi_dd vb)
 {
     for (size_t p = pos + 1; p <= m; p += p & (~p + 1)) {
-        tree[p - 1].a = smp_dd_add_same_sign(tree[p - 1].a, va);
-        tree[p - 1].b = smp_dd_add_same_sign(tree[p - 1].b, vb);
+        tree[p - 1].a = smpi_dd_add_same_sign(tree[p - 1].a, va);
+        tree[p - 1].b = smpi_dd_add_same_sign(tree[p - 1].b, vb);
     }
 }
 
-static inline struct smp_fenwick_dd2 smp_fenwick_dd2_prefix(const struct smp_fenwick_dd2 *tree,
+static inline struct smpi_fenwick_dd2 smpi_fenwick_dd2_prefix(const struct smpi_fenwick_dd2 *tree,
                                                             size_t count)
 {
-    struct smp_fenwick_dd2 s = { smp_dd_make(0), smp_dd_make(0) };
+    struct smpi_fenwick_dd2 s = { smpi_dd_make(0), smpi_dd_make(0) };
     for (size_t p = count; p > 0; p &= p - 1) {
-        s.a = smp_dd_add_same_sign(s.a, tree[p - 1].a);
-        s.b = smp_dd_add_same_sign(s.b, tree[p - 1].b);
+        s.a = smpi_dd_add_same_sign(s.a, tree[p - 1].a);
+        s.b = smpi_dd_add_same_sign(s.b, tree[p - 1].b);
     }
     return s;
 }

@@ -5,18 +5,18 @@
 
 #include <string.h>
 
-static const struct smp_filter_family *const families[SMP_FILTER_KIND_COUNT] = {
-    [SMP_FILTER_BOX] = &smp_filter_box,
-    [SMP_FILTER_TENT] = &smp_filter_tent,
-    [SMP_FILTER_GAUSSIAN] = &smp_filter_gaussian,
-    [SMP_FILTER_MITCHELL] = &smp_filter_mitchell,
-    [SMP_FILTER_LANCZOS] = &smp_filter_lanczos,
-    [SMP_FILTER_SINC] = &smp_filter_sinc,
-    [SMP_FILTER_BLACKMAN_HARRIS] = &smp_filter_blackman_harris,
-    [SMP_FILTER_COSC] = &smp_filter_cosc,
+static const struct smpi_filter_family *const families[SMP_FILTER_KIND_COUNT] = {
+    [SMP_FILTER_BOX] = &smpi_filter_box,
+    [SMP_FILTER_TENT] = &smpi_filter_tent,
+    [SMP_FILTER_GAUSSIAN] = &smpi_filter_gaussian,
+    [SMP_FILTER_MITCHELL] = &smpi_filter_mitchell,
+    [SMP_FILTER_LANCZOS] = &smpi_filter_lanczos,
+    [SMP_FILTER_SINC] = &smpi_filter_sinc,
+    [SMP_FILTER_BLACKMAN_HARRIS] = &smpi_filter_blackman_harris,
+    [SMP_FILTER_COSC] = &smpi_filter_cosc,
 };
 
-static const struct smp_filter_family *family_of(const struct smp_filter *f)
+static const struct smpi_filter_family *family_of(const struct smp_filter *f)
 {
     return (unsigned)f->kind < SMP_FILTER_KIND_COUNT ? families[f->kind] : NULL;
 }
@@ -55,7 +55,7 @@ int smp_filter_init(struct smp_filter *f, const char *name)
 
 int smp_filter_prepare(struct smp_filter *f)
 {
-    const struct smp_filter_family *fam = f ? family_of(f) : NULL;
+    const struct smpi_filter_family *fam = f ? family_of(f) : NULL;
     if (!fam || !(f->radius > 0.0 && f->radius < 1e6) ||
         (f->shape != SMP_FILTER_SEPARABLE && f->shape != SMP_FILTER_RADIAL) ||
         (unsigned)f->window >= SMP_WINDOW_COUNT)
@@ -67,7 +67,7 @@ int smp_filter_prepare(struct smp_filter *f)
 
 int smp_filter_has_negative_lobes(const struct smp_filter *f)
 {
-    const struct smp_filter_family *fam = family_of(f);
+    const struct smpi_filter_family *fam = family_of(f);
     if (!fam)
         return 0;
     if (f->kind == SMP_FILTER_MITCHELL)   /* negative lobes iff C > 0 or B < 0 */
@@ -82,7 +82,7 @@ double smp_filter_radius(const struct smp_filter *f)
 
 double smp_filter_eval(const struct smp_filter *f, double x)
 {
-    const struct smp_filter_family *fam = family_of(f);
+    const struct smpi_filter_family *fam = family_of(f);
     double a = fabs(x);
     /* NaN fails the comparison too: outside the support is zero. */
     if (!fam || !(a <= f->radius))
@@ -95,7 +95,7 @@ double smp_filter_eval2(const struct smp_filter *f, double x, double y)
 {
     if (f->shape == SMP_FILTER_RADIAL) {
         double r = hypot(x, y);
-        const struct smp_filter_family *fam = family_of(f);
+        const struct smpi_filter_family *fam = family_of(f);
         return fam && r <= f->radius ? fam->eval(f, r) : 0.0;
     }
     return smp_filter_eval(f, x) * smp_filter_eval(f, y);
@@ -105,7 +105,7 @@ double smp_filter_eval2(const struct smp_filter *f, double x, double y)
  * and are at most a quarter of a unit (a quarter lobe of sinc) wide. */
 struct quad_ctx {
     const struct smp_filter *f;
-    const struct smp_filter_family *fam;
+    const struct smpi_filter_family *fam;
     double nu;
     int what;   /* 0: k, 1: k cos, 2: k sin, 3: 2 pi r k J0 */
 };
@@ -134,7 +134,7 @@ static double quad_half(const struct quad_ctx *q)
         if (!(ends[k] > lo))
             continue;
         double panels = ceil((ends[k] - lo) / step);
-        sum += smp_quad_gl(quad_integrand, q, lo, ends[k], panels < 1e6 ? (unsigned)panels : 1000000u);
+        sum += smpi_quad_gl(quad_integrand, q, lo, ends[k], panels < 1e6 ? (unsigned)panels : 1000000u);
         lo = ends[k];
     }
     return sum;
@@ -142,7 +142,7 @@ static double quad_half(const struct quad_ctx *q)
 
 double smp_filter_integral(const struct smp_filter *f)
 {
-    const struct smp_filter_family *fam = family_of(f);
+    const struct smpi_filter_family *fam = family_of(f);
     if (!fam)
         return NAN;
     if (fam->odd)
@@ -164,7 +164,7 @@ double smp_filter_integral2(const struct smp_filter *f)
     return out[0];
 }
 
-double smp_filter_response_quadrature(const struct smp_filter *f, double nu)
+double smpi_filter_response_quadrature(const struct smp_filter *f, double nu)
 {
     struct quad_ctx q = { f, family_of(f), fabs(nu), 1 };
     return 2.0 * quad_half(&q);
@@ -172,7 +172,7 @@ double smp_filter_response_quadrature(const struct smp_filter *f, double nu)
 
 void smp_filter_response(const struct smp_filter *f, double nu, double out[2])
 {
-    const struct smp_filter_family *fam = family_of(f);
+    const struct smpi_filter_family *fam = family_of(f);
     out[0] = out[1] = 0.0;
     if (!fam || !isfinite(nu))
         return;
@@ -198,7 +198,7 @@ void smp_filter_response2(const struct smp_filter *f, double u, double v, double
         out[1] = a[0] * b[1] + a[1] * b[0];
         return;
     }
-    const struct smp_filter_family *fam = family_of(f);
+    const struct smpi_filter_family *fam = family_of(f);
     out[0] = out[1] = 0.0;
     if (!fam || !isfinite(u) || !isfinite(v))
         return;

@@ -7,7 +7,7 @@ static void bh_defaults(struct smp_filter *f) { f->radius = 2.0; }
 
 static double bh_eval(const struct smp_filter *f, double a)
 {
-    return (double)smp_blackman_harris_window(f->radius, a);
+    return (double)smpi_blackman_harris_window(f->radius, a);
 }
 
 /* int_{-r}^{r} = 2 r a0: the cosine terms integrate to zero over whole
@@ -20,13 +20,13 @@ static double bh_response(const struct smp_filter *f, double nu)
 {
     static const double a[4] = { 0.35875, 0.48829, 0.14128, 0.01168 };
     double r = f->radius, z = 2.0 * r * nu;
-    smp_ld sum = 0.0L;
+    smpi_ld sum = 0.0L;
     for (int k = 3; k >= 0; k--)
-        sum += a[k] * (smp_sinc(z - k) + smp_sinc(z + k));
+        sum += a[k] * (smpi_sinc(z - k) + smpi_sinc(z + k));
     return (double)(r * sum);
 }
 
-const struct smp_filter_family smp_filter_blackman_harris = {
+const struct smpi_filter_family smpi_filter_blackman_harris = {
     .name = "blackman-harris", .defaults = bh_defaults, .eval = bh_eval,
     .integral = bh_integral, .response = bh_response,
 };

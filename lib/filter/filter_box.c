@@ -14,10 +14,10 @@ static double box_integral(const struct smp_filter *f) { return 2.0 * f->radius;
 /* int_{-r}^{r} exp(-2 pi i nu x) dx = 2 r sinc(2 r nu). */
 static double box_response(const struct smp_filter *f, double nu)
 {
-    return 2.0 * f->radius * smp_sinc(2.0 * f->radius * nu);
+    return 2.0 * f->radius * smpi_sinc(2.0 * f->radius * nu);
 }
 
-const struct smp_filter_family smp_filter_box = {
+const struct smpi_filter_family smpi_filter_box = {
     .name = "box", .defaults = box_defaults, .eval = box_eval,
     .integral = box_integral, .response = box_response,
 };

@@ -14,10 +14,10 @@ static void cosc_defaults(struct smp_filter *f)
     f->alpha = 4.0;
 }
 
-static smp_ld cosc_series(smp_ld z)
+static smpi_ld cosc_series(smpi_ld z)
 {
     /* term_k = (-1)^k 2k z^(2k-1)/(2k+1)!, summed smallest first. */
-    smp_ld terms[24], z2 = z * z, p = z / 6.0L;   /* z^(2k-1)/(2k+1)! at k = 1 */
+    smpi_ld terms[24], z2 = z * z, p = z / 6.0L;   /* z^(2k-1)/(2k+1)! at k = 1 */
     int n = 0;
     for (int k = 1; k < 24; k++) {
         terms[n++] = (k & 1 ? -2.0L : 2.0L) * k * p;
@@ -25,25 +25,25 @@ static smp_ld cosc_series(smp_ld z)
             break;
         p *= z2 / ((2.0L * k + 2.0L) * (2.0L * k + 3.0L));
     }
-    smp_ld s = 0.0L;
+    smpi_ld s = 0.0L;
     while (n > 0)
         s += terms[--n];
     return SMP_PI_L * s;
 }
 
-static smp_ld cosc_value(double a)
+static smpi_ld cosc_value(double a)
 {
-    smp_ld z = SMP_PI_L * a;
+    smpi_ld z = SMP_PI_L * a;
     if (z < 2.0L)
         return cosc_series(z);
-    return (z * smp_cospi(a) - smp_sinpi(a)) / (z * a);
+    return (z * smpi_cospi(a) - smpi_sinpi(a)) / (z * a);
 }
 
 static double cosc_eval(const struct smp_filter *f, double a)
 {
-    return (double)(cosc_value(a) * smp_window_eval(f, a));
+    return (double)(cosc_value(a) * smpi_window_eval(f, a));
 }
 
-const struct smp_filter_family smp_filter_cosc = {
+const struct smpi_filter_family smpi_filter_cosc = {
     .name = "cosc", .defaults = cosc_defaults, .eval = cosc_eval, .odd = 1, .negative_lobes = 1,
 };

@@ -19,24 +19,24 @@ static int gaussian_prepare(struct smp_filter *f)
 
 static double gaussian_eval(const struct smp_filter *f, double a)
 {
-    smp_ld r = f->radius, s2 = 2.0L * f->sigma * f->sigma;
+    smpi_ld r = f->radius, s2 = 2.0L * f->sigma * f->sigma;
     /* exp(-a^2/2s^2) - exp(-r^2/2s^2) as -exp(-a^2/2s^2) expm1(-(r - a)(r + a)
      * / 2s^2): no cancellation near the radius, and, the larger exponential
      * factored out, neither overflow nor 0 * inf once r^2/2s^2 exceeds the
      * exponent range (r = 100, s = 0.5).  (Found by both
      * tests/fuzz/fuzz_filter_spec.c and tests/test_stress_filters.c.) */
-    return (double)(-expl(-(smp_ld)a * a / s2) * expm1l(-(r - a) * (r + a) / s2));
+    return (double)(-expl(-(smpi_ld)a * a / s2) * expm1l(-(r - a) * (r + a) / s2));
 }
 
 /* int_{-r}^{r} = s sqrt(2 pi) erf(r / (s sqrt 2)) - 2 r E. */
 static double gaussian_integral(const struct smp_filter *f)
 {
-    smp_ld s = f->sigma, r = f->radius;
+    smpi_ld s = f->sigma, r = f->radius;
     return (double)(s * sqrtl(2.0L * SMP_PI_L) * erfl(r / (s * 1.414213562373095048801688724209698L)) -
                     2.0L * r * expl(-r * r / (2.0L * s * s)));
 }
 
-const struct smp_filter_family smp_filter_gaussian = {
+const struct smpi_filter_family smpi_filter_gaussian = {
     .name = "gaussian", .defaults = gaussian_defaults, .prepare = gaussian_prepare,
     .eval = gaussian_eval, .integral = gaussian_integral,
 };

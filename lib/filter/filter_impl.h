@@ -9,7 +9,7 @@
 
 #define SMP_PI 3.14159265358979323846264338327950288
 
-struct smp_filter_family {
+struct smpi_filter_family {
     const char *name;
     /* Fills the defaults (radius and the family's parameters). */
     void (*defaults)(struct smp_filter *f);
@@ -28,9 +28,9 @@ struct smp_filter_family {
     double breaks[2];
 };
 
-extern const struct smp_filter_family smp_filter_box, smp_filter_tent,
-    smp_filter_gaussian, smp_filter_mitchell, smp_filter_lanczos, smp_filter_sinc,
-    smp_filter_blackman_harris, smp_filter_cosc;
+extern const struct smpi_filter_family smpi_filter_box, smpi_filter_tent,
+    smpi_filter_gaussian, smpi_filter_mitchell, smpi_filter_lanczos, smpi_filter_sinc,
+    smpi_filter_blackman_harris, smpi_filter_cosc;
 
 /* The kernels are evaluated in long double and rounded once at the end:
  * on x86-64 (64-bit significand) that leaves each well-conditioned formula
@@ -39,34 +39,34 @@ extern const struct smp_filter_family smp_filter_box, smp_filter_tent,
  * in the variables that are well conditioned (r - |x| near the radius,
  * x - round(x) near the integers), so the extra bits are not lost to
  * cancellation. */
-typedef long double smp_ld;
+typedef long double smpi_ld;
 #define SMP_PI_L 3.141592653589793238462643383279502884L
 
 /* sin(pi x) and cos(pi x) with the argument reduced exactly first: x -
  * round(x) is exact for every double, so the zeros keep relative accuracy. */
-static inline smp_ld smp_sinpi(double x)
+static inline smpi_ld smpi_sinpi(double x)
 {
     double n = nearbyint(x);
-    smp_ld s = sinl(SMP_PI_L * (smp_ld)(x - n));
+    smpi_ld s = sinl(SMP_PI_L * (smpi_ld)(x - n));
     return fmod(n, 2.0) == 0.0 ? s : -s;
 }
 
-static inline smp_ld smp_cospi(double x)
+static inline smpi_ld smpi_cospi(double x)
 {
     double n = nearbyint(x), r = fabs(x - n);
     /* cos(pi r), r in [0, 1/2], vanishes at 1/2: there sin(pi (1/2 - r)),
      * 1/2 - r exact. */
-    smp_ld c = r > 0.25 ? sinl(SMP_PI_L * (smp_ld)(0.5 - r)) : cosl(SMP_PI_L * r);
+    smpi_ld c = r > 0.25 ? sinl(SMP_PI_L * (smpi_ld)(0.5 - r)) : cosl(SMP_PI_L * r);
     return fmod(n, 2.0) == 0.0 ? c : -c;
 }
 
 /* sin(pi x / d) for d > 0: x - n d (n the nearest integer to x/d) formed by
  * one fma, so it keeps its relative accuracy near every zero x = n d. */
-static inline smp_ld smp_sinpi_ratio(double x, double d)
+static inline smpi_ld smpi_sinpi_ratio(double x, double d)
 {
     double n = nearbyint(x / d);
-    smp_ld m = (smp_ld)x - (smp_ld)n * d;
-    smp_ld s = sinl(SMP_PI_L * m / d);
+    smpi_ld m = (smpi_ld)x - (smpi_ld)n * d;
+    smpi_ld s = sinl(SMP_PI_L * m / d);
     return fmod(n, 2.0) == 0.0 ? s : -s;
 }
 
@@ -74,31 +74,31 @@ static inline smp_ld smp_sinpi_ratio(double x, double d)
  * From 2^53 on every double is an integer, a zero of sin(pi x); infinity
  * (2 r nu overflowing in a frequency response) is the limit 0, not
  * sin(inf) = NaN. */
-static inline smp_ld smp_sinc(double x)
+static inline smpi_ld smpi_sinc(double x)
 {
     double ax = fabs(x);
     if (ax < 0x1p-20) {
-        smp_ld z = SMP_PI_L * ax;
+        smpi_ld z = SMP_PI_L * ax;
         return 1.0L - z * z / 6.0L;
     }
     if (!(ax < 0x1p53))
         return 0.0L;
-    return smp_sinpi(ax) / (SMP_PI_L * ax);
+    return smpi_sinpi(ax) / (SMP_PI_L * ax);
 }
 
 /* The window w(a / r), 0 <= a <= r, for smp_window w. */
-smp_ld smp_window_eval(const struct smp_filter *f, double a);
+smpi_ld smpi_window_eval(const struct smp_filter *f, double a);
 /* I0, the modified Bessel function of order 0 (power series). */
-smp_ld smp_bessel_i0(smp_ld x);
+smpi_ld smpi_bessel_i0(smpi_ld x);
 /* The 4-term Blackman-Harris window at a, 0 <= a <= r. */
-smp_ld smp_blackman_harris_window(double r, double a);
+smpi_ld smpi_blackman_harris_window(double r, double a);
 
 /* 2 int_0^r k(x) cos(2 pi nu x) dx by quadrature (lib/filter/filter.c), for the
  * families whose closed form loses accuracy somewhere. */
-double smp_filter_response_quadrature(const struct smp_filter *f, double nu);
+double smpi_filter_response_quadrature(const struct smp_filter *f, double nu);
 
 /* Gauss-Legendre quadrature of g over [a, b] in `panels` equal panels. */
-double smp_quad_gl(double (*g)(const void *ctx, double x), const void *ctx,
+double smpi_quad_gl(double (*g)(const void *ctx, double x), const void *ctx,
                    double a, double b, unsigned panels);
 
 #endif

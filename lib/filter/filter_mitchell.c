@@ -29,7 +29,7 @@ static int mitchell_prepare(struct smp_filter *f)
     return SMP_OK;
 }
 
-static smp_ld mitchell_inner(smp_ld b, smp_ld c, smp_ld t, smp_ld u)
+static smpi_ld mitchell_inner(smpi_ld b, smpi_ld c, smpi_ld t, smpi_ld u)
 {
     if (t < 0.5L)   /* (12-9B-6C) t^3 + (-18+12B+6C) t^2 + (6-2B) */
         return ((12 - 9 * b - 6 * c) * t + (-18 + 12 * b + 6 * c)) * t * t + (6 - 2 * b);
@@ -39,12 +39,12 @@ static smp_ld mitchell_inner(smp_ld b, smp_ld c, smp_ld t, smp_ld u)
 
 static double mitchell_eval(const struct smp_filter *f, double a)
 {
-    smp_ld r = f->radius, half = 0.5L * r, b = f->b, c = f->c;
+    smpi_ld r = f->radius, half = 0.5L * r, b = f->b, c = f->c;
     if (a < half)
         return (double)(mitchell_inner(b, c, a / half, (half - a) / half) / 6);
-    smp_ld s = (r - a) / half, k = b + 6 * c;
+    smpi_ld s = (r - a) / half, k = b + 6 * c;
     /* (B + 6C) s - 6C = (B + 6C)(s - s0), s - s0 = (x0 - |x|) / (r/2). */
-    smp_ld lin = k != 0 ? k * (((smp_ld)f->aux[0] - a) + f->aux[1]) / half : -6 * c;
+    smpi_ld lin = k != 0 ? k * (((smpi_ld)f->aux[0] - a) + f->aux[1]) / half : -6 * c;
     return (double)(s * s * lin / 6);
 }
 
@@ -53,11 +53,11 @@ static double mitchell_integral(const struct smp_filter *f) { return 0.5 * f->ra
 
 /* int P(t) cos(b t) dt for a cubic P = p[0] + p[1] t + p[2] t^2 + p[3] t^3,
  * by parts: P sin/b + P' cos/b^2 - P'' sin/b^3 - P''' cos/b^4. */
-static smp_ld cubic_cos_antiderivative(const smp_ld p[4], smp_ld b, smp_ld t)
+static smpi_ld cubic_cos_antiderivative(const smpi_ld p[4], smpi_ld b, smpi_ld t)
 {
-    smp_ld s = sinl(b * t), c = cosl(b * t);
-    smp_ld v = ((p[3] * t + p[2]) * t + p[1]) * t + p[0];
-    smp_ld d1 = (3 * p[3] * t + 2 * p[2]) * t + p[1], d2 = 6 * p[3] * t + 2 * p[2], d3 = 6 * p[3];
+    smpi_ld s = sinl(b * t), c = cosl(b * t);
+    smpi_ld v = ((p[3] * t + p[2]) * t + p[1]) * t + p[0];
+    smpi_ld d1 = (3 * p[3] * t + 2 * p[2]) * t + p[1], d2 = 6 * p[3] * t + 2 * p[2], d3 = 6 * p[3];
     return v * s / b + d1 * c / (b * b) - d2 * s / (b * b * b) - d3 * c / (b * b * b * b);
 }
 
@@ -66,17 +66,17 @@ static smp_ld cubic_cos_antiderivative(const smp_ld p[4], smp_ld b, smp_ld t)
  * terms (up to 1/b^4) would cancel, and quadrature is used instead. */
 static double mitchell_response(const struct smp_filter *f, double nu)
 {
-    smp_ld b = SMP_PI_L * nu * f->radius, B = f->b, C = f->c;
+    smpi_ld b = SMP_PI_L * nu * f->radius, B = f->b, C = f->c;
     if (b < 1.0L)
-        return smp_filter_response_quadrature(f, nu);
-    const smp_ld inner[4] = { 6 - 2 * B, 0, -18 + 12 * B + 6 * C, 12 - 9 * B - 6 * C };
-    const smp_ld outer[4] = { 8 * B + 24 * C, -12 * B - 48 * C, 6 * B + 30 * C, -B - 6 * C };
-    smp_ld sum = cubic_cos_antiderivative(inner, b, 1) - cubic_cos_antiderivative(inner, b, 0) +
+        return smpi_filter_response_quadrature(f, nu);
+    const smpi_ld inner[4] = { 6 - 2 * B, 0, -18 + 12 * B + 6 * C, 12 - 9 * B - 6 * C };
+    const smpi_ld outer[4] = { 8 * B + 24 * C, -12 * B - 48 * C, 6 * B + 30 * C, -B - 6 * C };
+    smpi_ld sum = cubic_cos_antiderivative(inner, b, 1) - cubic_cos_antiderivative(inner, b, 0) +
                  cubic_cos_antiderivative(outer, b, 2) - cubic_cos_antiderivative(outer, b, 1);
     return (double)(f->radius * sum / 6);
 }
 
-const struct smp_filter_family smp_filter_mitchell = {
+const struct smpi_filter_family smpi_filter_mitchell = {
     .name = "mitchell", .defaults = mitchell_defaults, .prepare = mitchell_prepare,
     .eval = mitchell_eval, .integral = mitchell_integral, .response = mitchell_response,
     .negative_lobes = 1,

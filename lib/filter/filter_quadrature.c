@@ -15,7 +15,7 @@ static const double gl16[8][2] = {
     { 0.0950125098376374401853, 0.189450610455068496285 },
 };
 
-double smp_quad_gl(double (*g)(const void *ctx, double x), const void *ctx,
+double smpi_quad_gl(double (*g)(const void *ctx, double x), const void *ctx,
                    double a, double b, unsigned panels)
 {
     double h = (b - a) / panels, sum = 0.0, comp = 0.0;

@@ -16,11 +16,11 @@ static double tent_integral(const struct smp_filter *f) { return f->radius; }
  * F = r sinc^2(r nu). */
 static double tent_response(const struct smp_filter *f, double nu)
 {
-    double s = smp_sinc(f->radius * nu);
+    double s = smpi_sinc(f->radius * nu);
     return f->radius * s * s;
 }
 
-const struct smp_filter_family smp_filter_tent = {
+const struct smpi_filter_family smpi_filter_tent = {
     .name = "tent", .defaults = tent_defaults, .eval = tent_eval,
     .integral = tent_integral, .response = tent_response,
 };

@@ -8,20 +8,20 @@
 
 #include <string.h>
 
-smp_ld smp_bessel_i0(smp_ld x)
+smpi_ld smpi_bessel_i0(smpi_ld x)
 {
     /* I0(x) = sum_k (x^2/4)^k / (k!)^2: positive terms, no cancellation. */
-    smp_ld y = 0.25L * x * x, term = 1.0L, sum = 1.0L;
+    smpi_ld y = 0.25L * x * x, term = 1.0L, sum = 1.0L;
     for (int k = 1; k < 1000 && term > sum * 0x1p-66L; k++) {
-        term *= y / ((smp_ld)k * k);
+        term *= y / ((smpi_ld)k * k);
         sum += term;
     }
     return sum;
 }
 
-static smp_ld half_cos(double r, double a)
+static smpi_ld half_cos(double r, double a)
 {
-    return sinl(SMP_PI_L * ((smp_ld)r - a) / (2.0L * r));
+    return sinl(SMP_PI_L * ((smpi_ld)r - a) / (2.0L * r));
 }
 
 /* Blackman-Harris, 4 terms a0..a3 = 0.35875 0.48829 0.14128 0.01168:
@@ -29,16 +29,16 @@ static smp_ld half_cos(double r, double a)
  * c = cos(pi a/r); expanded about c = -1 in d = 1 + c = 2 S^2 every
  * coefficient is positive (P(-1), P'(-1), P''(-1)/2, P'''/6, worked in exact
  * decimals), so nothing cancels near the radius, where P = 6e-5. */
-smp_ld smp_blackman_harris_window(double r, double a)
+smpi_ld smpi_blackman_harris_window(double r, double a)
 {
-    smp_ld s = half_cos(r, a), d = 2.0L * s * s;
+    smpi_ld s = half_cos(r, a), d = 2.0L * s * s;
     return 0.00006L + d * (0.02829L + d * (0.1424L + d * 0.04672L));
 }
 
-smp_ld smp_window_eval(const struct smp_filter *f, double a)
+smpi_ld smpi_window_eval(const struct smp_filter *f, double a)
 {
     double r = f->radius;
-    smp_ld s;
+    smpi_ld s;
     switch (f->window) {
     case SMP_WINDOW_HANN:
         s = half_cos(r, a);
@@ -50,10 +50,10 @@ smp_ld smp_window_eval(const struct smp_filter *f, double a)
     case SMP_WINDOW_KAISER:
         /* I0(alpha sqrt(1 - (a/r)^2)) / I0(alpha), with 1 - (a/r)^2 as
          * (r - a)(r + a) / r^2, exact-argument at the radius. */
-        return smp_bessel_i0(f->alpha * sqrtl(((smp_ld)r - a) * ((smp_ld)r + a)) / r) /
-               smp_bessel_i0(f->alpha);
+        return smpi_bessel_i0(f->alpha * sqrtl(((smpi_ld)r - a) * ((smpi_ld)r + a)) / r) /
+               smpi_bessel_i0(f->alpha);
     case SMP_WINDOW_BLACKMAN_HARRIS:
-        return smp_blackman_harris_window(r, a);
+        return smpi_blackman_harris_window(r, a);
     default:
         return 1.0L;
     }

@@ -16,17 +16,17 @@ uint32_t smp_reverse_bits32(uint32_t v)
 
 uint64_t smp_reverse_bits64(uint64_t v)
 {
-    return smp_reverse64_inline(v);
+    return smpi_reverse64_inline(v);
 }
 
-uint64_t smp_owen_key64(uint64_t seed)
+uint64_t smpi_owen_key64(uint64_t seed)
 {
-    return smp_mix64(seed + 0x9e3779b97f4a7c15u);
+    return smpi_mix64(seed + 0x9e3779b97f4a7c15u);
 }
 
 uint64_t smp_owen_scramble64(uint64_t v, uint64_t seed)
 {
-    return v ^ smp_owen_flips64(v, smp_owen_key64(seed), 0);
+    return v ^ smpi_owen_flips64(v, smpi_owen_key64(seed), 0);
 }
 
 uint32_t smp_owen_scramble32(uint32_t v, uint32_t seed)
@@ -34,7 +34,7 @@ uint32_t smp_owen_scramble32(uint32_t v, uint32_t seed)
     /* the 32-bit fraction is the top half of a 64-bit one with zero low bits;
      * the zeros' coins come from the last run's hash and are dropped */
     uint64_t w = (uint64_t)v << 32;
-    return (uint32_t)((w ^ smp_owen_flips64(w, smp_owen_key64(seed), 0)) >> 32);
+    return (uint32_t)((w ^ smpi_owen_flips64(w, smpi_owen_key64(seed), 0)) >> 32);
 }
 
 /* Burley's Laine-Karras-style hash on reversed bits: each step (add, odd
@@ -54,6 +54,6 @@ uint32_t smp_fastowen_scramble32(uint32_t v, uint32_t seed)
 /* The same on 64 bits, with even constants of our own (owen.h). */
 uint64_t smp_fastowen_scramble64(uint64_t v, uint64_t seed)
 {
-    uint64_t x = smp_fastowen_reversed64(smp_reverse64_inline(v), seed, smp_mix64(seed) | 1u);
-    return smp_reverse64_inline(x);
+    uint64_t x = smpi_fastowen_reversed64(smpi_reverse64_inline(v), seed, smpi_mix64(seed) | 1u);
+    return smpi_reverse64_inline(x);
 }

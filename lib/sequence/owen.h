@@ -5,7 +5,7 @@
 #include <stdint.h>
 
 /* Position of the most significant set bit of v != 0. */
-static inline unsigned smp_top_bit64(uint64_t v)
+static inline unsigned smpi_top_bit64(uint64_t v)
 {
 #if defined(__GNUC__) || defined(__clang__)
     return 63u - (unsigned)__builtin_clzll(v);
@@ -18,7 +18,7 @@ static inline unsigned smp_top_bit64(uint64_t v)
 }
 
 /* Number of trailing zero bits of v != 0. */
-static inline unsigned smp_low_bit64(uint64_t v)
+static inline unsigned smpi_low_bit64(uint64_t v)
 {
 #if defined(__GNUC__) || defined(__clang__)
     return (unsigned)__builtin_ctzll(v);
@@ -34,13 +34,13 @@ static inline unsigned smp_low_bit64(uint64_t v)
 
 /* The top 53 bits as a double in [0,1), exact (through int64_t: below 2^53
  * the signed conversion is one instruction where unsigned is not). */
-static inline double smp_bits_to_unit_inline(uint64_t bits)
+static inline double smpi_bits_to_unit_inline(uint64_t bits)
 {
     return (double)(int64_t)(bits >> 11) * 0x1p-53;
 }
 
 /* Bits mirrored, byte swap first where the compiler has one. */
-static inline uint64_t smp_reverse64_inline(uint64_t v)
+static inline uint64_t smpi_reverse64_inline(uint64_t v)
 {
 #if defined(__GNUC__) || defined(__clang__)
     v = __builtin_bswap64(v);
@@ -56,8 +56,8 @@ static inline uint64_t smp_reverse64_inline(uint64_t v)
 
 /* The 64-bit Laine-Karras-style hash on a bit-reversed value x: each step
  * (xor with an even multiple, add, odd multiply) changes a bit only as a
- * function of the bits below it.  mul = smp_mix64(seed) | 1. */
-static inline uint64_t smp_fastowen_reversed64(uint64_t x, uint64_t seed, uint64_t mul)
+ * function of the bits below it.  mul = smpi_mix64(seed) | 1. */
+static inline uint64_t smpi_fastowen_reversed64(uint64_t x, uint64_t seed, uint64_t mul)
 {
     x ^= x * 0xbf58476d1ce4e5b8u;
     x += seed;
@@ -68,10 +68,10 @@ static inline uint64_t smp_fastowen_reversed64(uint64_t x, uint64_t seed, uint64
 }
 
 /* The seed as the scramble's hashes use it. */
-uint64_t smp_owen_key64(uint64_t seed);
+uint64_t smpi_owen_key64(uint64_t seed);
 
-/* The coins of one run: SplitMix64's finalizer (hash.h's smp_mix64). */
-static inline uint64_t smp_owen_coins(uint64_t x)
+/* The coins of one run: SplitMix64's finalizer (hash.h's smpi_mix64). */
+static inline uint64_t smpi_owen_coins(uint64_t x)
 {
     x ^= x >> 30;
     x *= 0xbf58476d1ce4e5b9u;
@@ -90,18 +90,18 @@ static inline uint64_t smp_owen_coins(uint64_t x)
  * The pairs (q, z) name every node once, so all coins are independent, and a
  * value costs one hash per run: popcount(v) + 1 hashes.
  */
-static inline uint64_t smp_owen_flips64(uint64_t v, uint64_t key, unsigned len)
+static inline uint64_t smpi_owen_flips64(uint64_t v, uint64_t key, unsigned len)
 {
     uint64_t flips = 0;
     while (len < 64) {
         /* the node q (the top len bits of v), marked by a leading 1 */
         uint64_t q = len ? (v >> (64 - len)) | (UINT64_C(1) << len) : 1;
-        uint64_t coins = smp_owen_coins(q ^ key);
+        uint64_t coins = smpi_owen_coins(q ^ key);
         uint64_t open = ~UINT64_C(0) >> len, rest = v & open;
         if (!rest)
             return flips | (coins & open);
         /* this run covers the zeros down to and including the next set bit */
-        unsigned b = smp_top_bit64(rest);
+        unsigned b = smpi_top_bit64(rest);
         flips |= coins & open & ~((UINT64_C(1) << b) - 1);
         len = 64 - b;
     }

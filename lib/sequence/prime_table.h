@@ -5,6 +5,6 @@
 #include <stdint.h>
 
 #define SMP_PRIME_TABLE_COUNT 1024
-extern const uint16_t smp_prime_table[SMP_PRIME_TABLE_COUNT];
+extern const uint16_t smpi_prime_table[SMP_PRIME_TABLE_COUNT];
 
 #endif

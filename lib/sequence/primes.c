@@ -9,5 +9,5 @@ unsigned smp_prime_count(void)
 
 unsigned smp_prime(unsigned k)
 {
-    return k < SMP_PRIME_TABLE_COUNT ? smp_prime_table[k] : 0;
+    return k < SMP_PRIME_TABLE_COUNT ? smpi_prime_table[k] : 0;
 }

@@ -19,7 +19,7 @@ unsigned smp_radical_inverse_digits(unsigned base)
     return d + 1;   /* b^d <= 2^64 - 1 < b^(d+1) */
 }
 
-void smp_radix_init(struct smp_radix *r, unsigned base)
+void smpi_radix_init(struct smpi_radix *r, unsigned base)
 {
     r->base = base;
     r->digits = smp_radical_inverse_digits(base);
@@ -57,7 +57,7 @@ void smp_radix_init(struct smp_radix *r, unsigned base)
     r->recip = (UINT64_C(1) << r->recip_shift) / base + 1;
 }
 
-void smp_radix_digits(const struct smp_radix *r, uint64_t i, unsigned *d)
+void smpi_radix_digits(const struct smpi_radix *r, uint64_t i, unsigned *d)
 {
     unsigned k = 0;
     while (k < r->digits) {
@@ -76,55 +76,55 @@ void smp_radix_digits(const struct smp_radix *r, uint64_t i, unsigned *d)
         d[k++] = 0;
 }
 
-static double radix_sum(const struct smp_radix *r, const unsigned *d)
+static double radix_sum(const struct smpi_radix *r, const unsigned *d)
 {
     uint64_t head = 0, tail = 0;
     for (unsigned k = 1; k <= r->digits; k++)
-        smp_radix_add(r, k, d[k - 1], &head, &tail);
-    return smp_radix_value(r, head, tail);
+        smpi_radix_add(r, k, d[k - 1], &head, &tail);
+    return smpi_radix_value(r, head, tail);
 }
 
-double smp_radix_plain(const struct smp_radix *r, uint64_t i)
+double smpi_radix_plain(const struct smpi_radix *r, uint64_t i)
 {
     unsigned d[SMP_RADIX_MAX_DIGITS];
-    smp_radix_digits(r, i, d);
+    smpi_radix_digits(r, i, d);
     return radix_sum(r, d);
 }
 
-double smp_radix_permuted(const struct smp_radix *r, uint64_t i, const uint16_t *perm)
+double smpi_radix_permuted(const struct smpi_radix *r, uint64_t i, const uint16_t *perm)
 {
     unsigned d[SMP_RADIX_MAX_DIGITS];
-    smp_radix_digits(r, i, d);
+    smpi_radix_digits(r, i, d);
     for (unsigned k = 0; k < r->digits; k++)
         d[k] = perm[(size_t)k * r->base + d[k]];
     return radix_sum(r, d);
 }
 
-double smp_radix_folded(const struct smp_radix *r, uint64_t i)
+double smpi_radix_folded(const struct smpi_radix *r, uint64_t i)
 {
     unsigned d[SMP_RADIX_MAX_DIGITS];
-    smp_radix_digits(r, i, d);
+    smpi_radix_digits(r, i, d);
     /* Zaremba's folding: digit k becomes (a_k + k - 1) mod b */
     for (unsigned k = 0; k < r->digits; k++)
         d[k] = (unsigned)((d[k] + k) % r->base);
     return radix_sum(r, d);
 }
 
-double smp_radix_owen(const struct smp_radix *r, uint64_t i, uint64_t seed)
+double smpi_radix_owen(const struct smpi_radix *r, uint64_t i, uint64_t seed)
 {
     unsigned d[SMP_RADIX_MAX_DIGITS];
-    smp_radix_digits(r, i, d);
+    smpi_radix_digits(r, i, d);
     /* digit k's permutation is chosen by the node (k, digits 1..k-1), and
      * digits 1..k-1 of Phi_b(i) are i mod b^(k-1): a hash of that prefix
      * (kept while zero digits leave it unchanged), then one of k */
-    uint64_t low = 0, pw = 1, prefix_key = smp_mix64(seed ^ smp_mix64(0));
+    uint64_t low = 0, pw = 1, prefix_key = smpi_mix64(seed ^ smpi_mix64(0));
     for (unsigned k = 1; k <= r->digits; k++) {
         unsigned dk = d[k - 1];
-        uint64_t key = smp_mix64(prefix_key + k * 0x9e3779b97f4a7c15u);
-        d[k - 1] = smp_hashed_digit_permute(dk, r->base, key);
+        uint64_t key = smpi_mix64(prefix_key + k * 0x9e3779b97f4a7c15u);
+        d[k - 1] = smpi_hashed_digit_permute(dk, r->base, key);
         if (dk) {
             low += dk * pw;
-            prefix_key = smp_mix64(seed ^ smp_mix64(low));
+            prefix_key = smpi_mix64(seed ^ smpi_mix64(low));
         }
         pw *= r->base;
     }
@@ -134,7 +134,7 @@ double smp_radix_owen(const struct smp_radix *r, uint64_t i, uint64_t seed)
 double smp_radical_inverse(unsigned base, uint64_t i)
 {
     if (base == 2) {
-        /* what smp_radix_value computes for base 2 (b^J = 2^53: products
+        /* what smpi_radix_value computes for base 2 (b^J = 2^53: products
          * by powers of two are exact and the remainder is 0) */
         uint64_t rev = smp_reverse_bits64(i);
         double v = (double)(int64_t)(rev >> 11) * 0x1p-53 + (double)(int64_t)(rev & 0x7ff) * 0x1p-64;
@@ -142,27 +142,27 @@ double smp_radical_inverse(unsigned base, uint64_t i)
     }
     if (base < 2 || base > MAX_BASE)
         return 0.0;
-    struct smp_radix r;
-    smp_radix_init(&r, base);
-    return smp_radix_plain(&r, i);
+    struct smpi_radix r;
+    smpi_radix_init(&r, base);
+    return smpi_radix_plain(&r, i);
 }
 
 double smp_scrambled_radical_inverse(unsigned base, uint64_t i, const uint16_t *perm)
 {
     if (base < 2 || base > MAX_BASE)
         return 0.0;
-    struct smp_radix r;
-    smp_radix_init(&r, base);
-    return smp_radix_permuted(&r, i, perm);
+    struct smpi_radix r;
+    smpi_radix_init(&r, base);
+    return smpi_radix_permuted(&r, i, perm);
 }
 
 double smp_folded_radical_inverse(unsigned base, uint64_t i)
 {
     if (base < 2 || base > MAX_BASE)
         return 0.0;
-    struct smp_radix r;
-    smp_radix_init(&r, base);
-    return smp_radix_folded(&r, i);
+    struct smpi_radix r;
+    smpi_radix_init(&r, base);
+    return smpi_radix_folded(&r, i);
 }
 
 static unsigned bit_width(unsigned v)
@@ -187,10 +187,10 @@ static unsigned shuffled_small_permute(unsigned d, unsigned base, uint64_t key)
     for (unsigned i = 0; i <= d && i + 1 < base; i++) {
         uint64_t r = base - i;
         if (used > (UINT64_C(1) << 32) / r) {
-            key = smp_mix64(key);
+            key = smpi_mix64(key);
             used = 1;
         }
-        unsigned j = i + (unsigned)smp_bounded(key, r);
+        unsigned j = i + (unsigned)smpi_bounded(key, r);
         key *= r;
         used *= r;
         unsigned char t = a[i];
@@ -210,7 +210,7 @@ static unsigned feistel_permute(unsigned d, unsigned base, uint64_t key)
     do {
         unsigned left = d >> half, right = d & mask;
         for (unsigned round = 0; round < 4; round++) {
-            unsigned f = (unsigned)smp_mix64(key + round * 0x9e3779b97f4a7c15u + right) & mask;
+            unsigned f = (unsigned)smpi_mix64(key + round * 0x9e3779b97f4a7c15u + right) & mask;
             unsigned t = right;
             right = left ^ f;
             left = t;
@@ -220,7 +220,7 @@ static unsigned feistel_permute(unsigned d, unsigned base, uint64_t key)
     return d;
 }
 
-unsigned smp_hashed_digit_permute(unsigned d, unsigned base, uint64_t key)
+unsigned smpi_hashed_digit_permute(unsigned d, unsigned base, uint64_t key)
 {
     return base <= 64 ? shuffled_small_permute(d, base, key) : feistel_permute(d, base, key);
 }
@@ -229,20 +229,20 @@ double smp_owen_radical_inverse(unsigned base, uint64_t i, uint64_t seed)
 {
     if (base < 2 || base > MAX_BASE)
         return 0.0;
-    struct smp_radix r;
-    smp_radix_init(&r, base);
-    return smp_radix_owen(&r, i, seed);
+    struct smpi_radix r;
+    smpi_radix_init(&r, base);
+    return smpi_radix_owen(&r, i, seed);
 }
 
 void smp_digit_permutation(unsigned base, uint64_t seed, uint64_t stream, uint16_t *perm)
 {
-    struct smp_pcg32 g;
-    smp_pcg32_seed(&g, seed, stream);
+    struct smpi_pcg32 g;
+    smpi_pcg32_seed(&g, seed, stream);
     for (unsigned k = 0; k < base; k++)
         perm[k] = (uint16_t)k;
     for (unsigned k = base - 1; k >= 1; k--) {
-        uint64_t bits = (uint64_t)smp_pcg32_next(&g) << 32 | smp_pcg32_next(&g);
-        unsigned j = (unsigned)smp_bounded(bits, k + 1);
+        uint64_t bits = (uint64_t)smpi_pcg32_next(&g) << 32 | smpi_pcg32_next(&g);
+        unsigned j = (unsigned)smpi_bounded(bits, k + 1);
         uint16_t t = perm[k];
         perm[k] = perm[j];
         perm[j] = t;

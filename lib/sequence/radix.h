@@ -19,7 +19,7 @@
 
 #define SMP_RADIX_MAX_DIGITS 64
 
-struct smp_radix {
+struct smpi_radix {
     unsigned base;
     unsigned digits;            /* D */
     unsigned head;              /* J */
@@ -35,14 +35,14 @@ struct smp_radix {
 };
 
 /* base in 2 .. 65535. */
-void smp_radix_init(struct smp_radix *r, unsigned base);
+void smpi_radix_init(struct smpi_radix *r, unsigned base);
 
 /* head - q b^J for q close to head / b^J: Dekker's two-product (Veltkamp
  * splits; b^J's split once in hs_hi, hs_lo) gives q b^J = p + err exactly
  * with no fma, and head - p is exact (Sterbenz), so only the last
  * subtraction rounds, if at all.  The same on every IEEE platform (C11
  * mode: no contraction). */
-static inline double smp_radix_remainder(double head, double q, double hs, double hs_hi,
+static inline double smpi_radix_remainder(double head, double q, double hs, double hs_hi,
                                          double hs_lo)
 {
     double c = 134217729.0 * q, q_hi = c - (c - q), q_lo = q - q_hi;
@@ -55,7 +55,7 @@ static inline double smp_radix_remainder(double head, double q, double hs, doubl
  * registers.  With a tail, q = head / b^J by the reciprocal, corrected by
  * (remainder + tail / b^(D-J)) / b^J: the correction's own rounding is far
  * below q's ulp. */
-static inline double smp_radix_value_of(const struct smp_radix *r, uint64_t head, uint64_t tail)
+static inline double smpi_radix_value_of(const struct smpi_radix *r, uint64_t head, uint64_t tail)
 {
     double h = (double)(int64_t)head;   /* exact: head < 2^53 */
     double q;
@@ -63,19 +63,19 @@ static inline double smp_radix_value_of(const struct smp_radix *r, uint64_t head
         q = h / r->head_scale;
     } else {
         q = h * r->inv_head_scale;
-        double rem = smp_radix_remainder(h, q, r->head_scale, r->hs_hi, r->hs_lo);
+        double rem = smpi_radix_remainder(h, q, r->head_scale, r->hs_hi, r->hs_lo);
         q += (rem + (double)(int64_t)tail * r->inv_tail_scale) * r->inv_head_scale;
     }
     return q < SMP_ONE_MINUS_EPSILON ? q : SMP_ONE_MINUS_EPSILON;
 }
 
-static inline double smp_radix_value(const struct smp_radix *r, uint64_t head, uint64_t tail)
+static inline double smpi_radix_value(const struct smpi_radix *r, uint64_t head, uint64_t tail)
 {
-    return smp_radix_value_of(r, head, tail);
+    return smpi_radix_value_of(r, head, tail);
 }
 
 /* Adds digit value d at position k (1-based) to the head or tail sums. */
-static inline void smp_radix_add(const struct smp_radix *r, unsigned k, uint64_t d,
+static inline void smpi_radix_add(const struct smpi_radix *r, unsigned k, uint64_t d,
                                  uint64_t *head, uint64_t *tail)
 {
     if (k <= r->head)
@@ -85,15 +85,15 @@ static inline void smp_radix_add(const struct smp_radix *r, unsigned k, uint64_t
 }
 
 /* The D digits of i, least significant first (d[k-1] is digit k of Phi). */
-void smp_radix_digits(const struct smp_radix *r, uint64_t i, unsigned *d);
+void smpi_radix_digits(const struct smpi_radix *r, uint64_t i, unsigned *d);
 
 /* The variants of lib/sequence/radical_inverse.c on a prepared radix. */
-double smp_radix_plain(const struct smp_radix *r, uint64_t i);
-double smp_radix_permuted(const struct smp_radix *r, uint64_t i, const uint16_t *perm);
-double smp_radix_folded(const struct smp_radix *r, uint64_t i);
-double smp_radix_owen(const struct smp_radix *r, uint64_t i, uint64_t seed);
+double smpi_radix_plain(const struct smpi_radix *r, uint64_t i);
+double smpi_radix_permuted(const struct smpi_radix *r, uint64_t i, const uint16_t *perm);
+double smpi_radix_folded(const struct smpi_radix *r, uint64_t i);
+double smpi_radix_owen(const struct smpi_radix *r, uint64_t i, uint64_t seed);
 
 /* A keyed bijection of 0 .. base-1 (Owen scrambling in base b). */
-unsigned smp_hashed_digit_permute(unsigned d, unsigned base, uint64_t key);
+unsigned smpi_hashed_digit_permute(unsigned d, unsigned base, uint64_t key);
 
 #endif

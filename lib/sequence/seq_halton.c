@@ -13,7 +13,7 @@
 enum digit_map { MAP_PLAIN, MAP_PERM, MAP_FOLD, MAP_OWEN };
 
 struct halton_dim {
-    struct smp_radix r;
+    struct smpi_radix r;
     uint16_t *perm;          /* MAP_PERM: digits * base entries */
     uint64_t owen_seed;
     double shift;            /* Cranley-Patterson offset, 0 when unshifted */
@@ -50,7 +50,7 @@ static inline uint64_t mapped_digit(const struct halton_dim *hd, enum digit_map 
  * bases), and of the all-zero tails. */
 static int build_groups(struct halton_dim *hd, enum digit_map map)
 {
-    const struct smp_radix *r = &hd->r;
+    const struct smpi_radix *r = &hd->r;
     unsigned b = r->base, L = 1, B = b;
     hd->low_digits = 1;
     hd->low_count = b;
@@ -69,7 +69,7 @@ static int build_groups(struct halton_dim *hd, enum digit_map map)
         for (unsigned v = 0; v < B; v++) {
             uint64_t head = 0, tail = 0;
             for (unsigned k = g * L + 1, u = v; k <= g * L + L && k <= r->digits; k++, u /= b)
-                smp_radix_add(r, k, mapped_digit(hd, map, k, u % b), &head, &tail);
+                smpi_radix_add(r, k, mapped_digit(hd, map, k, u % b), &head, &tail);
             hd->group[((size_t)g * B + v) * 2] = head;
             hd->group[((size_t)g * B + v) * 2 + 1] = tail;
         }
@@ -108,23 +108,23 @@ static double grouped_value(const struct halton_dim *hd, uint64_t i)
     }
     head += hd->zeros[2 * g];
     tail += hd->zeros[2 * g + 1];
-    return smp_radix_value(&hd->r, head, tail);
+    return smpi_radix_value(&hd->r, head, tail);
 }
 
 static int halton_dim_init(struct halton_dim *hd, unsigned base, enum digit_map map,
                            uint64_t seed, unsigned j, int shifted)
 {
-    smp_radix_init(&hd->r, base);
+    smpi_radix_init(&hd->r, base);
     if (shifted)
-        hd->shift = smp_unit_from_bits(smp_hash3(seed, j, 0x7368696674u));
-    hd->owen_seed = smp_hash3(seed, j, 0x6f77656eu);
+        hd->shift = smpi_unit_from_bits(smpi_hash3(seed, j, 0x7368696674u));
+    hd->owen_seed = smpi_hash3(seed, j, 0x6f77656eu);
     if (map == MAP_PERM) {
         hd->perm = malloc((size_t)hd->r.digits * base * sizeof *hd->perm);
         if (!hd->perm)
             return SMP_ENOMEM;
         /* an independent random permutation per (dimension, digit position) */
         for (unsigned k = 0; k < hd->r.digits; k++)
-            smp_digit_permutation(base, smp_hash3(seed, j, 0x7065726du), k,
+            smp_digit_permutation(base, smpi_hash3(seed, j, 0x7065726du), k,
                                   hd->perm + (size_t)k * base);
     }
     return map == MAP_OWEN ? SMP_OK : build_groups(hd, map);
@@ -176,10 +176,10 @@ static double radix_value(const struct halton_state *st, const struct halton_dim
     if (hd->group)
         return grouped_value(hd, i);
     switch (st->map) {
-    case MAP_PERM: return smp_radix_permuted(&hd->r, i, hd->perm);
-    case MAP_FOLD: return smp_radix_folded(&hd->r, i);
-    case MAP_OWEN: return smp_radix_owen(&hd->r, i, hd->owen_seed);
-    default: return smp_radix_plain(&hd->r, i);
+    case MAP_PERM: return smpi_radix_permuted(&hd->r, i, hd->perm);
+    case MAP_FOLD: return smpi_radix_folded(&hd->r, i);
+    case MAP_OWEN: return smpi_radix_owen(&hd->r, i, hd->owen_seed);
+    default: return smpi_radix_plain(&hd->r, i);
     }
 }
 
@@ -217,16 +217,16 @@ static void odometer_start(struct odometer *od, const struct halton_dim *hd, enu
                            uint64_t i)
 {
     od->head = od->tail = 0;
-    smp_radix_digits(&hd->r, i, od->digit);
+    smpi_radix_digits(&hd->r, i, od->digit);
     for (unsigned k = 1; k <= hd->r.digits; k++) {
-        smp_radix_add(&hd->r, k, mapped_digit(hd, map, k, od->digit[k - 1]), &od->head, &od->tail);
+        smpi_radix_add(&hd->r, k, mapped_digit(hd, map, k, od->digit[k - 1]), &od->head, &od->tail);
     }
 }
 
 /* i -> i+1: digit 1 turns, carries move on. */
 static void odometer_step(struct odometer *od, const struct halton_dim *hd, enum digit_map map)
 {
-    const struct smp_radix *r = &hd->r;
+    const struct smpi_radix *r = &hd->r;
     for (unsigned k = 1; k <= r->digits; k++) {
         unsigned d = od->digit[k - 1], nd = d + 1 == r->base ? 0 : d + 1;
         od->digit[k - 1] = nd;
@@ -251,7 +251,7 @@ static inline uint64_t low_sum(const struct halton_dim *hd, const uint16_t *perm
 static void fill_radix_dim(const struct halton_state *st, const struct halton_dim *hd,
                            uint64_t start, uint64_t count, double *out)
 {
-    const struct smp_radix *r = &hd->r;
+    const struct smpi_radix *r = &hd->r;
     const uint16_t *perm1 = st->map == MAP_PERM ? hd->perm : NULL; /* else identity */
     unsigned stride = st->dims, L = hd->low_digits, B = hd->low_count;
     uint64_t w1 = r->weight[0];
@@ -267,7 +267,7 @@ static void fill_radix_dim(const struct halton_state *st, const struct halton_di
         double *o = out + n * stride;
         for (uint64_t k = 0; k < run; k++, o += stride) {
             uint64_t head = others + low_sum(hd, perm1, w1, v + (unsigned)k);
-            *o = shifted(smp_radix_value_of(r, head, od.tail), shift);
+            *o = shifted(smpi_radix_value_of(r, head, od.tail), shift);
         }
         n += run;
         if (n < count) {
@@ -330,31 +330,31 @@ static int init_hammersley_zaremba(smp_sampler *s) { return halton_init_kind(s, 
 #define HALTON_MAX_DIMS 1024u
 #define HAMMERSLEY_MAX_N (UINT64_C(1) << 52)
 
-const struct smp_family smp_family_vdc = {
+const struct smpi_family smpi_family_vdc = {
     .info = { "vdc", "vandercorput", "van der Corput sequence, radical inverse in base 2",
               SMP_KIND_SEQUENCE, 1, 0, 1, RI_SCRAMBLES, UINT64_MAX },
     .init = init_halton, .value = halton_value, .fill = halton_fill, .fini = halton_fini,
 };
 
-const struct smp_family smp_family_halton = {
+const struct smpi_family smpi_family_halton = {
     .info = { "halton", NULL, "Halton sequence, radical inverses in the first 1024 primes",
               SMP_KIND_SEQUENCE, HALTON_MAX_DIMS, 0, 1, RI_SCRAMBLES, UINT64_MAX },
     .init = init_halton, .value = halton_value, .fill = halton_fill, .fini = halton_fini,
 };
 
-const struct smp_family smp_family_hammersley = {
+const struct smpi_family smpi_family_hammersley = {
     .info = { "hammersley", NULL, "Hammersley set: (i + 1/2) / N, then Halton's radical inverses",
               SMP_KIND_SEQUENCE, HALTON_MAX_DIMS + 1, 1, 0, RI_SCRAMBLES, HAMMERSLEY_MAX_N },
     .init = init_hammersley, .value = halton_value, .fill = halton_fill, .fini = halton_fini,
 };
 
-const struct smp_family smp_family_halton_zaremba = {
+const struct smpi_family smpi_family_halton_zaremba = {
     .info = { "halton-zaremba", NULL, "Halton sequence with Zaremba's folded radical inverse",
               SMP_KIND_SEQUENCE, HALTON_MAX_DIMS, 0, 1, FOLDED_SCRAMBLES, UINT64_MAX },
     .init = init_halton_zaremba, .value = halton_value, .fill = halton_fill, .fini = halton_fini,
 };
 
-const struct smp_family smp_family_hammersley_zaremba = {
+const struct smpi_family smpi_family_hammersley_zaremba = {
     .info = { "hammersley-zaremba", NULL, "Hammersley set with Zaremba's folded radical inverse",
               SMP_KIND_SEQUENCE, HALTON_MAX_DIMS + 1, 1, 0, FOLDED_SCRAMBLES, HAMMERSLEY_MAX_N },
     .init = init_hammersley_zaremba, .value = halton_value, .fill = halton_fill, .fini = halton_fini,

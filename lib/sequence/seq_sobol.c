@@ -63,26 +63,26 @@ static unsigned owen_levels_for(unsigned dims, uint64_t n)
  */
 static inline size_t owen_slot(uint64_t x, unsigned levels)
 {
-    return (size_t)(smp_reverse64_inline(x) & ((UINT64_C(1) << levels) - 1));
+    return (size_t)(smpi_reverse64_inline(x) & ((UINT64_C(1) << levels) - 1));
 }
 
 /* Entry s is the scrambled value v ^ flips(v) of v = the slot mirrored, so
  * that a point below 2^L is one look-up.  Slot s > 0 is the slot of its
  * highest set bit cleared, that is, v without its last set bit b, with one
- * more run after b: one hash an entry (smp_owen_flips64 takes popcount + 1). */
+ * more run after b: one hash an entry (smpi_owen_flips64 takes popcount + 1). */
 static int build_owen_top(struct sobol_dim *sd, unsigned levels)
 {
     size_t n = (size_t)1 << levels;
     uint64_t *top = sd->owen_top = malloc(n * sizeof *sd->owen_top);
     if (!top)
         return SMP_ENOMEM;
-    top[0] = smp_owen_flips64(0, sd->key, 0);
+    top[0] = smpi_owen_flips64(0, sd->key, 0);
     for (size_t s = 1; s < n; s++) {
-        unsigned hb = smp_top_bit64(s), b = 63 - hb, len = hb + 1;
-        uint64_t v = smp_reverse64_inline(s), below = (UINT64_C(1) << b) - 1;
+        unsigned hb = smpi_top_bit64(s), b = 63 - hb, len = hb + 1;
+        uint64_t v = smpi_reverse64_inline(s), below = (UINT64_C(1) << b) - 1;
         uint64_t q = (v >> (64 - len)) | (UINT64_C(1) << len);
         uint64_t parent = top[s ^ ((size_t)1 << hb)] ^ (v ^ (UINT64_C(1) << b));
-        top[s] = ((parent & ~below) | (smp_owen_coins(q ^ sd->key) & below)) ^ v;
+        top[s] = ((parent & ~below) | (smpi_owen_coins(q ^ sd->key) & below)) ^ v;
     }
     return SMP_OK;
 }
@@ -96,11 +96,11 @@ static int build_dim(struct sobol_state *st, unsigned j, unsigned sobol_dim, uin
         sd->step[k] = acc ^= sd->col[k];
         sd->rstep[k] = smp_reverse_bits64(acc);
     }
-    sd->key = smp_hash3(seed, j, 0x736f626f6cu);
-    sd->mul = smp_mix64(sd->key) | 1u;
+    sd->key = smpi_hash3(seed, j, 0x736f626f6cu);
+    sd->mul = smpi_mix64(sd->key) | 1u;
     if (st->scramble != SMP_SCRAMBLE_OWEN)
         return SMP_OK;
-    sd->key = smp_owen_key64(sd->key);   /* as smp_owen_scramble64(x, key) */
+    sd->key = smpi_owen_key64(sd->key);   /* as smp_owen_scramble64(x, key) */
     return st->owen_levels > 0 ? build_owen_top(sd, st->owen_levels) : SMP_OK;
 }
 
@@ -136,12 +136,12 @@ static int sobol_state_new(smp_sampler *s, unsigned count, unsigned (*dim_of)(un
 static inline uint64_t owen_cached(const struct sobol_dim *sd, unsigned levels, uint64_t x)
 {
     if (levels == 0)
-        return x ^ smp_owen_flips64(x, sd->key, 0);
+        return x ^ smpi_owen_flips64(x, sd->key, 0);
     uint64_t flips = sd->owen_top[owen_slot(x, levels)] ^ (x & ~(~UINT64_C(0) >> levels));
     uint64_t rest = x & (~UINT64_C(0) >> levels);
     if (rest) {
-        unsigned b = smp_top_bit64(rest);
-        flips = (flips & ~((UINT64_C(1) << b) - 1)) | smp_owen_flips64(x, sd->key, 64 - b);
+        unsigned b = smpi_top_bit64(rest);
+        flips = (flips & ~((UINT64_C(1) << b) - 1)) | smpi_owen_flips64(x, sd->key, 64 - b);
     }
     return x ^ flips;
 }
@@ -154,7 +154,7 @@ static inline uint64_t scramble_bits(const struct sobol_state *st, const struct 
     case SMP_SCRAMBLE_XOR: return x ^ sd->key;     /* random digital shift */
     case SMP_SCRAMBLE_OWEN: return owen_cached(sd, st->owen_levels, x);
     case SMP_SCRAMBLE_FASTOWEN:
-        return smp_reverse_bits64(smp_fastowen_reversed64(smp_reverse_bits64(x), sd->key, sd->mul));
+        return smp_reverse_bits64(smpi_fastowen_reversed64(smp_reverse_bits64(x), sd->key, sd->mul));
     default: return x;
     }
 }
@@ -175,7 +175,7 @@ static double sobol_value(const smp_sampler *s, uint64_t i, unsigned dim)
     if (dim >= st->dims)
         return 0.0;
     const struct sobol_dim *sd = &st->d[dim];
-    return smp_bits_to_unit_inline(scramble_bits(st, sd, smp_sobol_bits(sd->col, i)));
+    return smpi_bits_to_unit_inline(scramble_bits(st, sd, smp_sobol_bits(sd->col, i)));
 }
 
 /* Consecutive indices: i -> i+1 flips bits 0 .. ctz(i+1), one XOR a point;
@@ -188,9 +188,9 @@ static inline void fill_dim(const struct sobol_state *st, const struct sobol_dim
         uint64_t y = sc == SMP_SCRAMBLE_SHIFT ? x + sd->key
                    : sc == SMP_SCRAMBLE_XOR ? x ^ sd->key
                    : sc == SMP_SCRAMBLE_OWEN ? owen_cached(sd, st->owen_levels, x) : x;
-        *o = smp_bits_to_unit_inline(y);
+        *o = smpi_bits_to_unit_inline(y);
         if (++i)
-            x ^= sd->step[smp_low_bit64(i)];
+            x ^= sd->step[smpi_low_bit64(i)];
     }
 }
 
@@ -210,7 +210,7 @@ static inline __m128i mirror2(__m128i v)
     return _mm_or_si128(_mm_and_si128(_mm_srli_epi16(v, 1), m1), _mm_slli_epi16(_mm_and_si128(v, m1), 1));
 }
 
-/* smp_bits_to_unit_inline on two lanes, exact: the top 53 bits split into
+/* smpi_bits_to_unit_inline on two lanes, exact: the top 53 bits split into
  * 21 + 32, each made a double by the 2^52 exponent trick, then summed (the
  * sum has 53 bits: one exact result, the same as the scalar conversion). */
 static inline __m128d units2(__m128i v)
@@ -266,7 +266,7 @@ static void units_from_bits_avx2(const uint64_t *y, uint64_t count, bool mirror,
         _mm_storeh_pd(o + 3 * (size_t)stride, d23);
     }
     for (; n < count; n++, o += stride)
-        *o = smp_bits_to_unit_inline(mirror ? smp_reverse64_inline(y[n]) : y[n]);
+        *o = smpi_bits_to_unit_inline(mirror ? smpi_reverse64_inline(y[n]) : y[n]);
 }
 #endif
 
@@ -290,7 +290,7 @@ static void units_from_bits(const uint64_t *y, uint64_t count, bool mirror, doub
     }
 #endif
     for (; n < count; n++, o += stride)
-        *o = smp_bits_to_unit_inline(mirror ? smp_reverse64_inline(y[n]) : y[n]);
+        *o = smpi_bits_to_unit_inline(mirror ? smpi_reverse64_inline(y[n]) : y[n]);
 }
 
 /* fastowen hashes the bit-reversed value: keep the reversed value instead;
@@ -301,9 +301,9 @@ static void fill_dim_fastowen(const struct sobol_state *st, const struct sobol_d
     uint64_t y[FILL_CHUNK];
     uint64_t xr = smp_reverse_bits64(smp_sobol_bits(sd->col, i));
     for (uint64_t n = 0; n < count; n++) {
-        y[n] = smp_fastowen_reversed64(xr, sd->key, sd->mul);
+        y[n] = smpi_fastowen_reversed64(xr, sd->key, sd->mul);
         if (++i)
-            xr ^= sd->rstep[smp_low_bit64(i)];
+            xr ^= sd->rstep[smpi_low_bit64(i)];
     }
     units_from_bits(y, count, true, o, st->dims);
 }
@@ -312,7 +312,7 @@ static void fill_dim_fastowen(const struct sobol_state *st, const struct sobol_d
  * Owen's flips over an aligned block of 2^L consecutive indices.  Sobol'
  * matrices are upper triangular (index bit k moves output bits 0 .. k from
  * the top), so within such a block the bits below the top L are one
- * constant, rest: its set bits, hence the runs that smp_owen_flips64
+ * constant, rest: its set bits, hence the runs that smpi_owen_flips64
  * hashes, are the same for every point, and only the top L bits differ.
  * The cached entry covers the runs down to the first set bit of rest; each
  * later run is the node (top L bits, rest's bits above it), hashed for all
@@ -323,11 +323,11 @@ static void owen_block(const struct sobol_dim *sd, unsigned levels, uint64_t res
                        uint64_t *x, const uint32_t *slot, size_t m)
 {
     /* the runs below the cache: at most 64 - L of them */
-    unsigned shift[64], runs = 0, b = smp_top_bit64(rest);
+    unsigned shift[64], runs = 0, b = smpi_top_bit64(rest);
     uint64_t tail[64], mask[64], keep = ~((UINT64_C(1) << b) - 1);
     for (unsigned len = 64 - b; len < 64; runs++) {
         uint64_t open = ~UINT64_C(0) >> len, below = rest & open;
-        unsigned next = below ? smp_top_bit64(below) : 0;
+        unsigned next = below ? smpi_top_bit64(below) : 0;
         mask[runs] = below ? open & ~((UINT64_C(1) << next) - 1) : open;
         /* the node's prefix: the top L bits, then rest's bits above the run, marked */
         tail[runs] = ((rest >> (64 - len)) | (UINT64_C(1) << len)) ^ sd->key;
@@ -338,7 +338,7 @@ static void owen_block(const struct sobol_dim *sd, unsigned levels, uint64_t res
         uint64_t t = x[k] >> (64 - levels);
         uint64_t flips = (sd->owen_top[slot[k]] ^ (t << (64 - levels))) & keep;
         for (unsigned r = 0; r < runs; r++)
-            flips |= smp_owen_coins((t << shift[r]) ^ tail[r]) & mask[r];
+            flips |= smpi_owen_coins((t << shift[r]) ^ tail[r]) & mask[r];
         x[k] ^= flips;
     }
 }
@@ -357,20 +357,20 @@ static void fill_dim_owen(const struct sobol_state *st, const struct sobol_dim *
     for (uint64_t n = 0; n < count;) {
         uint64_t left = (UINT64_C(1) << levels) - (i & smask);
         uint64_t m = count - n < left ? count - n : left;
-        uint64_t v = smp_sobol_bits(sd->col, i), vr = smp_reverse64_inline(v), rest = v & low;
+        uint64_t v = smp_sobol_bits(sd->col, i), vr = smpi_reverse64_inline(v), rest = v & low;
         double *out = o + n * st->dims;
         if (!rest) {
             for (uint64_t k = 0; k < m; k++, out += st->dims) {
-                *out = smp_bits_to_unit_inline(sd->owen_top[vr & smask]);
+                *out = smpi_bits_to_unit_inline(sd->owen_top[vr & smask]);
                 if (++i)
-                    vr ^= sd->rstep[smp_low_bit64(i)];
+                    vr ^= sd->rstep[smpi_low_bit64(i)];
             }
         } else {
             for (uint64_t k = 0; k < m; k++) {
                 x[k] = v;
                 slot[k] = (uint32_t)(vr & smask);
                 if (++i) {
-                    unsigned c = smp_low_bit64(i);
+                    unsigned c = smpi_low_bit64(i);
                     v ^= sd->step[c];
                     vr ^= sd->rstep[c];
                 }
@@ -419,7 +419,7 @@ static void sobol_fini(smp_sampler *s)
     SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_XOR) | SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_OWEN) | \
     SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_FASTOWEN))
 
-const struct smp_family smp_family_sobol = {
+const struct smpi_family smpi_family_sobol = {
     .info = { "sobol", NULL, "Sobol' sequence, Joe-Kuo direction numbers (21201 dimensions)",
               SMP_KIND_SEQUENCE, SMP_SOBOL_MAX_DIMS, 0, 1, SOBOL_SCRAMBLES, UINT64_MAX },
     .init = sobol_init,
@@ -467,9 +467,9 @@ struct shuffle_key { uint64_t round[3]; };
 static struct shuffle_key shuffle_key_of(uint64_t seed, unsigned pair, uint64_t block)
 {
     struct shuffle_key k;
-    uint64_t h = smp_hash3(seed, pair, block);
+    uint64_t h = smpi_hash3(seed, pair, block);
     for (int r = 0; r < 3; r++)
-        k.round[r] = h = smp_mix64(h);
+        k.round[r] = h = smpi_mix64(h);
     return k;
 }
 
@@ -495,7 +495,7 @@ static inline double zerotwo_at(const struct zerotwo_state *zt, unsigned dim, ui
     const struct sobol_dim *sd = &st->d[dim];
     /* Sobol' dimension 0 is the identity matrix: its bits are j reversed */
     uint64_t x = dim & 1u ? smp_sobol_bits(sd->col, j) : smp_reverse_bits64(j);
-    return smp_bits_to_unit_inline(scramble_bits(st, sd, x));
+    return smpi_bits_to_unit_inline(scramble_bits(st, sd, x));
 }
 
 static double zerotwo_value(const smp_sampler *s, uint64_t i, unsigned dim)
@@ -535,7 +535,7 @@ static void zerotwo_fini(smp_sampler *s)
 #define ZEROTWO_SCRAMBLES (SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE) | SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_XOR) | \
     SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_OWEN) | SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_FASTOWEN))
 
-const struct smp_family smp_family_zerotwo = {
+const struct smpi_family smpi_family_zerotwo = {
     .info = { "zerotwo", "02", "(0,2)-sequence in shuffled, scrambled pairs (Kollig-Keller 2002)",
               SMP_KIND_SEQUENCE, 65536, 1, 0, ZEROTWO_SCRAMBLES, UINT64_C(1) << 62 },
     .init = zerotwo_init,

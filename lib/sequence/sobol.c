@@ -14,9 +14,9 @@ int smp_sobol_matrix(unsigned dim, uint64_t col[SMP_SOBOL_COLUMNS])
             col[k] = UINT64_C(1) << (63 - k);
         return SMP_OK;
     }
-    uint32_t poly = smp_sobol_jk_poly[dim - 1];
+    uint32_t poly = smpi_sobol_jk_poly[dim - 1];
     unsigned s = poly & 31u, a = poly >> 5;
-    const uint32_t *m = smp_sobol_jk_m + smp_sobol_jk_offset[dim - 1];
+    const uint32_t *m = smpi_sobol_jk_m + smpi_sobol_jk_offset[dim - 1];
     /* v_k = m_k / 2^k as a 64-bit fraction, k = 1 .. s */
     for (unsigned k = 0; k < s; k++)
         col[k] = (uint64_t)m[k] << (63 - k);
@@ -35,13 +35,13 @@ uint64_t smp_sobol_bits(const uint64_t col[SMP_SOBOL_COLUMNS], uint64_t i)
 {
     uint64_t x = 0;
     for (; i; i &= i - 1)
-        x ^= col[smp_low_bit64(i)];
+        x ^= col[smpi_low_bit64(i)];
     return x;
 }
 
 double smp_bits_to_unit(uint64_t bits)
 {
-    return smp_bits_to_unit_inline(bits);
+    return smpi_bits_to_unit_inline(bits);
 }
 
 double smp_sobol_sample(const uint64_t col[SMP_SOBOL_COLUMNS], uint64_t i)

@@ -35,11 +35,11 @@
  */
 #include "sequence/sobol_table.h"
 
-const uint32_t smp_sobol_jk_count = 21200;
+const uint32_t smpi_sobol_jk_count = 21200;
 
 /* Per dimension (from the second): a << 5 | s, the primitive polynomial's
  * inner coefficients a and degree s. */
-const uint32_t smp_sobol_jk_poly[21200] = {
+const uint32_t smpi_sobol_jk_poly[21200] = {
     1, 34, 35, 67, 36, 132, 69, 133, 229, 357, 421, 453, 38, 422, 518, 614,
     710, 806, 39, 135, 231, 263, 455, 615, 679, 903, 999, 1031, 1191, 1319,
     1351, 1607, 1767, 1799, 1895, 1991, 456, 680, 712, 1224, 1512, 1576, 1608,
@@ -2504,8 +2504,8 @@ const uint32_t smp_sobol_jk_poly[21200] = {
     4192274, 4192658, 4193906,
 };
 
-/* Where each dimension's s initial direction numbers start in smp_sobol_jk_m. */
-const uint32_t smp_sobol_jk_offset[21200] = {
+/* Where each dimension's s initial direction numbers start in smpi_sobol_jk_m. */
+const uint32_t smpi_sobol_jk_offset[21200] = {
     0, 1, 3, 6, 9, 13, 17, 22, 27, 32, 37, 42, 47, 53, 59, 65, 71, 77, 83, 90,
     97, 104, 111, 118, 125, 132, 139, 146, 153, 160, 167, 174, 181, 188, 195,
     202, 209, 217, 225, 233, 241, 249, 257, 265, 273, 281, 289, 297, 305, 313,
@@ -4774,7 +4774,7 @@ const uint32_t smp_sobol_jk_offset[21200] = {
 };
 
 /* The initial direction numbers m_1 .. m_s of every dimension, in order. */
-const uint32_t smp_sobol_jk_m[354613] = {
+const uint32_t smpi_sobol_jk_m[354613] = {
     1, 1, 3, 1, 3, 1, 1, 1, 1, 1, 1, 3, 3, 1, 3, 5, 13, 1, 1, 5, 5, 17, 1, 1,
     5, 5, 5, 1, 1, 7, 11, 19, 1, 1, 5, 1, 1, 1, 1, 1, 3, 11, 1, 3, 5, 5, 31,
     1, 3, 3, 9, 7, 49, 1, 1, 1, 15, 21, 21, 1, 3, 1, 13, 27, 49, 1, 1, 1, 15,

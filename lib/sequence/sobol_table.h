@@ -5,9 +5,9 @@
 
 #include <stdint.h>
 
-extern const uint32_t smp_sobol_jk_count;      /* 21200: dimensions 2 .. 21201 */
-extern const uint32_t smp_sobol_jk_poly[];     /* a << 5 | s */
-extern const uint32_t smp_sobol_jk_offset[];
-extern const uint32_t smp_sobol_jk_m[];
+extern const uint32_t smpi_sobol_jk_count;      /* 21200: dimensions 2 .. 21201 */
+extern const uint32_t smpi_sobol_jk_poly[];     /* a << 5 | s */
+extern const uint32_t smpi_sobol_jk_offset[];
+extern const uint32_t smpi_sobol_jk_m[];
 
 #endif

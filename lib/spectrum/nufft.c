@@ -253,7 +253,7 @@ static void column_transforms(struct nufft2 *q, const double *dk, double *power)
 int smp_periodogram2_nufft(const double *pts, size_t n, unsigned d, unsigned dx, unsigned dy,
                            const struct smp_spectrum_window *w, double tol, double *power)
 {
-    if (!pts || !power || n == 0 || d == 0 || dx >= d || dy >= d || !smp_window_ok(w) ||
+    if (!pts || !power || n == 0 || d == 0 || dx >= d || dy >= d || !smpi_window_ok(w) ||
         !(tol >= 1e-13 && tol <= 1e-2))
         return SMP_EINVAL;
     struct nufft2 q;

@@ -17,18 +17,18 @@ enum { SPX_KC = 128, SPX_MR = 6, SPX_NR = 8 };
  * A rotation recurrence re-seeded with exact cos/sin at every multiple of 16,
  * so the values depend on u alone, never on u0: bits do not change with the
  * band a thread computes; error at most about 16 * 2^-52. */
-void smp_phasor_run(double x, double step, unsigned u0, unsigned u1, double *c, double *s,
+void smpi_phasor_run(double x, double step, unsigned u0, unsigned u1, double *c, double *s,
                     size_t stride);
 
 /* cos and sin of 2 pi f x with f x reduced mod 1 exactly (an FMA recovers the
  * product's rounding error), so large frequencies lose no phase accuracy. */
-void smp_sincos_turns(double f, double x, double *c, double *s);
+void smpi_sincos_turns(double f, double x, double *c, double *s);
 
 /* g[r*ld + col] += sum_k xp[k*MR + r] * yp[k*NR + col] over k < kc for the
  * MR x NR block; per element the sum runs in k order from zero and is then
  * added to g, whatever the vector width. */
-void smp_panel_product(size_t kc, const double *xp, const double *yp, double *g, size_t ld);
+void smpi_panel_product(size_t kc, const double *xp, const double *yp, double *g, size_t ld);
 
-int smp_window_ok(const struct smp_spectrum_window *w);
+int smpi_window_ok(const struct smp_spectrum_window *w);
 
 #endif

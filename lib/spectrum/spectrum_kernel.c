@@ -12,13 +12,13 @@
 
 enum { SEED_PERIOD = 16 };
 
-int smp_window_ok(const struct smp_spectrum_window *w)
+int smpi_window_ok(const struct smp_spectrum_window *w)
 {
     return w && w->res >= 1 && w->res <= SMP_SPECTRUM_MAX_RES && isfinite(w->step) &&
            w->step > 0;
 }
 
-void smp_sincos_turns(double f, double x, double *c, double *s)
+void smpi_sincos_turns(double f, double x, double *c, double *s)
 {
     double p = f * x;
     double e = fma(f, x, -p);        /* f x = p + e exactly */
@@ -30,15 +30,15 @@ void smp_sincos_turns(double f, double x, double *c, double *s)
     *s = sin(a);
 }
 
-void smp_phasor_run(double x, double step, unsigned u0, unsigned u1, double *c, double *s,
+void smpi_phasor_run(double x, double step, unsigned u0, unsigned u1, double *c, double *s,
                     size_t stride)
 {
     double cd, sd, cu = 1, su = 0;
-    smp_sincos_turns(step, x, &cd, &sd);
+    smpi_sincos_turns(step, x, &cd, &sd);
     for (unsigned u = u0 - u0 % SEED_PERIOD; u < u1; u++) {
         /* exact at every seed, one rotation by 2 pi step x in between */
         if (u % SEED_PERIOD == 0) {
-            smp_sincos_turns((double)u * step, x, &cu, &su);
+            smpi_sincos_turns((double)u * step, x, &cu, &su);
         } else {
             double cn = cu * cd - su * sd;
             su = su * cd + cu * sd;
@@ -65,7 +65,7 @@ typedef double v4d __attribute__((vector_size(32), aligned(8)));
 /* Twelve named accumulators, so that the compiler keeps all of them in
  * registers (an array of them ends up on the stack). */
 PANEL_CLONES
-void smp_panel_product(size_t kc, const double *xp, const double *yp, double *g, size_t ld)
+void smpi_panel_product(size_t kc, const double *xp, const double *yp, double *g, size_t ld)
 {
     v4d a0 = {0, 0, 0, 0}, b0 = a0, a1 = a0, b1 = a0, a2 = a0, b2 = a0;
     v4d a3 = a0, b3 = a0, a4 = a0, b4 = a0, a5 = a0, b5 = a0;
@@ -94,7 +94,7 @@ void smp_panel_product(size_t kc, const double *xp, const double *yp, double *g,
         }
 }
 #else
-void smp_panel_product(size_t kc, const double *xp, const double *yp, double *g, size_t ld)
+void smpi_panel_product(size_t kc, const double *xp, const double *yp, double *g, size_t ld)
 {
     double acc[SPX_MR][SPX_NR] = {{0}};
     for (size_t k = 0; k < kc; k++)

@@ -67,7 +67,7 @@ static void fill_panels(struct pgram2 *p, double *tab, size_t per, double x, dou
         i1 = p->nu;
     if (i0 >= i1)
         return;
-    smp_phasor_run(x, step, (unsigned)i0, (unsigned)i1, p->cbuf, p->sbuf, 1);
+    smpi_phasor_run(x, step, (unsigned)i0, (unsigned)i1, p->cbuf, p->sbuf, 1);
     size_t width = 2 * per;
     for (size_t i = 0; i < i1 - i0; i++) {
         double *row = tab + ((i / per) * SPX_KC + k) * width + 2 * (i % per);
@@ -87,7 +87,7 @@ static void pgram2_chunk(struct pgram2 *p, const double *pts, size_t kc, unsigne
     size_t nx = p->px1 - p->px0;
     for (size_t q = 0; q < p->py; q++)
         for (size_t i = 0; i < nx; i++)
-            smp_panel_product(kc, p->xt + i * SPX_KC * SPX_MR, p->yt + q * SPX_KC * SPX_NR,
+            smpi_panel_product(kc, p->xt + i * SPX_KC * SPX_MR, p->yt + q * SPX_KC * SPX_NR,
                               p->g + i * SPX_MR * p->ld + q * SPX_NR, p->ld);
 }
 
@@ -126,7 +126,7 @@ static void pgram2_emit(const struct pgram2 *p, double *power, size_t n)
 static int args_ok(const double *pts, size_t n, unsigned d, unsigned a, unsigned b,
                    const struct smp_spectrum_window *w, const double *power)
 {
-    return pts && power && n > 0 && d > 0 && a < d && b < d && smp_window_ok(w);
+    return pts && power && n > 0 && d > 0 && a < d && b < d && smpi_window_ok(w);
 }
 
 int smp_periodogram2(const double *pts, size_t n, unsigned d, unsigned dx, unsigned dy,
@@ -163,7 +163,7 @@ int smp_periodogram1(const double *pts, size_t n, unsigned d, unsigned dim,
     double *sc = cs + nu, *cb = cs + 2 * nu, *sb = cs + 3 * nu;
     for (size_t k = 0; k < n; k++) {
         /* the real and imaginary parts of the sum, point by point in order */
-        smp_phasor_run(pts[k * d + dim], w->step, 0, c + 1, cb, sb, 1);
+        smpi_phasor_run(pts[k * d + dim], w->step, 0, c + 1, cb, sb, 1);
         for (size_t u = 0; u < nu; u++) {
             cs[u] += cb[u];
             sc[u] += sb[u];

@@ -52,15 +52,15 @@ static int pgram3_init(struct pgram3 *p, unsigned res)
 static void pgram3_point(struct pgram3 *p, const double *x, const unsigned dims[3], double step,
                          unsigned w, size_t k)
 {
-    smp_phasor_run(x[dims[0]], step, 0, (unsigned)p->nu, p->cb, p->sb, 1);
+    smpi_phasor_run(x[dims[0]], step, 0, (unsigned)p->nu, p->cb, p->sb, 1);
     for (size_t u = 0; u < p->nu; u++) {
         double *row = p->xt + ((u / 3) * SPX_KC + k) * SPX_MR + 2 * (u % 3);
         row[0] = p->cb[u];
         row[1] = p->sb[u];
     }
     double cz, sz;
-    smp_sincos_turns((double)w * step, x[dims[2]], &cz, &sz);
-    smp_phasor_run(x[dims[1]], step, 0, (unsigned)p->nu, p->cb, p->sb, 1);
+    smpi_sincos_turns((double)w * step, x[dims[2]], &cz, &sz);
+    smpi_phasor_run(x[dims[1]], step, 0, (unsigned)p->nu, p->cb, p->sb, 1);
     for (size_t iv = 0; iv < p->nv; iv++) {
         long v = (long)iv - (long)p->c;
         size_t av = (size_t)(v < 0 ? -v : v);
@@ -111,7 +111,7 @@ static void pgram3_plane(struct pgram3 *p, const double *pts, size_t n, unsigned
             pgram3_point(p, pts + (k0 + k) * d, dims, step, w, k);
         for (size_t q = 0; q < p->py; q++)
             for (size_t i = 0; i < p->px; i++)
-                smp_panel_product(kc, p->xt + i * SPX_KC * SPX_MR, p->yt + q * SPX_KC * SPX_NR,
+                smpi_panel_product(kc, p->xt + i * SPX_KC * SPX_MR, p->yt + q * SPX_KC * SPX_NR,
                                   p->g + i * SPX_MR * p->ld + q * SPX_NR, p->ld);
     }
 }
@@ -121,7 +121,7 @@ int smp_periodogram3(const double *pts, size_t n, unsigned d, const unsigned dim
                      double *power)
 {
     if (!pts || !power || !dims || n == 0 || d == 0 || dims[0] >= d || dims[1] >= d ||
-        dims[2] >= d || !smp_window_ok(w) || nbands == 0 || band >= nbands)
+        dims[2] >= d || !smpi_window_ok(w) || nbands == 0 || band >= nbands)
         return SMP_EINVAL;
     struct pgram3 p;
     int rc = pgram3_init(&p, w->res);

@@ -17,7 +17,7 @@
 #include "stratified/strata.h"
 
 struct cmj_pair {
-    struct smp_perm order, cols, rows;   /* pi(i), column perm (m), row perm (n) */
+    struct smpi_perm order, cols, rows;   /* pi(i), column perm (m), row perm (n) */
     uint64_t key;                        /* jitter hash key */
     uint32_t *col_table, *row_table;     /* cols and rows tabulated (m <= 2^22) */
     uint32_t *ord_col, *ord_row;         /* the order's own permutations of them */
@@ -59,12 +59,12 @@ static uint32_t *offset_table(uint64_t n, uint64_t bound, uint64_t key, int *oom
         return NULL;
     }
     for (uint64_t k = 0; k < n; k++)
-        t[k] = (uint32_t)smp_bounded(smp_hash3(key, k, 0x6f6666u), bound);
+        t[k] = (uint32_t)smpi_bounded(smpi_hash3(key, k, 0x6f6666u), bound);
     return t;
 }
 
 /* The permutation tabulated, or NULL when too large (computed then). */
-static uint32_t *perm_table(const struct smp_perm *pm, uint64_t n, int *oom)
+static uint32_t *perm_table(const struct smpi_perm *pm, uint64_t n, int *oom)
 {
     if (n > CMJ_TABLE_MAX)
         return NULL;
@@ -74,7 +74,7 @@ static uint32_t *perm_table(const struct smp_perm *pm, uint64_t n, int *oom)
         return NULL;
     }
     for (uint64_t k = 0; k < n; k++)
-        t[k] = (uint32_t)smp_perm_apply(pm, k);
+        t[k] = (uint32_t)smpi_perm_apply(pm, k);
     return t;
 }
 
@@ -88,22 +88,22 @@ static int cmj_init(smp_sampler *s)
     s->state = c;
     int oom = 0;
     uint64_t f[2];
-    smp_balanced_factors(s->params.n, 2, f);
+    smpi_balanced_factors(s->params.n, 2, f);
     c->m = f[0];
     c->n = f[1];
     c->inv_m = 1.0 / (double)c->m;
     c->inv_n_total = 1.0 / (double)s->params.n;
     for (unsigned p = 0; p < pairs; p++) {
-        uint64_t k = smp_hash3(s->params.seed, p, 0x636d6au);
-        smp_perm_init(&c->pair[p].order, s->params.n, k + 1);
-        smp_perm_init(&c->pair[p].cols, c->m, k + 2);
-        smp_perm_init(&c->pair[p].rows, c->n, k + 3);
+        uint64_t k = smpi_hash3(s->params.seed, p, 0x636d6au);
+        smpi_perm_init(&c->pair[p].order, s->params.n, k + 1);
+        smpi_perm_init(&c->pair[p].cols, c->m, k + 2);
+        smpi_perm_init(&c->pair[p].rows, c->n, k + 3);
         c->pair[p].key = k + 4;
         c->pair[p].col_table = perm_table(&c->pair[p].cols, c->m, &oom);
         c->pair[p].row_table = perm_table(&c->pair[p].rows, c->n, &oom);
-        struct smp_perm oc, orr;
-        smp_perm_init(&oc, c->m, k + 9);
-        smp_perm_init(&orr, c->n, k + 10);
+        struct smpi_perm oc, orr;
+        smpi_perm_init(&oc, c->m, k + 9);
+        smpi_perm_init(&orr, c->n, k + 10);
         c->pair[p].ord_col = perm_table(&oc, c->m, &oom);
         c->pair[p].ord_row = perm_table(&orr, c->n, &oom);
         c->pair[p].shift_col = offset_table(c->n, c->m, k + 11, &oom);
@@ -142,7 +142,7 @@ static CMJ_INLINE void cmj_order(const struct cmj_state *c, const struct cmj_pai
 {
     /* (a, b) are the digits of i: i = b m + a */
     if (c->n < 8 || !pr->ord_col || !pr->shift_col) {
-        *row = cmj_div(c, smp_perm_apply(&pr->order, i), col);
+        *row = cmj_div(c, smpi_perm_apply(&pr->order, i), col);
         return;
     }
     a += pr->shift_col[b];
@@ -163,12 +163,12 @@ static CMJ_INLINE void cmj_point(const smp_sampler *s, const struct cmj_state *c
     cmj_order(c, pr, i, a, b, &col, &row);
     uint64_t smp = row * c->m + col;
     /* one hash, 32 bits of jitter per axis: 2^-32 of a stratum is plenty */
-    uint64_t h = smp_mix64(pr->key ^ (smp * 0x9e3779b97f4a7c15u));
+    uint64_t h = smpi_mix64(pr->key ^ (smp * 0x9e3779b97f4a7c15u));
     double amp = s->params.jitter;
     double jx = 0.5 + amp * ((double)(uint32_t)(h >> 32) * 0x1p-32 - 0.5);
     double jy = 0.5 + amp * ((double)(uint32_t)h * 0x1p-32 - 0.5);
-    uint64_t sub_x = pr->row_table ? pr->row_table[row] : smp_perm_apply(&pr->rows, row);
-    uint64_t sub_y = pr->col_table ? pr->col_table[col] : smp_perm_apply(&pr->cols, col);
+    uint64_t sub_x = pr->row_table ? pr->row_table[row] : smpi_perm_apply(&pr->rows, row);
+    uint64_t sub_y = pr->col_table ? pr->col_table[col] : smpi_perm_apply(&pr->cols, col);
     /* times 1/N: the jitter stays 2^-32 of a stratum from its edge, far
      * beyond the rounding, so the strata are kept; below 1 as ever */
     double x = ((double)(int64_t)(col * c->n + sub_x) + jx) * c->inv_n_total;
@@ -210,7 +210,7 @@ static void cmj_fill(const smp_sampler *s, uint64_t start, uint64_t count, doubl
     }
 }
 
-const struct smp_family smp_family_cmj = {
+const struct smpi_family smpi_family_cmj = {
     .info = { "cmj", NULL, "correlated multi-jittered (Kensler 2013), any N, random access",
               SMP_KIND_SEQUENCE, 1024, 1, 0, SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE),
               (uint64_t)1 << 40 },

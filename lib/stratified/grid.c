@@ -17,7 +17,7 @@ static int grid_init(smp_sampler *s)
     struct grid_state *g = malloc(sizeof *g);
     if (!g)
         return SMP_ENOMEM;
-    smp_balanced_factors(s->params.n, d, g->cells);
+    smpi_balanced_factors(s->params.n, d, g->cells);
     uint64_t stride = 1;
     for (unsigned j = 0; j < d; j++) {
         g->stride[j] = stride;
@@ -31,10 +31,10 @@ static double grid_value(const smp_sampler *s, uint64_t i, unsigned dim)
 {
     const struct grid_state *g = s->state;
     uint64_t c = (i / g->stride[dim]) % g->cells[dim];
-    return smp_stratum_value(c, 0.5, g->cells[dim]);
+    return smpi_stratum_value(c, 0.5, g->cells[dim]);
 }
 
-const struct smp_family smp_family_grid = {
+const struct smpi_family smpi_family_grid = {
     .info = { "grid", NULL, "regular grid of cell centres, N = n_0 x ... x n_{d-1} balanced",
               SMP_KIND_SEQUENCE, 64, 1, 0, SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE),
               (uint64_t)1 << 40 },

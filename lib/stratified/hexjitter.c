@@ -72,18 +72,18 @@ static void hex_offset(uint64_t seed, uint64_t i, double amplitude, double *dx, 
 {
     static const double cosk[6] = { 1, 0.5, -0.5, -1, -0.5, 0.5 };
     static const double sink[6] = { 0, SQRT3 / 2, SQRT3 / 2, 0, -SQRT3 / 2, -SQRT3 / 2 };
-    uint64_t h = smp_hash3(seed, i, 0x686578u);
-    double u = smp_unit_from_bits(h), v = smp_unit_from_bits(smp_mix64(h + 1));
+    uint64_t h = smpi_hash3(seed, i, 0x686578u);
+    double u = smpi_unit_from_bits(h), v = smpi_unit_from_bits(smpi_mix64(h + 1));
     if (u + v > 1) {                       /* fold the square onto the triangle */
         u = 1 - u;
         v = 1 - v;
     }
     /* u * (0,1) + v * (1/sqrt3, 1): the triangle centre, edge midpoint, vertex */
     double x = v / SQRT3, y = u + v;
-    uint64_t c = smp_mix64(h + 2);
+    uint64_t c = smpi_mix64(h + 2);
     if (c & 1)                             /* flip into F */
         x = -x;
-    unsigned k = (unsigned)smp_bounded(c, 6);
+    unsigned k = (unsigned)smpi_bounded(c, 6);
     *dx = amplitude * (x * cosk[k] - y * sink[k]);
     *dy = amplitude * (x * sink[k] + y * cosk[k]);
 }
@@ -108,7 +108,7 @@ static double hex_value(const smp_sampler *s, uint64_t i, unsigned dim)
     return wrap_unit((2.0 * (double)r + (double)(c & 1) + dy) / (2.0 * (double)hs->h));
 }
 
-const struct smp_family smp_family_hexjitter = {
+const struct smpi_family smpi_family_hexjitter = {
     .info = { "hexjitter", NULL, "jittered hexagonal lattice (Glassner; seed fig. 10.20)",
               SMP_KIND_SEQUENCE, 2, 1, 0, SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE),
               (uint64_t)1 << 32 },

@@ -15,7 +15,7 @@
 struct jitter_state {
     uint64_t nx, ny;
     unsigned pairs;          /* permutations in perm[]: one per pair (+1 if odd) */
-    struct smp_perm perm[];  /* perm[p] orders the cells of pair p */
+    struct smpi_perm perm[];  /* perm[p] orders the cells of pair p */
 };
 
 static int jitter_init(smp_sampler *s)
@@ -25,12 +25,12 @@ static int jitter_init(smp_sampler *s)
     if (!j)
         return SMP_ENOMEM;
     uint64_t f[2];
-    smp_balanced_factors(s->params.n, 2, f);
+    smpi_balanced_factors(s->params.n, 2, f);
     j->nx = f[0];
     j->ny = f[1];
     j->pairs = pairs;
     for (unsigned p = 0; p < pairs; p++)
-        smp_perm_init(&j->perm[p], s->params.n, smp_hash3(s->params.seed, p, 0x6a6974746572u));
+        smpi_perm_init(&j->perm[p], s->params.n, smpi_hash3(s->params.seed, p, 0x6a6974746572u));
     s->state = j;
     return SMP_OK;
 }
@@ -41,15 +41,15 @@ static double jitter_value(const smp_sampler *s, uint64_t i, unsigned dim)
     i %= s->params.n;                       /* past N: wraps */
     unsigned p = dim / 2;
     uint64_t n = s->params.n;
-    uint64_t cell = p == 0 ? i : smp_perm_apply(&j->perm[p], i);
-    double off = smp_jitter_offset(s->params.jitter, smp_hash3(s->params.seed, dim, i));
+    uint64_t cell = p == 0 ? i : smpi_perm_apply(&j->perm[p], i);
+    double off = smpi_jitter_offset(s->params.jitter, smpi_hash3(s->params.seed, dim, i));
     if (2 * p + 1 == s->params.dims)        /* odd last dimension: 1-D strata */
-        return smp_stratum_value(cell, off, n);
-    return dim % 2 == 0 ? smp_stratum_value(cell % j->nx, off, j->nx)
-                        : smp_stratum_value(cell / j->nx, off, j->ny);
+        return smpi_stratum_value(cell, off, n);
+    return dim % 2 == 0 ? smpi_stratum_value(cell % j->nx, off, j->nx)
+                        : smpi_stratum_value(cell / j->nx, off, j->ny);
 }
 
-const struct smp_family smp_family_jitter = {
+const struct smpi_family smpi_family_jitter = {
     .info = { "jitter", NULL, "stratified jittered sampling, strata per dimension pair",
               SMP_KIND_SEQUENCE, 1024, 1, 0, SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE),
               (uint64_t)1 << 40 },

@@ -10,24 +10,24 @@
 static int nrooks_init(smp_sampler *s)
 {
     unsigned d = s->params.dims;
-    struct smp_perm *perm = malloc(d * sizeof *perm);
+    struct smpi_perm *perm = malloc(d * sizeof *perm);
     if (!perm)
         return SMP_ENOMEM;
     for (unsigned j = 0; j < d; j++)
-        smp_perm_init(&perm[j], s->params.n, smp_hash3(s->params.seed, j, 0x6e726f6f6bu));
+        smpi_perm_init(&perm[j], s->params.n, smpi_hash3(s->params.seed, j, 0x6e726f6f6bu));
     s->state = perm;
     return SMP_OK;
 }
 
 static double nrooks_value(const smp_sampler *s, uint64_t i, unsigned dim)
 {
-    const struct smp_perm *perm = s->state;
+    const struct smpi_perm *perm = s->state;
     i %= s->params.n;                       /* past N: wraps */
-    double off = smp_jitter_offset(s->params.jitter, smp_hash3(s->params.seed, dim, ~i));
-    return smp_stratum_value(smp_perm_apply(&perm[dim], i), off, s->params.n);
+    double off = smpi_jitter_offset(s->params.jitter, smpi_hash3(s->params.seed, dim, ~i));
+    return smpi_stratum_value(smpi_perm_apply(&perm[dim], i), off, s->params.n);
 }
 
-const struct smp_family smp_family_nrooks = {
+const struct smpi_family smpi_family_nrooks = {
     .info = { "nrooks", "lhs", "Latin hypercube (N-rooks): N jittered strata per dimension",
               SMP_KIND_SEQUENCE, 1024, 1, 0, SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE),
               (uint64_t)1 << 40 },

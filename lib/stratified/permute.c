@@ -3,7 +3,7 @@
 
 uint64_t smp_permute(uint64_t i, uint64_t n, uint64_t seed)
 {
-    struct smp_perm p;
-    smp_perm_init(&p, n, seed);
-    return smp_perm_apply(&p, i);
+    struct smpi_perm p;
+    smpi_perm_init(&p, n, seed);
+    return smpi_perm_apply(&p, i);
 }

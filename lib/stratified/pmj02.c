@@ -48,9 +48,9 @@ static double owen_to_double(uint32_t v, uint64_t key)
     uint32_t out = v;
     for (unsigned depth = 0; depth < 32; depth++) {
         uint64_t node = ((uint64_t)v >> (32 - depth)) | ((uint64_t)1 << depth);
-        out ^= (uint32_t)(smp_mix64(key ^ (node * 0x9e3779b97f4a7c15u)) >> 63) << (31 - depth);
+        out ^= (uint32_t)(smpi_mix64(key ^ (node * 0x9e3779b97f4a7c15u)) >> 63) << (31 - depth);
     }
-    uint64_t tail = smp_mix64(key + 0xda942042e4dd58b5u * ((uint64_t)v + 1)) >> 43;
+    uint64_t tail = smpi_mix64(key + 0xda942042e4dd58b5u * ((uint64_t)v + 1)) >> 43;
     return (double)(((uint64_t)out << 21) | tail) * 0x1p-53;
 }
 
@@ -62,7 +62,7 @@ static uint32_t block_shuffle(uint32_t i, uint64_t key)
     for (int b = 30; b >= 0; b--) {
         uint64_t above = i >> (b + 1);
         if (above)
-            out ^= (uint32_t)(smp_hash3(key, above, (uint64_t)b) >> 63) << b;
+            out ^= (uint32_t)(smpi_hash3(key, above, (uint64_t)b) >> 63) << b;
     }
     return out;
 }
@@ -70,14 +70,14 @@ static uint32_t block_shuffle(uint32_t i, uint64_t key)
 static double pmj02_value(const smp_sampler *s, uint64_t i, unsigned dim)
 {
     unsigned pair = dim / 2;
-    uint64_t key = smp_hash3(s->params.seed, dim, 0x706d6a3032u);
+    uint64_t key = smpi_hash3(s->params.seed, dim, 0x706d6a3032u);
     uint32_t idx = (uint32_t)i;
     if (pair > 0)
-        idx = block_shuffle(idx, smp_hash3(s->params.seed, pair, 0x73687566u));
+        idx = block_shuffle(idx, smpi_hash3(s->params.seed, pair, 0x73687566u));
     return owen_to_double(dim % 2 ? sobol2(idx) : reverse32(idx), key);
 }
 
-const struct smp_family smp_family_pmj02 = {
+const struct smpi_family smpi_family_pmj02 = {
     .info = { "pmj02", NULL, "progressive multi-jittered (0,2) sequence, Owen-scrambled form",
               SMP_KIND_SEQUENCE, 1024, 0, 1, SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE),
               (uint64_t)1 << 32 },

@@ -66,7 +66,7 @@ enum { BC_LITERAL = 20 };        /* points drawn literally, at least */
 /* The work's settings (measured best at 10^5 points, bench_strat):
  * candidates expected in B(t*) when it is set and when it is set again,
  * bands below t* before the whole torus. */
-const struct smp_bc_tuning smp_bc_default_tuning = { 32.0, 8.0, 4, NULL };
+const struct smpi_bc_tuning smpi_bc_default_tuning = { 32.0, 8.0, 4, NULL };
 
 /* ---- Exact binomials --------------------------------------------------- */
 
@@ -97,7 +97,7 @@ static uint64_t binomial_inversion(uint64_t n, double p, double u)
 /* Binomial(n, p), any n and p: by symmetry p <= 1/2; a mean above 16 is
  * split into pieces of mean at most 16 (Bin(n, p) = X + Bin(n - X, p'),
  * X ~ Bin(n, a), p' = (p - a) / (1 - a)), so the work is O(1 + np). */
-static uint64_t binomial(uint64_t n, double p, struct smp_pcg32 *rng)
+static uint64_t binomial(uint64_t n, double p, struct smpi_pcg32 *rng)
 {
     if (p >= 1 || n == 0)
         return n;
@@ -108,12 +108,12 @@ static uint64_t binomial(uint64_t n, double p, struct smp_pcg32 *rng)
     uint64_t k = 0;
     while (n * p > 16) {
         double a = 16 / (double)(int64_t)n;
-        uint64_t x = binomial_inversion(n, a, smp_pcg32_unit(rng));
+        uint64_t x = binomial_inversion(n, a, smpi_pcg32_unit(rng));
         k += x;
         n -= x;
         p = (p - a) / (1 - a);
     }
-    return k + binomial_inversion(n, p, smp_pcg32_unit(rng));
+    return k + binomial_inversion(n, p, smpi_pcg32_unit(rng));
 }
 
 /* ---- The superlevel set of one piece ----------------------------------- */
@@ -174,16 +174,16 @@ struct bc_star {
     double p[3][2], c[2], m[3][2];
 };
 
-static void star_of(const struct smp_dt *dt, int32_t t, struct bc_star *s)
+static void star_of(const struct smpi_dt *dt, int32_t t, struct bc_star *s)
 {
-    const struct smp_dt_tri *tr = dt->t + t;
+    const struct smpi_dt_tri *tr = dt->t + t;
     for (int k = 0; k < 3; k++)
-        smp_dt_vertex(dt, t, k, s->p[k]);
+        smpi_dt_vertex(dt, t, k, s->p[k]);
     s->c[0] = tr->c[0];
     s->c[1] = tr->c[1];
     for (int e = 0; e < 3; e++) {
         int sh[2];
-        smp_dt_nbr_shift(dt, t, e, sh);
+        smpi_dt_nbr_shift(dt, t, e, sh);
         const double *cn = dt->t[tr->nbr[e]].c;
         s->m[e][0] = (tr->c[0] + (cn[0] + sh[0])) / 2;
         s->m[e][1] = (tr->c[1] + (cn[1] + sh[1])) / 2;
@@ -268,9 +268,9 @@ struct bc_cand {
 
 /* A uniform point of a triangle, by folding the unit square onto it
  * (Turk 1990, "Generating random points in triangles", Graphics Gems). */
-static void tri_draw(const double tr[3][2], struct smp_pcg32 *rng, double out[2])
+static void tri_draw(const double tr[3][2], struct smpi_pcg32 *rng, double out[2])
 {
-    double r = smp_pcg32_unit(rng), s = smp_pcg32_unit(rng);
+    double r = smpi_pcg32_unit(rng), s = smpi_pcg32_unit(rng);
     if (r + s > 1) {
         r = 1 - r;
         s = 1 - s;
@@ -281,9 +281,9 @@ static void tri_draw(const double tr[3][2], struct smp_pcg32 *rng, double out[2]
 
 /* A uniform point of the cover: a triangle by area, a point in it.  Its
  * piece in *j, its place relative to the piece's site in rel. */
-static void cover_draw(const struct bc_cover *cv, struct smp_pcg32 *rng, int *j, double rel[2])
+static void cover_draw(const struct bc_cover *cv, struct smpi_pcg32 *rng, int *j, double rel[2])
 {
-    double u = smp_pcg32_unit(rng) * cv->total;
+    double u = smpi_pcg32_unit(rng) * cv->total;
     int q = 0;
     while (q + 1 < cv->n && u >= cv->area[q]) {
         u -= cv->area[q];
@@ -313,7 +313,7 @@ struct bc_piece {
 };
 
 struct bc {
-    struct smp_dt dt;
+    struct smpi_dt dt;
     double *u;                   /* per triangle: its star's bound U */
     int32_t *slot;               /* per triangle: its first piece in the tree, or -1 */
     uint8_t *nslot;              /* ... and how many */
@@ -333,7 +333,7 @@ struct bc {
     int64_t listed;
     size_t ref_n;                /* the last refresh: its stars, m |B(t*)| */
     double ref_expect;
-    struct smp_bc_tuning tune;
+    struct smpi_bc_tuning tune;
 };
 
 static uint32_t bucket_of(const struct bc *st, double u)
@@ -595,10 +595,10 @@ static int refresh(struct bc *st, uint64_t m)
 /* ---- One point --------------------------------------------------------- */
 
 /* A candidate uniform in B(t*): a star by the tree, a point of its cover. */
-static void draw_from_tree(struct bc *st, struct smp_pcg32 *rng, struct bc_cand *best)
+static void draw_from_tree(struct bc *st, struct smpi_pcg32 *rng, struct bc_cand *best)
 {
     for (;;) {
-        size_t k = fen_find(st, smp_pcg32_unit(rng) * st->total);
+        size_t k = fen_find(st, smpi_pcg32_unit(rng) * st->total);
         if (k >= st->count || !(st->w[k] > 0))
             continue;            /* rounding of the sums: draw again */
         const struct bc_piece *pc = st->piece + k;
@@ -616,10 +616,10 @@ static void draw_from_tree(struct bc *st, struct smp_pcg32 *rng, struct bc_cand 
  * point of its cover at next, drawn again while it lies in the cover at t
  * (revealed in an earlier band). */
 static void band_candidate(struct bc *st, size_t n, double area, double t, double next,
-                           struct smp_pcg32 *rng, struct bc_cand *best)
+                           struct smpi_pcg32 *rng, struct bc_cand *best)
 {
     for (;;) {
-        double u = smp_pcg32_unit(rng) * area;
+        double u = smpi_pcg32_unit(rng) * area;
         size_t lo = 0, hi = n - 1;
         while (lo < hi) {
             size_t mid = (lo + hi) / 2;
@@ -645,7 +645,7 @@ static void band_candidate(struct bc *st, size_t n, double area, double t, doubl
 
 /* The bands below t*: B(t') \ B(t), t' = t (1 - 3% 2^j), then the whole
  * torus, until the best is beyond a band's threshold. */
-static int draw_bands(struct bc *st, uint64_t rem, struct smp_pcg32 *rng, struct bc_cand *best)
+static int draw_bands(struct bc *st, uint64_t rem, struct smpi_pcg32 *rng, struct bc_cand *best)
 {
     double t = st->thr;
     for (int band = 0; rem > 0 && t > 0 && !(best->f > t); band++) {
@@ -673,7 +673,7 @@ static int draw_bands(struct bc *st, uint64_t rem, struct smp_pcg32 *rng, struct
 }
 
 /* The best of m candidates, exactly distributed as Mitchell's. */
-static int bc_select(struct bc *st, uint64_t m, struct smp_pcg32 *rng, struct bc_cand *best)
+static int bc_select(struct bc *st, uint64_t m, struct smpi_pcg32 *rng, struct bc_cand *best)
 {
     if (st->stale || (double)m * st->total < st->tune.refresh_at)
         if (refresh(st, m))
@@ -703,11 +703,11 @@ static inline double wrap_abs(double a, double b)
 }
 
 /* Point i drawn literally: k i candidates, each against every point. */
-static void literal_point(double *xy, uint64_t i, uint64_t k, struct smp_pcg32 *rng)
+static void literal_point(double *xy, uint64_t i, uint64_t k, struct smpi_pcg32 *rng)
 {
     double best = -1, bx = 0, by = 0;
     for (uint64_t c = 0; c < (i ? k * i : 1); c++) {
-        double x = smp_pcg32_unit(rng), y = smp_pcg32_unit(rng), d2 = 4;
+        double x = smpi_pcg32_unit(rng), y = smpi_pcg32_unit(rng), d2 = 4;
         for (uint64_t j = 0; j < i; j++) {
             double dx = wrap_abs(xy[2 * j], x), dy = wrap_abs(xy[2 * j + 1], y);
             double e2 = dx * dx + dy * dy;
@@ -725,7 +725,7 @@ static void literal_point(double *xy, uint64_t i, uint64_t k, struct smp_pcg32 *
 
 static void bc_free(struct bc *st)
 {
-    smp_dt_free(&st->dt);
+    smpi_dt_free(&st->dt);
     free(st->u); free(st->slot); free(st->nslot); free(st->next); free(st->prev);
     free(st->head); free(st->key); free(st->w); free(st->fen); free(st->piece); free(st->list);
     free(st->acc); free(st->stars);
@@ -760,9 +760,9 @@ static int bc_start(struct bc *st, uint64_t max_points)
 /* Point i placed: the triangulation and the stars it changed. */
 static int bc_insert(struct bc *st, int32_t i, int32_t near)
 {
-    if (smp_dt_insert(&st->dt, i, near))
+    if (smpi_dt_insert(&st->dt, i, near))
         return -1;
-    const struct smp_dt *dt = &st->dt;
+    const struct smpi_dt *dt = &st->dt;
     for (size_t k = 0; k < dt->nkilled; k++)
         star_remove(st, dt->killed[k]);
     for (size_t k = 0; k < dt->ncreated; k++) {
@@ -780,17 +780,17 @@ static int bc_insert(struct bc *st, int32_t i, int32_t near)
     return 0;
 }
 
-int smp_best_candidate(uint64_t n, uint64_t k, uint64_t seed, const struct smp_bc_tuning *tune,
+int smpi_best_candidate(uint64_t n, uint64_t k, uint64_t seed, const struct smpi_bc_tuning *tune,
                        double *xy)
 {
     struct bc st = { 0 };
-    struct smp_pcg32 rng;
-    smp_pcg32_seed(&rng, seed, 0x62657374u);
+    struct smpi_pcg32 rng;
+    smpi_pcg32_seed(&rng, seed, 0x62657374u);
     st.tune = *tune;
     int rc = SMP_OK, built = 0;
     for (uint64_t i = 0, literal = BC_LITERAL; i < n && rc == SMP_OK; i++) {
         if (!built && i == literal) {
-            int b = smp_dt_build(&st.dt, xy, i, n);
+            int b = smpi_dt_build(&st.dt, xy, i, n);
             built = b == 0;
             if (b < 0 || (built && bc_start(&st, n)))
                 rc = SMP_ENOMEM;
@@ -821,7 +821,7 @@ static int bc_init(smp_sampler *s)
     if (s->params.dims != 2)
         return SMP_EINVAL;
     double *xy = malloc(2 * n * sizeof *xy);
-    int rc = xy ? smp_best_candidate(n, k, s->params.seed, &smp_bc_default_tuning, xy) : SMP_ENOMEM;
+    int rc = xy ? smpi_best_candidate(n, k, s->params.seed, &smpi_bc_default_tuning, xy) : SMP_ENOMEM;
     if (rc != SMP_OK) {
         free(xy);
         return rc;
@@ -830,7 +830,7 @@ static int bc_init(smp_sampler *s)
     return SMP_OK;
 }
 
-const struct smp_family smp_family_bestcandidate = {
+const struct smpi_family smpi_family_bestcandidate = {
     .info = { "bestcandidate", NULL, "Mitchell's best candidate, k*i candidates, toroidal (tiles)",
               SMP_KIND_WHOLE_SET, 2, 1, 1, SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE),
               (uint64_t)1 << 24 },

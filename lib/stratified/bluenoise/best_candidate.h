@@ -6,18 +6,18 @@
 
 #include <stdint.h>
 
-struct smp_bc_tuning {
+struct smpi_bc_tuning {
     double refresh_to;   /* candidates expected in B(t*) when it is set */
     double refresh_at;   /* ... below which it is set again */
     int bands;           /* bands below t* before the whole torus */
     uint64_t *bands_seen;   /* when not NULL, counts the bands revealed */
 };
 
-extern const struct smp_bc_tuning smp_bc_default_tuning;
+extern const struct smpi_bc_tuning smpi_bc_default_tuning;
 
 /* n points into xy (2n doubles), the i-th the best of k i candidates
  * (k >= 1), for a seed: SMP_OK or SMP_ENOMEM. */
-int smp_best_candidate(uint64_t n, uint64_t k, uint64_t seed, const struct smp_bc_tuning *tune,
+int smpi_best_candidate(uint64_t n, uint64_t k, uint64_t seed, const struct smpi_bc_tuning *tune,
                        double *xy);
 
 #endif

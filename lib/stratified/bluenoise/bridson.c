@@ -46,12 +46,12 @@ static int place_candidate(const struct disk_grid *dg, double px, double py, dou
 
 /* A uniform direction (c, s), c^2 + s^2 = 1: a point uniform in the unit
  * disk by rejection from its square, normalised (no sin or cos). */
-static void random_direction(struct smp_pcg32 *rng, double *c, double *s)
+static void random_direction(struct smpi_pcg32 *rng, double *c, double *s)
 {
     double u, v, q;
     do {
-        u = 0x1p-31 * ((double)smp_pcg32_next(rng) - 0x1p31);
-        v = 0x1p-31 * ((double)smp_pcg32_next(rng) - 0x1p31);
+        u = 0x1p-31 * ((double)smpi_pcg32_next(rng) - 0x1p31);
+        v = 0x1p-31 * ((double)smpi_pcg32_next(rng) - 0x1p31);
         q = u * u + v * v;
     } while (q > 1 || q < 0x1p-20);
     q = 1 / sqrt(q);
@@ -65,11 +65,11 @@ static void random_direction(struct smp_pcg32 *rng, double *c, double *s)
  * tried in sequence).  A candidate just outside the disk of its parent
  * packs the front tightly, so far fewer candidates are wasted than with
  * Bridson's uniform annulus [2r, 4r); the minimum distance is still that of
- * the exact test smp_dg_conflict, never of the circle's radius.  The active
+ * the exact test smpi_dg_conflict, never of the circle's radius.  The active
  * point is drawn at random among the 64 most recent rather than among all:
  * the grid is then read where it was just written, so it stays in cache (a
  * uniform pick costs a cache miss per test on a 10^6-point grid). */
-static int bridson_grow(struct disk_grid *dg, struct smp_pcg32 *rng, unsigned k)
+static int bridson_grow(struct disk_grid *dg, struct smpi_pcg32 *rng, unsigned k)
 {
     enum { WINDOW = 64 };
     uint32_t *active = malloc((size_t)dg->g * dg->g * sizeof *active);
@@ -79,10 +79,10 @@ static int bridson_grow(struct disk_grid *dg, struct smp_pcg32 *rng, unsigned k)
     double rho = 2 * dg->r * (1 + 1e-7), step = 6.283185307179586477 / k;
     double rc = cos(step), rs = sin(step);
     size_t live = 1;
-    smp_dg_insert(dg, smp_pcg32_unit(rng), smp_pcg32_unit(rng));
+    smpi_dg_insert(dg, smpi_pcg32_unit(rng), smpi_pcg32_unit(rng));
     active[0] = 0;
     while (live) {
-        size_t a = live - 1 - (size_t)smp_bounded((uint64_t)smp_pcg32_next(rng) << 32,
+        size_t a = live - 1 - (size_t)smpi_bounded((uint64_t)smpi_pcg32_next(rng) << 32,
                                                     live < WINDOW ? live : WINDOW);
         const double *p = dg->pts + 2 * (size_t)active[a];
         double px = p[0], py = p[1], x, y, c, s;
@@ -91,7 +91,7 @@ static int bridson_grow(struct disk_grid *dg, struct smp_pcg32 *rng, unsigned k)
         s *= rho;
         unsigned t;
         for (t = 0; t < k; t++) {
-            if (place_candidate(dg, px, py, c, s, &x, &y) && !smp_dg_conflict(dg, x, y))
+            if (place_candidate(dg, px, py, c, s, &x, &y) && !smpi_dg_conflict(dg, x, y))
                 break;
             double c2 = c * rc - s * rs;     /* rotate by 2 pi / K */
             s = c * rs + s * rc;
@@ -99,7 +99,7 @@ static int bridson_grow(struct disk_grid *dg, struct smp_pcg32 *rng, unsigned k)
         }
         if (t < k) {
             active[live++] = (uint32_t)dg->count;
-            smp_dg_insert(dg, x, y);
+            smpi_dg_insert(dg, x, y);
         } else {
             active[a] = active[--live];
         }
@@ -109,11 +109,11 @@ static int bridson_grow(struct disk_grid *dg, struct smp_pcg32 *rng, unsigned k)
 }
 
 /* Keeps n of the count points, chosen uniformly (partial Fisher-Yates). */
-static void keep_random_subset(double *xy, uint64_t count, uint64_t n, struct smp_pcg32 *rng)
+static void keep_random_subset(double *xy, uint64_t count, uint64_t n, struct smpi_pcg32 *rng)
 {
     for (uint64_t k = 0; k < n; k++) {
-        uint64_t bits = ((uint64_t)smp_pcg32_next(rng) << 32) | smp_pcg32_next(rng);
-        uint64_t j = k + smp_bounded(bits, count - k);
+        uint64_t bits = ((uint64_t)smpi_pcg32_next(rng) << 32) | smpi_pcg32_next(rng);
+        uint64_t j = k + smpi_bounded(bits, count - k);
         double tx = xy[2 * k], ty = xy[2 * k + 1];
         xy[2 * k] = xy[2 * j];
         xy[2 * k + 1] = xy[2 * j + 1];
@@ -126,13 +126,13 @@ static int bridson_run(smp_sampler *s, double r, double **pts)
 {
     const struct smp_params *p = &s->params;
     struct disk_grid dg;
-    if (smp_dg_init(&dg, r, p->torus))
+    if (smpi_dg_init(&dg, r, p->torus))
         return SMP_ERANGE;
-    struct smp_pcg32 rng;
-    smp_pcg32_seed(&rng, p->seed, 0x62726964u);
+    struct smpi_pcg32 rng;
+    smpi_pcg32_seed(&rng, p->seed, 0x62726964u);
     if (bridson_grow(&dg, &rng, p->max_attempts ? p->max_attempts : 7) ||
-        smp_dg_fill_maximal(&dg, &rng, UINT64_MAX, 1, 1)) {
-        smp_dg_free(&dg);
+        smpi_dg_fill_maximal(&dg, &rng, UINT64_MAX, 1, 1)) {
+        smpi_dg_free(&dg);
         return SMP_ENOMEM;
     }
     if (dg.count > p->n)
@@ -140,7 +140,7 @@ static int bridson_run(smp_sampler *s, double r, double **pts)
     s->count = dg.count < p->n ? dg.count : p->n;
     *pts = dg.pts;
     dg.pts = NULL;
-    smp_dg_free(&dg);
+    smpi_dg_free(&dg);
     return s->count == p->n ? SMP_OK : SMP_EFULL;
 }
 
@@ -161,7 +161,7 @@ static int bridson_init(smp_sampler *s)
     }
 }
 
-const struct smp_family smp_family_bridson = {
+const struct smpi_family smpi_family_bridson = {
     .info = { "bridson", NULL, "Poisson disk, Bridson's O(N) algorithm, maximal",
               SMP_KIND_WHOLE_SET, 2, 1, 0, SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE),
               (uint64_t)1 << 26 },

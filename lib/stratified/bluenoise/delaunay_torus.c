@@ -8,7 +8,7 @@
  * frame can differ from its neighbour's by a whole translation; the cavity
  * is unrolled into the first triangle's frame as it grows.
  *
- * The first triangulation (smp_dt_build) is planar scaffolding: the points'
+ * The first triangulation (smpi_dt_build) is planar scaffolding: the points'
  * 3 x 3 copies, inside a square of four far corners, triangulated by the
  * same insertion; the triangles having their least-indexed vertex in the
  * middle copy are, once every circle is small, exactly the torus's. */
@@ -17,17 +17,17 @@
 #include "stratified/bluenoise/delaunay_torus.h"
 #include "stratified/bluenoise/exact_predicates.h"
 
-struct smp_dt_edge {
+struct smpi_dt_edge {
     int32_t a, b, nbr;   /* endpoints (counterclockwise round the cavity), outside */
     int oa[2], ob[2];    /* their offsets in the cavity's frame */
     uint8_t nbr_e;
 };
 
-static void circumcentre(struct smp_dt *dt, int32_t t)
+static void circumcentre(struct smpi_dt *dt, int32_t t)
 {
     double p[3][2];
     for (int k = 0; k < 3; k++)
-        smp_dt_vertex(dt, t, k, p[k]);
+        smpi_dt_vertex(dt, t, k, p[k]);
     /* relative to vertex 0 (differences of grid points are exact) */
     double ax = p[1][0] - p[0][0], ay = p[1][1] - p[0][1];
     double bx = p[2][0] - p[0][0], by = p[2][1] - p[0][1];
@@ -50,10 +50,10 @@ static void image_near(const double *x, const double *o, double img[2])
 /* The triangle holding x (in its closure), by a visibility walk from
  * start; xt gets x in that triangle's frame.  -1 if the walk leaves the
  * (planar) hull or does not end. */
-static int32_t locate(const struct smp_dt *dt, const double *x, int32_t t, double xt[2])
+static int32_t locate(const struct smpi_dt *dt, const double *x, int32_t t, double xt[2])
 {
     double o[2];
-    smp_dt_vertex(dt, t, 0, o);
+    smpi_dt_vertex(dt, t, 0, o);
     if (dt->periodic)
         image_near(x, o, xt);
     else
@@ -62,9 +62,9 @@ static int32_t locate(const struct smp_dt *dt, const double *x, int32_t t, doubl
         int e = 0;
         for (; e < 3; e++) {
             double a[2], b[2];
-            smp_dt_vertex(dt, t, (e + 1) % 3, a);
-            smp_dt_vertex(dt, t, (e + 2) % 3, b);
-            if (smp_orient2d_sign(a, b, xt) < 0)
+            smpi_dt_vertex(dt, t, (e + 1) % 3, a);
+            smpi_dt_vertex(dt, t, (e + 2) % 3, b);
+            if (smpi_orient2d_sign(a, b, xt) < 0)
                 break;
         }
         if (e == 3)
@@ -72,7 +72,7 @@ static int32_t locate(const struct smp_dt *dt, const double *x, int32_t t, doubl
         if (dt->t[t].nbr[e] < 0)
             return -1;
         int s[2];
-        smp_dt_nbr_shift(dt, t, e, s);
+        smpi_dt_nbr_shift(dt, t, e, s);
         xt[0] -= s[0];
         xt[1] -= s[1];
         t = dt->t[t].nbr[e];
@@ -80,7 +80,7 @@ static int32_t locate(const struct smp_dt *dt, const double *x, int32_t t, doubl
     return -1;
 }
 
-static int scratch_room(struct smp_dt *dt, size_t killed)
+static int scratch_room(struct smpi_dt *dt, size_t killed)
 {
     size_t need = 3 * killed + 6;
     if (need <= dt->scratch_cap)
@@ -98,7 +98,7 @@ static int scratch_room(struct smp_dt *dt, size_t killed)
     int32_t (*s)[2] = realloc(dt->shift, cap * sizeof *s);
     if (s)
         dt->shift = s;
-    struct smp_dt_edge *e = realloc(dt->edges, cap * sizeof *e);
+    struct smpi_dt_edge *e = realloc(dt->edges, cap * sizeof *e);
     if (e)
         dt->edges = e;
     if (!k || !c || !o || !s || !e)
@@ -108,21 +108,21 @@ static int scratch_room(struct smp_dt *dt, size_t killed)
 }
 
 /* Does triangle t, translated by s, hold x strictly inside its circle? */
-static int in_circle(const struct smp_dt *dt, int32_t t, const int32_t s[2], const double *x)
+static int in_circle(const struct smpi_dt *dt, int32_t t, const int32_t s[2], const double *x)
 {
     double p[3][2];
     for (int k = 0; k < 3; k++) {
-        smp_dt_vertex(dt, t, k, p[k]);
+        smpi_dt_vertex(dt, t, k, p[k]);
         p[k][0] += s[0];
         p[k][1] += s[1];
     }
-    return smp_incircle_sign(p[0], p[1], p[2], x) > 0;
+    return smpi_incircle_sign(p[0], p[1], p[2], x) > 0;
 }
 
 /* The cavity of x from triangle t0 (whose frame is the cavity's) into
  * dt->killed, its boundary into dt->edges; the count of edges, -1 out of
  * memory. */
-static long cavity(struct smp_dt *dt, int32_t t0, const double *x)
+static long cavity(struct smpi_dt *dt, int32_t t0, const double *x)
 {
     uint32_t in = 2 * ++dt->stamp + 1, out = in - 1;
     size_t ne = 0;
@@ -141,7 +141,7 @@ static long cavity(struct smp_dt *dt, int32_t t0, const double *x)
                 continue;
             if (n >= 0 && dt->mark[n] != out) {
                 int s[2];
-                smp_dt_nbr_shift(dt, t, e, s);
+                smpi_dt_nbr_shift(dt, t, e, s);
                 int32_t sn[2] = { st[0] + s[0], st[1] + s[1] };
                 if (in_circle(dt, n, sn, x)) {
                     if (scratch_room(dt, dt->nkilled + 1))
@@ -155,9 +155,9 @@ static long cavity(struct smp_dt *dt, int32_t t0, const double *x)
                 }
                 dt->mark[n] = out;
             }
-            const struct smp_dt_tri *tr = dt->t + t;
+            const struct smpi_dt_tri *tr = dt->t + t;
             int ka = (e + 1) % 3, kb = (e + 2) % 3;
-            dt->edges[ne++] = (struct smp_dt_edge){
+            dt->edges[ne++] = (struct smpi_dt_edge){
                 tr->v[ka], tr->v[kb], n,
                 { tr->off[ka][0] + st[0], tr->off[ka][1] + st[1] },
                 { tr->off[kb][0] + st[0], tr->off[kb][1] + st[1] }, tr->nbr_e[e] };
@@ -168,16 +168,16 @@ static long cavity(struct smp_dt *dt, int32_t t0, const double *x)
 
 /* The fan of p over the cavity's ne boundary edges; xo is p's offset in
  * the cavity's frame. */
-static void fan(struct smp_dt *dt, int32_t p, const int xo[2], size_t ne)
+static void fan(struct smpi_dt *dt, int32_t p, const int xo[2], size_t ne)
 {
     dt->ncreated = dt->nouter = 0;
     for (size_t i = 0; i < ne; i++)
         dt->created[dt->ncreated++] = i < dt->nkilled ? dt->killed[i] : (int32_t)dt->count++;
     for (size_t i = 0; i < ne; i++) {
-        const struct smp_dt_edge *ed = dt->edges + i;
+        const struct smpi_dt_edge *ed = dt->edges + i;
         int32_t id = dt->created[i];
-        struct smp_dt_tri *tr = dt->t + id;
-        *tr = (struct smp_dt_tri){ { p, ed->a, ed->b }, { ed->nbr, -1, -1 }, { ed->nbr_e, 0, 0 },
+        struct smpi_dt_tri *tr = dt->t + id;
+        *tr = (struct smpi_dt_tri){ { p, ed->a, ed->b }, { ed->nbr, -1, -1 }, { ed->nbr_e, 0, 0 },
                                    { { 0, 0 },
                                      { (int8_t)(ed->oa[0] - xo[0]), (int8_t)(ed->oa[1] - xo[1]) },
                                      { (int8_t)(ed->ob[0] - xo[0]), (int8_t)(ed->ob[1] - xo[1]) } },
@@ -193,9 +193,9 @@ static void fan(struct smp_dt *dt, int32_t p, const int xo[2], size_t ne)
         }
     }
     for (size_t i = 0; i < ne; i++) {
-        const struct smp_dt_edge *ed = dt->edges + i;
+        const struct smpi_dt_edge *ed = dt->edges + i;
         int32_t id = dt->created[i];
-        struct smp_dt_tri *tr = dt->t + id;
+        struct smpi_dt_tri *tr = dt->t + id;
         /* the new triangle starting where this one ends shares (p, b) */
         for (size_t k = 0; k < ne; k++)
             if (dt->edges[k].a == ed->b && dt->edges[k].oa[0] == ed->ob[0] &&
@@ -211,7 +211,7 @@ static void fan(struct smp_dt *dt, int32_t p, const int xo[2], size_t ne)
         circumcentre(dt, dt->created[i]);
 }
 
-int smp_dt_insert(struct smp_dt *dt, int32_t p, int32_t start)
+int smpi_dt_insert(struct smpi_dt *dt, int32_t p, int32_t start)
 {
     const double *x = dt->xy + 2 * p;
     double xt[2];
@@ -226,7 +226,7 @@ int smp_dt_insert(struct smp_dt *dt, int32_t p, int32_t start)
     return 0;
 }
 
-void smp_dt_free(struct smp_dt *dt)
+void smpi_dt_free(struct smpi_dt *dt)
 {
     free(dt->t);
     free(dt->mark);
@@ -235,12 +235,12 @@ void smp_dt_free(struct smp_dt *dt)
     free(dt->outer);
     free(dt->shift);
     free(dt->edges);
-    *dt = (struct smp_dt){ 0 };
+    *dt = (struct smpi_dt){ 0 };
 }
 
-static int dt_alloc(struct smp_dt *dt, const double *xy, size_t cap, int periodic)
+static int dt_alloc(struct smpi_dt *dt, const double *xy, size_t cap, int periodic)
 {
-    *dt = (struct smp_dt){ 0 };
+    *dt = (struct smpi_dt){ 0 };
     dt->xy = xy;
     dt->periodic = periodic;
     dt->cap = cap;
@@ -254,7 +254,7 @@ static int dt_alloc(struct smp_dt *dt, const double *xy, size_t cap, int periodi
 /* The planar triangulation of the n points' 3 x 3 copies (copy c at
  * offset (c % 3 - 1, c / 3 - 1), point 4 + c n + i) inside the square of
  * corners -2 and 3 (points 0..3); pts gets the coordinates. */
-static int scaffold(struct smp_dt *pl, const double *xy, size_t n, double *pts)
+static int scaffold(struct smpi_dt *pl, const double *xy, size_t n, double *pts)
 {
     static const double corner[4][2] = { { -2, -2 }, { 3, -2 }, { 3, 3 }, { -2, 3 } };
     size_t np = 9 * n + 4;
@@ -267,8 +267,8 @@ static int scaffold(struct smp_dt *pl, const double *xy, size_t n, double *pts)
         }
     if (dt_alloc(pl, pts, 2 * np + 8, 0))
         return -1;
-    pl->t[0] = (struct smp_dt_tri){ { 0, 1, 2 }, { -1, 1, -1 }, { 0, 2, 0 }, { { 0 } }, { 0, 0 }, 0 };
-    pl->t[1] = (struct smp_dt_tri){ { 0, 2, 3 }, { -1, -1, 0 }, { 0, 0, 1 }, { { 0 } }, { 0, 0 }, 0 };
+    pl->t[0] = (struct smpi_dt_tri){ { 0, 1, 2 }, { -1, 1, -1 }, { 0, 2, 0 }, { { 0 } }, { 0, 0 }, 0 };
+    pl->t[1] = (struct smpi_dt_tri){ { 0, 2, 3 }, { -1, -1, 0 }, { 0, 0, 1 }, { { 0 } }, { 0, 0 }, 0 };
     pl->count = 2;
     circumcentre(pl, 0);
     circumcentre(pl, 1);
@@ -276,7 +276,7 @@ static int scaffold(struct smp_dt *pl, const double *xy, size_t n, double *pts)
     for (size_t c = 0; c < 9; c++)            /* the middle copy first */
         for (size_t i = 0; i < n; i++) {
             size_t copy = (c + 4) % 9;
-            if (smp_dt_insert(pl, (int32_t)(4 + copy * n + i), last))
+            if (smpi_dt_insert(pl, (int32_t)(4 + copy * n + i), last))
                 return -1;
             last = pl->created[0];
         }
@@ -294,7 +294,7 @@ static size_t half_edge_hash(int32_t a, int32_t b, int dx, int dy, size_t mask)
 }
 
 /* Neighbours of the torus triangles: each edge meets its twin. */
-static int link_twins(struct smp_dt *dt)
+static int link_twins(struct smpi_dt *dt)
 {
     size_t size = 1;
     while (size < 6 * dt->count)
@@ -307,7 +307,7 @@ static int link_twins(struct smp_dt *dt)
     for (size_t pass = 0; pass < 2; pass++)
         for (size_t t = 0; t < dt->count; t++)
             for (int e = 0; e < 3; e++) {
-                struct smp_dt_tri *tr = dt->t + t;
+                struct smpi_dt_tri *tr = dt->t + t;
                 int ka = (e + 1) % 3, kb = (e + 2) % 3;
                 int dx = tr->off[kb][0] - tr->off[ka][0], dy = tr->off[kb][1] - tr->off[ka][1];
                 int32_t a = pass ? tr->v[kb] : tr->v[ka], b = pass ? tr->v[ka] : tr->v[kb];
@@ -332,7 +332,7 @@ static int link_twins(struct smp_dt *dt)
 
 /* The torus triangles among the scaffolding's: all vertices real, the
  * least-indexed in the middle copy (rotated to be vertex 0). */
-static int extract(struct smp_dt *dt, const struct smp_dt *pl, size_t n)
+static int extract(struct smpi_dt *dt, const struct smpi_dt *pl, size_t n)
 {
     dt->count = 0;
     for (size_t t = 0; t < pl->count; t++) {
@@ -347,7 +347,7 @@ static int extract(struct smp_dt *dt, const struct smp_dt *pl, size_t n)
             continue;
         if (dt->count == 2 * n)
             return 1;
-        struct smp_dt_tri *tr = dt->t + dt->count++;
+        struct smpi_dt_tri *tr = dt->t + dt->count++;
         for (int j = 0; j < 3; j++) {
             size_t q = (size_t)u[(k + j) % 3] - 4, c = q / n;
             tr->v[j] = (int32_t)(q % n);
@@ -358,10 +358,10 @@ static int extract(struct smp_dt *dt, const struct smp_dt *pl, size_t n)
     return dt->count == 2 * n ? 0 : 1;
 }
 
-int smp_dt_build(struct smp_dt *dt, const double *xy, size_t n, size_t max_points)
+int smpi_dt_build(struct smpi_dt *dt, const double *xy, size_t n, size_t max_points)
 {
-    struct smp_dt pl = { 0 };
-    *dt = (struct smp_dt){ 0 };
+    struct smpi_dt pl = { 0 };
+    *dt = (struct smpi_dt){ 0 };
     double *pts = malloc(2 * (9 * n + 4) * sizeof *pts);
     int rc = pts ? scaffold(&pl, xy, n, pts) : -1;
     if (rc == 0)
@@ -376,9 +376,9 @@ int smp_dt_build(struct smp_dt *dt, const double *xy, size_t n, size_t max_point
             rc = 1;
     }
     if (pts)
-        smp_dt_free(&pl);
+        smpi_dt_free(&pl);
     free(pts);
     if (rc)
-        smp_dt_free(dt);
+        smpi_dt_free(dt);
     return rc;
 }

@@ -10,7 +10,7 @@
  * edge is told from its copies.  The triangulation is a valid one of the
  * torus while every circumradius is below 1/4 (then no circumdisk wraps onto
  * itself: Caroli and Teillaud 2016, "Delaunay triangulations of closed
- * Euclidean d-orbifolds"); smp_dt_build refuses a point set that is not
+ * Euclidean d-orbifolds"); smpi_dt_build refuses a point set that is not
  * that dense, and insertions only shrink the circles.
  *
  * The points must be multiples of 2^-52 in [0,1) (the predicates' domain;
@@ -21,7 +21,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
-struct smp_dt_tri {
+struct smpi_dt_tri {
     int32_t v[3];        /* point indices, counterclockwise */
     int32_t nbr[3];      /* the triangle across the edge opposite v[k] */
     uint8_t nbr_e[3];    /* that edge's index in the neighbour */
@@ -29,12 +29,12 @@ struct smp_dt_tri {
     double c[2], r2;     /* circumcentre (in this frame), squared radius */
 };
 
-struct smp_dt_edge;      /* a cavity's boundary edge (delaunay_torus.c) */
+struct smpi_dt_edge;      /* a cavity's boundary edge (delaunay_torus.c) */
 
-struct smp_dt {
+struct smpi_dt {
     const double *xy;    /* the points, the caller's */
-    int periodic;        /* 0: the plane (smp_dt_build's scaffolding) */
-    struct smp_dt_tri *t;
+    int periodic;        /* 0: the plane (smpi_dt_build's scaffolding) */
+    struct smpi_dt_tri *t;
     size_t count, cap;   /* triangles: 2 per point on the torus */
     uint32_t *mark;      /* per triangle: 2 stamp + (in the cavity) */
     uint32_t stamp;
@@ -44,34 +44,34 @@ struct smp_dt {
     int32_t *killed, *created, *outer;
     size_t nkilled, ncreated, nouter, scratch_cap;
     int32_t (*shift)[2];          /* per cavity triangle, its frame's shift */
-    struct smp_dt_edge *edges;
+    struct smpi_dt_edge *edges;
 };
 
 /* The triangulation of the first n points of xy (n >= 1), room for
  * triangles of up to max_points points.  0 on success, 1 when the points
  * are not yet dense enough (a circumradius of 1/5 or more), -1 when out of
  * memory. */
-int smp_dt_build(struct smp_dt *dt, const double *xy, size_t n, size_t max_points);
+int smpi_dt_build(struct smpi_dt *dt, const double *xy, size_t n, size_t max_points);
 
 /* Inserts point p (xy[p], not yet in the triangulation), searching for it
  * from triangle start.  0, or -1 when out of memory. */
-int smp_dt_insert(struct smp_dt *dt, int32_t p, int32_t start);
+int smpi_dt_insert(struct smpi_dt *dt, int32_t p, int32_t start);
 
-void smp_dt_free(struct smp_dt *dt);
+void smpi_dt_free(struct smpi_dt *dt);
 
 /* Vertex k of triangle t in t's frame. */
-static inline void smp_dt_vertex(const struct smp_dt *dt, int32_t t, int k, double out[2])
+static inline void smpi_dt_vertex(const struct smpi_dt *dt, int32_t t, int k, double out[2])
 {
-    const struct smp_dt_tri *tr = dt->t + t;
+    const struct smpi_dt_tri *tr = dt->t + t;
     out[0] = dt->xy[2 * tr->v[k]] + tr->off[k][0];
     out[1] = dt->xy[2 * tr->v[k] + 1] + tr->off[k][1];
 }
 
 /* The translation that takes the frame of t's neighbour across edge e
  * to t's frame (the same point is at q + shift in t's frame). */
-static inline void smp_dt_nbr_shift(const struct smp_dt *dt, int32_t t, int e, int shift[2])
+static inline void smpi_dt_nbr_shift(const struct smpi_dt *dt, int32_t t, int e, int shift[2])
 {
-    const struct smp_dt_tri *a = dt->t + t, *b = dt->t + a->nbr[e];
+    const struct smpi_dt_tri *a = dt->t + t, *b = dt->t + a->nbr[e];
     int ka = (e + 1) % 3, kb = (a->nbr_e[e] + 2) % 3;   /* the same vertex in both */
     shift[0] = a->off[ka][0] - b->off[kb][0];
     shift[1] = a->off[ka][1] - b->off[kb][1];

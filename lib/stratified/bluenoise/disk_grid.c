@@ -32,7 +32,7 @@ static int sorted_offsets(const struct disk_grid *dg, double reach2, int8_t off[
     return m;
 }
 
-int smp_dg_init(struct disk_grid *dg, double r, int torus)
+int smpi_dg_init(struct disk_grid *dg, double r, int torus)
 {
     /* g cells of side 1/g <= sqrt(2) r: at most one point per cell. */
     double gd = ceil(1.0 / (1.4142135623730950488 * r));
@@ -55,7 +55,7 @@ int smp_dg_init(struct disk_grid *dg, double r, int torus)
     dg->pts = malloc((size_t)dg->g * dg->g * 2 * sizeof *dg->pts);
     dg->cellxy = malloc(cells * 2 * sizeof *dg->cellxy);
     if (!dg->pts || !dg->cellxy) {
-        smp_dg_free(dg);
+        smpi_dg_free(dg);
         return -1;
     }
     for (size_t k = 0; k < cells; k++)
@@ -63,7 +63,7 @@ int smp_dg_init(struct disk_grid *dg, double r, int torus)
     return 0;
 }
 
-void smp_dg_free(struct disk_grid *dg)
+void smpi_dg_free(struct disk_grid *dg)
 {
     free(dg->pts);
     free(dg->cellxy);
@@ -92,7 +92,7 @@ static inline const double *neighbour(const struct disk_grid *dg, int64_t col, i
 
 /* Branch-light: one index step and one distance per cell that can hold a
  * conflict, nearest cells first. */
-int smp_dg_conflict(const struct disk_grid *dg, double x, double y)
+int smpi_dg_conflict(const struct disk_grid *dg, double x, double y)
 {
     const double *base = neighbour(dg, cell_of(dg, x), cell_of(dg, y));
     /* in groups of four, one branch per group: the compares of a group
@@ -117,7 +117,7 @@ int smp_dg_conflict(const struct disk_grid *dg, double x, double y)
     return 0;
 }
 
-void smp_dg_insert(struct disk_grid *dg, double x, double y)
+void smpi_dg_insert(struct disk_grid *dg, double x, double y)
 {
     uint64_t k = dg->count++;
     dg->pts[2 * k] = x;
@@ -169,17 +169,17 @@ static int square_covered(const struct disk_grid *dg, double x, double y, double
 
 /* Darts into random live squares (dart throwing proper); a square that
  * receives a point is covered (its diagonal is at most 2r) and leaves. */
-static void throw_darts(struct disk_grid *dg, struct smp_pcg32 *rng, struct square *sq,
+static void throw_darts(struct disk_grid *dg, struct smpi_pcg32 *rng, struct square *sq,
                         size_t *live, double side, uint64_t stop, unsigned attempts)
 {
     uint64_t darts = (uint64_t)attempts * *live;
     for (uint64_t t = 0; t < darts && *live && dg->count < stop; t++) {
-        size_t k = (size_t)smp_bounded(((uint64_t)smp_pcg32_next(rng) << 32) | smp_pcg32_next(rng), *live);
-        double x = sq[k].x + side * smp_pcg32_unit(rng);
-        double y = sq[k].y + side * smp_pcg32_unit(rng);
-        if (x >= 1 || y >= 1 || smp_dg_conflict(dg, x, y))
+        size_t k = (size_t)smpi_bounded(((uint64_t)smpi_pcg32_next(rng) << 32) | smpi_pcg32_next(rng), *live);
+        double x = sq[k].x + side * smpi_pcg32_unit(rng);
+        double y = sq[k].y + side * smpi_pcg32_unit(rng);
+        if (x >= 1 || y >= 1 || smpi_dg_conflict(dg, x, y))
             continue;
-        smp_dg_insert(dg, x, y);
+        smpi_dg_insert(dg, x, y);
         sq[k] = sq[--*live];
     }
 }
@@ -187,17 +187,17 @@ static void throw_darts(struct disk_grid *dg, struct smp_pcg32 *rng, struct squa
 /* The same darts, square after square in grid order, so the grid stays in
  * cache: for closing the small holes Bridson's algorithm leaves, where the
  * order hardly matters (10x faster than random squares on 10^6 points). */
-static void sweep_darts(struct disk_grid *dg, struct smp_pcg32 *rng, struct square *sq,
+static void sweep_darts(struct disk_grid *dg, struct smpi_pcg32 *rng, struct square *sq,
                         size_t *live, double side, uint64_t stop, unsigned attempts)
 {
     size_t kept = 0;
     for (size_t k = 0; k < *live; k++) {
         int placed = 0;
         for (unsigned t = 0; t < attempts && !placed && dg->count < stop; t++) {
-            double x = sq[k].x + side * smp_pcg32_unit(rng);
-            double y = sq[k].y + side * smp_pcg32_unit(rng);
-            if (x < 1 && y < 1 && !smp_dg_conflict(dg, x, y)) {
-                smp_dg_insert(dg, x, y);
+            double x = sq[k].x + side * smpi_pcg32_unit(rng);
+            double y = sq[k].y + side * smpi_pcg32_unit(rng);
+            if (x < 1 && y < 1 && !smpi_dg_conflict(dg, x, y)) {
+                smpi_dg_insert(dg, x, y);
                 placed = 1;
             }
         }
@@ -324,7 +324,7 @@ static int first_squares(const struct disk_grid *dg, struct square_lists *l, siz
     return 0;
 }
 
-int smp_dg_fill_maximal(struct disk_grid *dg, struct smp_pcg32 *rng, uint64_t stop,
+int smpi_dg_fill_maximal(struct disk_grid *dg, struct smpi_pcg32 *rng, uint64_t stop,
                     unsigned attempts, int sweep)
 {
     size_t g = dg->g, live = 0;

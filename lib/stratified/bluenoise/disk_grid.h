@@ -32,13 +32,13 @@ struct disk_grid {
 };
 
 /* 0, or -1 on allocation failure (or a grid too large). */
-int smp_dg_init(struct disk_grid *dg, double r, int torus);
-void smp_dg_free(struct disk_grid *dg);
+int smpi_dg_init(struct disk_grid *dg, double r, int torus);
+void smpi_dg_free(struct disk_grid *dg);
 
 /* 1 when a point lies closer than 2r to (x, y). */
-int smp_dg_conflict(const struct disk_grid *dg, double x, double y);
-/* Adds (x, y); the caller has checked smp_dg_conflict. */
-void smp_dg_insert(struct disk_grid *dg, double x, double y);
+int smpi_dg_conflict(const struct disk_grid *dg, double x, double y);
+/* Adds (x, y); the caller has checked smpi_dg_conflict. */
+void smpi_dg_insert(struct disk_grid *dg, double x, double y);
 
 /* Dart throwing restricted to the squares not yet covered by a disk of
  * radius 2r: `attempts` darts per live square and level, then each square is
@@ -47,7 +47,7 @@ void smp_dg_insert(struct disk_grid *dg, double x, double y);
  * grid order instead of at random (see throw_darts), and no darts in whole
  * cells (for the few holes left by bridson's growth).  0, or -1 on
  * allocation failure. */
-int smp_dg_fill_maximal(struct disk_grid *dg, struct smp_pcg32 *rng, uint64_t stop,
+int smpi_dg_fill_maximal(struct disk_grid *dg, struct smpi_pcg32 *rng, uint64_t stop,
                     unsigned attempts, int sweep);
 
 #endif

@@ -156,7 +156,7 @@ static int orient2d_exact(const double a[2], const double b[2], const double c[2
     return i256_sign(cross(ba, ca));
 }
 
-int smp_orient2d_sign(const double a[2], const double b[2], const double c[2])
+int smpi_orient2d_sign(const double a[2], const double b[2], const double c[2])
 {
     double left = (b[0] - a[0]) * (c[1] - a[1]);
     double right = (b[1] - a[1]) * (c[0] - a[0]);
@@ -182,7 +182,7 @@ static int incircle_exact(const double a[2], const double b[2], const double c[2
     return i256_sign(det);
 }
 
-int smp_incircle_sign(const double a[2], const double b[2], const double c[2],
+int smpi_incircle_sign(const double a[2], const double b[2], const double c[2],
                       const double d[2])
 {
     double adx = a[0] - d[0], ady = a[1] - d[1];

@@ -16,7 +16,7 @@
 
 /* The exact sign of | bx-ax  by-ay ; cx-ax  cy-ay |: +1 when a, b, c turn
  * counterclockwise, -1 clockwise, 0 when they are collinear. */
-int smp_orient2d_sign(const double a[2], const double b[2], const double c[2]);
+int smpi_orient2d_sign(const double a[2], const double b[2], const double c[2]);
 
 /* The exact sign of the incircle determinant
  *     | adx  ady  adx^2 + ady^2 |
@@ -26,7 +26,7 @@ int smp_orient2d_sign(const double a[2], const double b[2], const double c[2]);
  * circumcircle, -1 strictly outside, 0 on it.  For a, b, c clockwise the
  * sign is reversed, as the determinant's is (swapping any two of the four
  * points negates it). */
-int smp_incircle_sign(const double a[2], const double b[2], const double c[2],
+int smpi_incircle_sign(const double a[2], const double b[2], const double c[2],
                       const double d[2]);
 
 #endif

@@ -21,18 +21,18 @@ static int poisson_run(smp_sampler *s, double r, double **pts)
 {
     const struct smp_params *p = &s->params;
     struct disk_grid dg;
-    if (smp_dg_init(&dg, r, p->torus))
+    if (smpi_dg_init(&dg, r, p->torus))
         return SMP_ERANGE;
-    struct smp_pcg32 rng;
-    smp_pcg32_seed(&rng, p->seed, 0x706f6973u);
-    if (smp_dg_fill_maximal(&dg, &rng, p->n, p->max_attempts ? p->max_attempts : 2, 0)) {
-        smp_dg_free(&dg);
+    struct smpi_pcg32 rng;
+    smpi_pcg32_seed(&rng, p->seed, 0x706f6973u);
+    if (smpi_dg_fill_maximal(&dg, &rng, p->n, p->max_attempts ? p->max_attempts : 2, 0)) {
+        smpi_dg_free(&dg);
         return SMP_ENOMEM;
     }
     s->count = dg.count;
     *pts = dg.pts;
     dg.pts = NULL;
-    smp_dg_free(&dg);
+    smpi_dg_free(&dg);
     return s->count == p->n ? SMP_OK : SMP_EFULL;
 }
 
@@ -53,7 +53,7 @@ static int poisson_init(smp_sampler *s)
     }
 }
 
-const struct smp_family smp_family_poisson = {
+const struct smpi_family smpi_family_poisson = {
     .info = { "poisson", NULL, "Poisson disk by dart throwing (grid-accelerated, maximal)",
               SMP_KIND_WHOLE_SET, 2, 1, 0, SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE),
               (uint64_t)1 << 26 },
