@@ -3,8 +3,9 @@
  *        bench_strat mitchell-literal N   (the baseline below, k = 10)
  * Creates the sampler (whole sets generate here) and fills every point
  * once; prints "SAMPLER N placed wall-seconds cpu-seconds points/s(cpu)".  With RADIUS, N is only
- * an upper bound: a whole set stops when the square is full (SMP_EFULL is
- * then expected and reported as the number placed). */
+ * an upper bound: a whole set stops when the square is full (SMP_EFULL,
+ * no set: then timed again with n = 0, as many as fit -- the same points --
+ * and reported as the number placed). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -118,7 +119,14 @@ int main(int argc, char **argv)
     clock_t c0 = clock();
     smp_sampler *s;
     int rc = smp_sampler_create(argv[1], &p, &s);
-    if (rc != SMP_OK && rc != SMP_EFULL) {
+    if (rc == SMP_EFULL && p.radius > 0) {
+        struct smp_params all = p;
+        all.n = 0;
+        t0 = now();
+        c0 = clock();
+        rc = smp_sampler_create(argv[1], &all, &s);
+    }
+    if (rc != SMP_OK) {
         fprintf(stderr, "bench_strat: %s: %s\n", argv[1], smp_strerror(rc));
         return 1;
     }

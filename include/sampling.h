@@ -27,7 +27,8 @@ enum smp_status {
     SMP_ENOMEM,     /* an allocation failed */
     SMP_ENOTSUP,    /* the sampler does not take this option (e.g. a scramble) */
     SMP_ERANGE,     /* a size or index beyond the sampler's limits */
-    SMP_EFULL       /* a whole-set sampler could not place all N points */
+    SMP_EFULL       /* a whole-set sampler could not place all N points (an
+                     * error: no sampler is returned, see smp_sampler_create) */
 };
 
 /* A short English description of a status code (static storage). */
@@ -90,10 +91,36 @@ void smp_params_default(struct smp_params *p);
 typedef struct smp_sampler smp_sampler;
 
 /* Creates a sampler by registry name.  Sequences build their tables here, for
- * the dimensions asked only.  Whole-set samplers generate their N points here;
- * SMP_EFULL means fewer than N fit (smp_sampler_count() tells how many). */
+ * the dimensions asked only.  Whole-set samplers generate their N points here.
+ * On success *out is the sampler, to free with smp_sampler_free(); on any
+ * error *out is NULL and there is nothing to free.  SMP_EFULL (poisson,
+ * bridson) means fewer than N points fit at the radius asked: an error too.
+ * For "as many as fit", poisson and bridson take n = 0 with radius > 0: the
+ * maximal set, smp_sampler_count() telling how many (SMP_ERANGE past max_n).
+ * The name look-up links every family built into the library; to link only
+ * the one used, see smp_sampler_create_family() below. */
 int smp_sampler_create(const char *name, const struct smp_params *p, smp_sampler **out);
 void smp_sampler_free(smp_sampler *s);
+
+/* ---- Creating a sampler without the registry (small static links) -------
+ * One handle per family, the same families as the registry's; a program that
+ * creates its samplers from handles links only those families' code and
+ * tables (a Halton-only program does not link the 1.6 MB of Sobol' direction
+ * numbers).  The parameters, results and errors are smp_sampler_create()'s;
+ * smp_sampler_create("halton", &p, &s) and
+ * smp_sampler_create_family(&smp_family_halton, &p, &s) give the same sampler.
+ * A library built without a module (make LIB_MODULES=...) defines none of
+ * its handles; see libsampling(3), SIZE. */
+struct smp_family;
+extern const struct smp_family smp_family_vdc, smp_family_halton, smp_family_halton_zaremba,
+    smp_family_hammersley, smp_family_hammersley_zaremba, smp_family_sobol, smp_family_zerotwo;
+extern const struct smp_family smp_family_random, smp_family_grid, smp_family_jitter,
+    smp_family_nrooks, smp_family_cmj, smp_family_hexjitter, smp_family_pmj02,
+    smp_family_poisson, smp_family_bridson, smp_family_bestcandidate;
+int smp_sampler_create_family(const struct smp_family *f, const struct smp_params *p,
+                              smp_sampler **out);
+/* The family's registry entry (its name, max_dims, scrambles, ...). */
+const struct smp_sampler_info *smp_family_info(const struct smp_family *f);
 
 const struct smp_sampler_info *smp_sampler_get_info(const smp_sampler *s);
 /* Points available: the N generated for whole sets, max_n for sequences. */

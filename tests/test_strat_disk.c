@@ -1,6 +1,8 @@
 /* poisson, bridson, bestcandidate: minimum distances by brute force over
  * all pairs, maximality by a fine grid of probe points, SMP_EFULL when N
- * cannot fit, the radius derived from N, the tiling API. */
+ * cannot fit (an error, no sampler: run under ASan, SANITIZE=1, a set left
+ * behind is a leak), n = 0 for as many as fit, the radius derived from N,
+ * the tiling API. */
 #include "check.h"
 
 #include <math.h>
@@ -22,7 +24,8 @@ static struct set make(const char *name, uint64_t n, double r, int torus, uint64
     p.seed = seed;
     struct set st;
     st.rc = smp_sampler_create(name, &p, &st.s);
-    assert_true(st.rc == SMP_OK || st.rc == SMP_EFULL);
+    if (st.rc != SMP_OK)
+        fail_msg("%s n=%llu r=%g: %s", name, (unsigned long long)n, r, smp_strerror(st.rc));
     st.n = smp_sampler_count(st.s);
     st.xy = malloc(2 * st.n * sizeof *st.xy);
     assert_int_equal(smp_sampler_fill(st.s, 0, st.n, st.xy), SMP_OK);
@@ -79,8 +82,7 @@ static void filled_disks_are_poisson_and_maximal(void **state)
     for (int k = 0; k < 2; k++)
         for (int torus = 0; torus <= 1; torus++) {
             double r = 0.02;
-            struct set st = make(names[k], 100000, r, torus, 3);
-            assert_int_equal(st.rc, SMP_EFULL);      /* the square filled first */
+            struct set st = make(names[k], 0, r, torus, 3);   /* as many as fit */
             /* N pi r^2 of a filled set: 0.4 .. 0.7 (random packing jams near 0.55) */
             double phi = st.n * PI * r * r;
             if (phi < 0.4 || phi > 0.75)
@@ -107,18 +109,72 @@ static void stops_at_n_with_the_distance_kept(void **state)
     }
 }
 
+/* SMP_EFULL: an error, *out NULL, nothing to free (under ASan a set kept
+ * alive inside would show as a leak at exit). */
+static int create_rc(const char *name, uint64_t n, double r, int torus, uint64_t seed,
+                     smp_sampler **s)
+{
+    struct smp_params p;
+    smp_params_default(&p);
+    p.n = n;
+    p.radius = r;
+    p.torus = torus;
+    p.seed = seed;
+    *s = (smp_sampler *)&p;         /* a pointer that must be overwritten */
+    return smp_sampler_create(name, &p, s);
+}
+
 static void efull_when_n_cannot_fit(void **state)
 {
     (void)state;
     const char *names[] = { "poisson", "bridson" };
     for (int k = 0; k < 2; k++) {
         /* r = 0.2: disks 0.4 apart, at most a handful fit in the square */
-        struct set st = make(names[k], 100, 0.2, 0, 1);
-        assert_int_equal(st.rc, SMP_EFULL);
+        smp_sampler *s;
+        assert_int_equal(create_rc(names[k], 100, 0.2, 0, 1, &s), SMP_EFULL);
+        assert_null(s);
+        smp_sampler_free(s);                    /* free(NULL): harmless */
+        struct set st = make(names[k], 0, 0.2, 0, 1);
         assert_true(st.n >= 1 && st.n < 20);
         assert_true(min_distance(&st, 0) >= 0.4);
         drop(&st);
     }
+}
+
+/* n = 0 at a radius: the maximal set, whose size M is exactly where the
+ * error starts: n = M gives the same points, n = M + 1 SMP_EFULL. */
+static void as_many_as_fit_is_where_efull_starts(void **state)
+{
+    (void)state;
+    const char *names[] = { "poisson", "bridson" };
+    const double radii[] = { 0.2, 0.05, 0.013 };
+    for (int k = 0; k < 2; k++)
+        for (int torus = 0; torus <= 1; torus++)
+            for (size_t j = 0; j < sizeof radii / sizeof radii[0]; j++) {
+                struct set all = make(names[k], 0, radii[j], torus, 11);
+                struct set exact = make(names[k], all.n, radii[j], torus, 11);
+                assert_int_equal(exact.n, all.n);
+                assert_memory_equal(exact.xy, all.xy, 2 * all.n * sizeof(double));
+                smp_sampler *s;
+                assert_int_equal(create_rc(names[k], all.n + 1, radii[j], torus, 11, &s), SMP_EFULL);
+                assert_null(s);
+                assert_int_equal(smp_sampler_create_family(k ? &smp_family_bridson : &smp_family_poisson,
+                                                           &(struct smp_params){ .dims = 2, .n = all.n + 7,
+                                                               .seed = 11, .radius = radii[j],
+                                                               .torus = torus, .jitter = 1 }, &s),
+                                 SMP_EFULL);
+                assert_null(s);
+                drop(&all);
+                drop(&exact);
+            }
+    /* n = 0 needs a radius, and is for the disk samplers only */
+    smp_sampler *s;
+    assert_int_equal(create_rc("poisson", 0, 0, 0, 1, &s), SMP_EINVAL);
+    assert_null(s);
+    assert_int_equal(create_rc("bridson", 0, 0, 1, 1, &s), SMP_EINVAL);
+    assert_int_equal(create_rc("bestcandidate", 0, 0.1, 0, 1, &s), SMP_EINVAL);
+    assert_int_equal(create_rc("jitter", 0, 0.1, 0, 1, &s), SMP_EINVAL);
+    assert_null(s);
 }
 
 static void radius_from_n(void **state)
@@ -232,6 +288,7 @@ int main(void)
         cmocka_unit_test(filled_disks_are_poisson_and_maximal),
         cmocka_unit_test(stops_at_n_with_the_distance_kept),
         cmocka_unit_test(efull_when_n_cannot_fit),
+        cmocka_unit_test(as_many_as_fit_is_where_efull_starts),
         cmocka_unit_test(radius_from_n),
         cmocka_unit_test(bad_parameters),
         cmocka_unit_test(bestcandidate_spacing),

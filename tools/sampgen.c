@@ -93,6 +93,24 @@ static int fill_parallel(const smp_sampler *s, uint64_t start, size_t count, uns
 enum { OPT_SEED = 256, OPT_SCRAMBLE, OPT_START, OPT_LIST, OPT_VERSION, OPT_JITTER,
        OPT_TORUS, OPT_MAXATT };
 
+/* Fewer than N fit (SMP_EFULL, no sampler): how many do, for the message,
+ * from the set filled to maximal at the same radius and seed (n = 0) -- the
+ * same points the failed run placed before it ran out of room. */
+static _Noreturn void full_error(const char *name, const struct smp_params *p)
+{
+    struct smp_params all = *p;
+    all.n = 0;
+    smp_sampler *s = NULL;
+    if (p->radius > 0 && smp_sampler_create(name, &all, &s) == SMP_OK) {
+        uint64_t got = smp_sampler_count(s);
+        smp_sampler_free(s);
+        cli_data_error("%s: placed only %llu of %llu points (radius too large or too few attempts)",
+                       name, (unsigned long long)got, (unsigned long long)p->n);
+    }
+    cli_data_error("%s: could not place %llu points (radius too large or too few attempts)",
+                   name, (unsigned long long)p->n);
+}
+
 int main(int argc, char **argv)
 {
     cli_init(argv[0]);
@@ -198,11 +216,8 @@ int main(int argc, char **argv)
     for (uint64_t m = 0; m < sets; m++) {
         sp.seed = p.seed + m;
         int rc = smp_sampler_create(info->name, &sp, &s);
-        if (rc == SMP_EFULL) {
-            uint64_t got = smp_sampler_count(s);
-            cli_data_error("%s: placed only %llu of %llu points (radius too large or too few attempts)",
-                           info->name, (unsigned long long)got, (unsigned long long)p.n);
-        }
+        if (rc == SMP_EFULL)
+            full_error(info->name, &sp);
         if (rc == SMP_ENOMEM)
             cli_data_error("%s: %s", info->name, smp_strerror(rc));
         if (rc != SMP_OK)

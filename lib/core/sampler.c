@@ -1,4 +1,6 @@
-/* The generic sampler object: registry look-up, parameter checks, dispatch. */
+/* The generic sampler object: parameter checks, dispatch.  Nothing here refers
+ * to the registry (lib/core/registry.c): creating a sampler from its family
+ * handle links that family only. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -44,36 +46,15 @@ void smp_params_default(struct smp_params *p)
     p->jitter = 1.0;
 }
 
-size_t smp_sampler_list_count(void)
+const struct smp_sampler_info *smp_family_info(const struct smp_family *f)
 {
-    return smpi_family_count;
+    return &f->info;
 }
 
-const struct smp_sampler_info *smp_sampler_list_at(size_t k)
-{
-    return k < smpi_family_count ? &smpi_families[k]->info : NULL;
-}
-
-static const struct smpi_family *find_family(const char *name)
-{
-    for (size_t k = 0; k < smpi_family_count; k++) {
-        const struct smp_sampler_info *in = &smpi_families[k]->info;
-        if (strcmp(in->name, name) == 0 || (in->alias && strcmp(in->alias, name) == 0))
-            return smpi_families[k];
-    }
-    return NULL;
-}
-
-const struct smp_sampler_info *smp_sampler_find(const char *name)
-{
-    const struct smpi_family *f = find_family(name);
-    return f ? &f->info : NULL;
-}
-
-int smp_sampler_create(const char *name, const struct smp_params *p, smp_sampler **out)
+int smp_sampler_create_family(const struct smp_family *f, const struct smp_params *p,
+                              smp_sampler **out)
 {
     *out = NULL;
-    const struct smpi_family *f = find_family(name);
     if (!f || !p || p->dims == 0)
         return SMP_EINVAL;
     if (p->dims > f->info.max_dims)
@@ -82,7 +63,9 @@ int smp_sampler_create(const char *name, const struct smp_params *p, smp_sampler
         return SMP_EINVAL;
     if (!(f->info.scrambles & SMP_SCRAMBLE_BIT(p->scramble)))
         return SMP_ENOTSUP;
-    if (f->info.needs_n && (p->n == 0 || p->n > f->info.max_n))
+    /* n = 0: an error, but for "as many as fit" at a given radius */
+    int as_many = f->fill_to_radius && p->n == 0 && p->radius > 0;
+    if (f->info.needs_n && !as_many && (p->n == 0 || p->n > f->info.max_n))
         return p->n == 0 ? SMP_EINVAL : SMP_ERANGE;
     if (!(p->jitter >= 0.0 && p->jitter <= 1.0))
         return SMP_EINVAL;
@@ -93,12 +76,15 @@ int smp_sampler_create(const char *name, const struct smp_params *p, smp_sampler
     s->params = *p;
     s->count = f->info.needs_n ? p->n : f->info.max_n;
     int rc = f->init ? f->init(s) : SMP_OK;
-    if (rc != SMP_OK && rc != SMP_EFULL) {
+    if (rc == SMP_OK && as_many && s->count > f->info.max_n)
+        rc = SMP_ERANGE;
+    if (rc != SMP_OK) {
+        /* SMP_EFULL too: an error leaves nothing to free */
         smp_sampler_free(s);
         return rc;
     }
     *out = s;
-    return rc;
+    return SMP_OK;
 }
 
 void smp_sampler_free(smp_sampler *s)

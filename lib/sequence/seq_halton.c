@@ -330,31 +330,31 @@ static int init_hammersley_zaremba(smp_sampler *s) { return halton_init_kind(s, 
 #define HALTON_MAX_DIMS 1024u
 #define HAMMERSLEY_MAX_N (UINT64_C(1) << 52)
 
-const struct smpi_family smpi_family_vdc = {
+const struct smp_family smp_family_vdc = {
     .info = { "vdc", "vandercorput", "van der Corput sequence, radical inverse in base 2",
               SMP_KIND_SEQUENCE, 1, 0, 1, RI_SCRAMBLES, UINT64_MAX },
     .init = init_halton, .value = halton_value, .fill = halton_fill, .fini = halton_fini,
 };
 
-const struct smpi_family smpi_family_halton = {
+const struct smp_family smp_family_halton = {
     .info = { "halton", NULL, "Halton sequence, radical inverses in the first 1024 primes",
               SMP_KIND_SEQUENCE, HALTON_MAX_DIMS, 0, 1, RI_SCRAMBLES, UINT64_MAX },
     .init = init_halton, .value = halton_value, .fill = halton_fill, .fini = halton_fini,
 };
 
-const struct smpi_family smpi_family_hammersley = {
+const struct smp_family smp_family_hammersley = {
     .info = { "hammersley", NULL, "Hammersley set: (i + 1/2) / N, then Halton's radical inverses",
               SMP_KIND_SEQUENCE, HALTON_MAX_DIMS + 1, 1, 0, RI_SCRAMBLES, HAMMERSLEY_MAX_N },
     .init = init_hammersley, .value = halton_value, .fill = halton_fill, .fini = halton_fini,
 };
 
-const struct smpi_family smpi_family_halton_zaremba = {
+const struct smp_family smp_family_halton_zaremba = {
     .info = { "halton-zaremba", NULL, "Halton sequence with Zaremba's folded radical inverse",
               SMP_KIND_SEQUENCE, HALTON_MAX_DIMS, 0, 1, FOLDED_SCRAMBLES, UINT64_MAX },
     .init = init_halton_zaremba, .value = halton_value, .fill = halton_fill, .fini = halton_fini,
 };
 
-const struct smpi_family smpi_family_hammersley_zaremba = {
+const struct smp_family smp_family_hammersley_zaremba = {
     .info = { "hammersley-zaremba", NULL, "Hammersley set with Zaremba's folded radical inverse",
               SMP_KIND_SEQUENCE, HALTON_MAX_DIMS + 1, 1, 0, FOLDED_SCRAMBLES, HAMMERSLEY_MAX_N },
     .init = init_hammersley_zaremba, .value = halton_value, .fill = halton_fill, .fini = halton_fini,

@@ -419,7 +419,7 @@ static void sobol_fini(smp_sampler *s)
     SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_XOR) | SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_OWEN) | \
     SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_FASTOWEN))
 
-const struct smpi_family smpi_family_sobol = {
+const struct smp_family smp_family_sobol = {
     .info = { "sobol", NULL, "Sobol' sequence, Joe-Kuo direction numbers (21201 dimensions)",
               SMP_KIND_SEQUENCE, SMP_SOBOL_MAX_DIMS, 0, 1, SOBOL_SCRAMBLES, UINT64_MAX },
     .init = sobol_init,
@@ -535,7 +535,7 @@ static void zerotwo_fini(smp_sampler *s)
 #define ZEROTWO_SCRAMBLES (SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE) | SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_XOR) | \
     SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_OWEN) | SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_FASTOWEN))
 
-const struct smpi_family smpi_family_zerotwo = {
+const struct smp_family smp_family_zerotwo = {
     .info = { "zerotwo", "02", "(0,2)-sequence in shuffled, scrambled pairs (Kollig-Keller 2002)",
               SMP_KIND_SEQUENCE, 65536, 1, 0, ZEROTWO_SCRAMBLES, UINT64_C(1) << 62 },
     .init = zerotwo_init,

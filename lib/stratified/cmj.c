@@ -210,7 +210,7 @@ static void cmj_fill(const smp_sampler *s, uint64_t start, uint64_t count, doubl
     }
 }
 
-const struct smpi_family smpi_family_cmj = {
+const struct smp_family smp_family_cmj = {
     .info = { "cmj", NULL, "correlated multi-jittered (Kensler 2013), any N, random access",
               SMP_KIND_SEQUENCE, 1024, 1, 0, SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE),
               (uint64_t)1 << 40 },

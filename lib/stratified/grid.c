@@ -34,7 +34,7 @@ static double grid_value(const smp_sampler *s, uint64_t i, unsigned dim)
     return smpi_stratum_value(c, 0.5, g->cells[dim]);
 }
 
-const struct smpi_family smpi_family_grid = {
+const struct smp_family smp_family_grid = {
     .info = { "grid", NULL, "regular grid of cell centres, N = n_0 x ... x n_{d-1} balanced",
               SMP_KIND_SEQUENCE, 64, 1, 0, SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE),
               (uint64_t)1 << 40 },

@@ -108,7 +108,7 @@ static double hex_value(const smp_sampler *s, uint64_t i, unsigned dim)
     return wrap_unit((2.0 * (double)r + (double)(c & 1) + dy) / (2.0 * (double)hs->h));
 }
 
-const struct smpi_family smpi_family_hexjitter = {
+const struct smp_family smp_family_hexjitter = {
     .info = { "hexjitter", NULL, "jittered hexagonal lattice (Glassner; seed fig. 10.20)",
               SMP_KIND_SEQUENCE, 2, 1, 0, SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE),
               (uint64_t)1 << 32 },

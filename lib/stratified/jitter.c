@@ -49,7 +49,7 @@ static double jitter_value(const smp_sampler *s, uint64_t i, unsigned dim)
                         : smpi_stratum_value(cell / j->nx, off, j->ny);
 }
 
-const struct smpi_family smpi_family_jitter = {
+const struct smp_family smp_family_jitter = {
     .info = { "jitter", NULL, "stratified jittered sampling, strata per dimension pair",
               SMP_KIND_SEQUENCE, 1024, 1, 0, SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE),
               (uint64_t)1 << 40 },

@@ -27,7 +27,7 @@ static double nrooks_value(const smp_sampler *s, uint64_t i, unsigned dim)
     return smpi_stratum_value(smpi_perm_apply(&perm[dim], i), off, s->params.n);
 }
 
-const struct smpi_family smpi_family_nrooks = {
+const struct smp_family smp_family_nrooks = {
     .info = { "nrooks", "lhs", "Latin hypercube (N-rooks): N jittered strata per dimension",
               SMP_KIND_SEQUENCE, 1024, 1, 0, SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE),
               (uint64_t)1 << 40 },

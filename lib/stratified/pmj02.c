@@ -77,7 +77,7 @@ static double pmj02_value(const smp_sampler *s, uint64_t i, unsigned dim)
     return owen_to_double(dim % 2 ? sobol2(idx) : reverse32(idx), key);
 }
 
-const struct smpi_family smpi_family_pmj02 = {
+const struct smp_family smp_family_pmj02 = {
     .info = { "pmj02", NULL, "progressive multi-jittered (0,2) sequence, Owen-scrambled form",
               SMP_KIND_SEQUENCE, 1024, 0, 1, SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE),
               (uint64_t)1 << 32 },

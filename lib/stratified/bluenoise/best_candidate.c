@@ -830,7 +830,7 @@ static int bc_init(smp_sampler *s)
     return SMP_OK;
 }
 
-const struct smpi_family smpi_family_bestcandidate = {
+const struct smp_family smp_family_bestcandidate = {
     .info = { "bestcandidate", NULL, "Mitchell's best candidate, k*i candidates, toroidal (tiles)",
               SMP_KIND_WHOLE_SET, 2, 1, 1, SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE),
               (uint64_t)1 << 24 },

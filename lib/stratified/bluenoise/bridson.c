@@ -12,7 +12,9 @@
  * random.  With -r 0 the radius is derived from N so that a filled square
  * holds just over N points (N pi r^2 = 0.615; filled, N pi r^2 measures
  * 0.621-0.623 on the torus and 0.623-0.625 in the square at N = 10^5, wider
- * for small N), shrunk by 3% and retried if short (small N, now and then). */
+ * for small N), shrunk by 3% and retried if short (small N, now and then).
+ * With N = 0 and -r R the whole filled square is kept, as many as fit;
+ * fewer than N placed is SMP_EFULL, an error (nothing left to free). */
 #include <math.h>
 #include <stdlib.h>
 
@@ -135,13 +137,15 @@ static int bridson_run(smp_sampler *s, double r, double **pts)
         smpi_dg_free(&dg);
         return SMP_ENOMEM;
     }
-    if (dg.count > p->n)
-        keep_random_subset(dg.pts, dg.count, p->n, &rng);
-    s->count = dg.count < p->n ? dg.count : p->n;
+    /* n = 0 (with a radius): as many as fit, the whole filled square */
+    uint64_t n = p->n ? p->n : UINT64_MAX;
+    if (dg.count > n)
+        keep_random_subset(dg.pts, dg.count, n, &rng);
+    s->count = dg.count < n ? dg.count : n;
     *pts = dg.pts;
     dg.pts = NULL;
     smpi_dg_free(&dg);
-    return s->count == p->n ? SMP_OK : SMP_EFULL;
+    return p->n == 0 || s->count == p->n ? SMP_OK : SMP_EFULL;
 }
 
 static int bridson_init(smp_sampler *s)
@@ -161,10 +165,11 @@ static int bridson_init(smp_sampler *s)
     }
 }
 
-const struct smpi_family smpi_family_bridson = {
+const struct smp_family smp_family_bridson = {
     .info = { "bridson", NULL, "Poisson disk, Bridson's O(N) algorithm, maximal",
               SMP_KIND_WHOLE_SET, 2, 1, 0, SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE),
               (uint64_t)1 << 26 },
     .init = bridson_init,
     .value = whole_set_value,
+    .fill_to_radius = 1,
 };

@@ -10,6 +10,8 @@
  * level (default 2).  With -r 0 the radius is derived from N: N disks of
  * radius r covering half the square (N pi r^2 = 0.5, below the 0.547 at
  * which random darts jam), shrunk by 5% and retried if a set jams early.
+ * With N = 0 and -r R the set is filled to maximal, as many as fit; fewer
+ * than N placed is SMP_EFULL, an error (smp_sampler_create frees the set).
  * Expected O(N) time, O(1/r^2) memory. */
 #include <stdlib.h>
 
@@ -25,7 +27,9 @@ static int poisson_run(smp_sampler *s, double r, double **pts)
         return SMP_ERANGE;
     struct smpi_pcg32 rng;
     smpi_pcg32_seed(&rng, p->seed, 0x706f6973u);
-    if (smpi_dg_fill_maximal(&dg, &rng, p->n, p->max_attempts ? p->max_attempts : 2, 0)) {
+    /* n = 0 (with a radius): as many as fit, the maximal set */
+    uint64_t stop = p->n ? p->n : UINT64_MAX;
+    if (smpi_dg_fill_maximal(&dg, &rng, stop, p->max_attempts ? p->max_attempts : 2, 0)) {
         smpi_dg_free(&dg);
         return SMP_ENOMEM;
     }
@@ -33,7 +37,7 @@ static int poisson_run(smp_sampler *s, double r, double **pts)
     *pts = dg.pts;
     dg.pts = NULL;
     smpi_dg_free(&dg);
-    return s->count == p->n ? SMP_OK : SMP_EFULL;
+    return p->n == 0 || s->count == p->n ? SMP_OK : SMP_EFULL;
 }
 
 static int poisson_init(smp_sampler *s)
@@ -53,10 +57,11 @@ static int poisson_init(smp_sampler *s)
     }
 }
 
-const struct smpi_family smpi_family_poisson = {
+const struct smp_family smp_family_poisson = {
     .info = { "poisson", NULL, "Poisson disk by dart throwing (grid-accelerated, maximal)",
               SMP_KIND_WHOLE_SET, 2, 1, 0, SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE),
               (uint64_t)1 << 26 },
     .init = poisson_init,
     .value = whole_set_value,
+    .fill_to_radius = 1,
 };
