@@ -53,6 +53,31 @@ CMOCKA_LIBS := $(shell pkg-config --libs cmocka 2>/dev/null || echo -lcmocka)
 # sampler object, the registry and the internals every module shares).
 LIB_MODULES := core sequence stratified discrepancy filter spectrum
 LIB_SRC    := $(sort $(foreach m,$(LIB_MODULES),$(wildcard lib/$(m)/*.c lib/$(m)/*/*.c)))
+# Build switches for small static links (libsampling(3), SIZE), zstd-style,
+# in a build of their own so that lib/libsampling.a stays the full library:
+#   make BUILD=build/small LIB_MODULES="core sequence" SMP_SOBOL_DIMS=1024 lib
+# LIB_MODULES: the modules built (core always); the registry then lists no
+# family of a module left out (-DSMP_NO_<MODULE>).  SMP_SOBOL_DIMS: the
+# dimensions of the Sobol' table, 2 .. 21201 (default all); sobol's max_dims.
+SMP_ALL_MODULES := core sequence stratified discrepancy filter spectrum
+ifneq ($(filter-out $(SMP_ALL_MODULES),$(LIB_MODULES)),)
+  $(error LIB_MODULES: unknown module(s) $(filter-out $(SMP_ALL_MODULES),$(LIB_MODULES)) (modules: $(SMP_ALL_MODULES)))
+endif
+ifeq ($(filter core,$(LIB_MODULES)),)
+  $(error LIB_MODULES: core is part of every build)
+endif
+SMP_SWITCHES := $(foreach m,$(filter-out $(LIB_MODULES),$(SMP_ALL_MODULES)),-DSMP_NO_$(shell echo $(m) | tr a-z A-Z))
+ifneq ($(origin SMP_SOBOL_DIMS),undefined)
+  ifneq ($(shell echo '$(SMP_SOBOL_DIMS)' | grep -Ex '[0-9]+'),$(SMP_SOBOL_DIMS))
+    $(error SMP_SOBOL_DIMS: a number of dimensions, 2 .. 21201)
+  endif
+  SMP_SWITCHES += -DSMP_SOBOL_DIMS=$(SMP_SOBOL_DIMS)
+endif
+ifneq ($(SMP_SWITCHES)$(origin LIB_MODULES),file)
+  ifneq ($(SEPARATE),1)
+    $(error LIB_MODULES and SMP_SOBOL_DIMS need a build of their own: make BUILD=DIR ... lib)
+  endif
+endif
 LIB_OBJ    := $(LIB_SRC:%.c=$(BUILD)/%.o)
 LIBA       := $(if $(filter 1,$(SANITIZE) $(SEPARATE)),$(BUILD)/libsampling.a,lib/libsampling.a)
 
@@ -100,7 +125,7 @@ $(LIBA): $(LIB_OBJ)
 $(BUILD)/lib/%.o: lib/%.c
 	$(say) CC $<
 	$(Q)mkdir -p $(dir $@)
-	$(Q)$(CC) $(ALL_CPPFLAGS) -Ilib $(ALL_CFLAGS) $(DEPFLAGS) -c $< -o $@
+	$(Q)$(CC) $(ALL_CPPFLAGS) $(SMP_SWITCHES) -Ilib $(ALL_CFLAGS) $(DEPFLAGS) -c $< -o $@
 
 TOOL_CPPFLAGS = $(ALL_CPPFLAGS) -Itools $(EXR_CFLAGS) $(PNG_CFLAGS)
 $(BUILD)/tools/%.o: tools/%.c
@@ -229,6 +254,14 @@ $(BUILD)/bench/bench_%: $(BUILD)/bench/bench_%.o $(ALL_PARTS_A) $(LIBA)
 	$(say) LD $@
 	$(Q)$(CC) $(ALL_CFLAGS) $(LDFLAGS) $^ $(TOOL_LIBS) -o $@
 bench-bin: $(BENCH_BIN)
+
+# What the library adds to a small static program (libsampling(3), SIZE):
+# a Halton-only program must stay under 100 KB; the switched builds it also
+# checks go to build/size/.  Not in a sanitized build (its sizes mean nothing).
+.PHONY: size-check
+size-check: $(LIBA)
+	$(Q)$(if $(filter 1,$(SANITIZE)),echo "size-check: skipped in the sanitized build",\
+	  CC="$(CC)" MAKE="$(MAKE)" sh tests/size-check.sh $(LIBA))
 
 FORCE:
 

@@ -110,7 +110,8 @@ void smp_sampler_free(smp_sampler *s);
  * smp_sampler_create("halton", &p, &s) and
  * smp_sampler_create_family(&smp_family_halton, &p, &s) give the same sampler.
  * A library built without a module (make LIB_MODULES=...) defines none of
- * its handles; see libsampling(3), SIZE. */
+ * its handles; one built with make SMP_SOBOL_DIMS=D has sobol's max_dims D
+ * (smp_family_info(&smp_family_sobol)->max_dims); see libsampling(3), SIZE. */
 struct smp_family;
 extern const struct smp_family smp_family_vdc, smp_family_halton, smp_family_halton_zaremba,
     smp_family_hammersley, smp_family_hammersley_zaremba, smp_family_sobol, smp_family_zerotwo;

@@ -419,9 +419,15 @@ static void sobol_fini(smp_sampler *s)
     SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_XOR) | SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_OWEN) | \
     SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_FASTOWEN))
 
+/* The dimensions of the build's table (make SMP_SOBOL_DIMS=D), as text */
+#include "sequence/sobol_table.h"
+#define SOBOL_DIMS_STR(d) #d
+#define SOBOL_DIMS_XSTR(d) SOBOL_DIMS_STR(d)
+#define SOBOL_DIMS_TEXT SOBOL_DIMS_XSTR(SMP_SOBOL_DIMS)
+
 const struct smp_family smp_family_sobol = {
-    .info = { "sobol", NULL, "Sobol' sequence, Joe-Kuo direction numbers (21201 dimensions)",
-              SMP_KIND_SEQUENCE, SMP_SOBOL_MAX_DIMS, 0, 1, SOBOL_SCRAMBLES, UINT64_MAX },
+    .info = { "sobol", NULL, "Sobol' sequence, Joe-Kuo direction numbers (" SOBOL_DIMS_TEXT " dimensions)",
+              SMP_KIND_SEQUENCE, SMP_SOBOL_DIMS, 0, 1, SOBOL_SCRAMBLES, UINT64_MAX },
     .init = sobol_init,
     .value = sobol_value,
     .fill = sobol_fill,

@@ -6,7 +6,7 @@
 
 int smp_sobol_matrix(unsigned dim, uint64_t col[SMP_SOBOL_COLUMNS])
 {
-    if (dim >= SMP_SOBOL_MAX_DIMS)
+    if (dim >= SMP_SOBOL_DIMS)         /* the build's table (sobol_table.h) */
         return SMP_EINVAL;
     if (dim == 0) {
         /* the van der Corput sequence: the identity matrix */

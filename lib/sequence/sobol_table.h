@@ -5,7 +5,18 @@
 
 #include <stdint.h>
 
-extern const uint32_t smpi_sobol_jk_count;      /* 21200: dimensions 2 .. 21201 */
+/* The build switch make SMP_SOBOL_DIMS=D (2 <= D <= 21201, default all):
+ * the dimensions the library's Sobol' table holds, the sobol sampler's
+ * max_dims and smp_sobol_matrix()'s bound.  The table itself is compiled in
+ * groups of 32 dimensions, so up to 31 more are in it, unused. */
+#ifndef SMP_SOBOL_DIMS
+#define SMP_SOBOL_DIMS 21201
+#endif
+#if SMP_SOBOL_DIMS < 2 || SMP_SOBOL_DIMS > 21201
+#error "SMP_SOBOL_DIMS must lie in 2 .. 21201 (zerotwo needs the first two)"
+#endif
+
+/* From the second dimension (the first is the identity): index dim - 1. */
 extern const uint32_t smpi_sobol_jk_poly[];     /* a << 5 | s */
 extern const uint32_t smpi_sobol_jk_offset[];
 extern const uint32_t smpi_sobol_jk_m[];
