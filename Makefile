@@ -267,3 +267,9 @@ fuzz: fuzz-bin
 	    echo "make fuzz: $$n failed (exit $$rc): $(FUZZ_BUILD)/$$n.log, $(FUZZ_BUILD)/crash-$$n-*"; exit 1; fi; \
 	done
 -include $(FUZZ_OBJ:.o=.d) $(FUZZ_SRC:tests/fuzz/%.c=$(FUZZ_BUILD)/tests/fuzz/%.d)
+
+# The layout check: no cycle among the library's and the tools' part objects,
+# and every module needing only the modules below it (tests/layout-check.sh).
+.PHONY: check-layout
+check-layout: lib tools
+	$(Q)sh tests/layout-check.sh $(BUILD)

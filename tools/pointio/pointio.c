@@ -1,6 +1,6 @@
 /* Point-set readers: format by extension, the binary formats (.f64, UTK's
- * .bin, .exr) and the checks every format shares.  The text reader is in
- * pointio_text.c, the writer in pointio_write.c.
+ * .bin, .exr).  The text reader is in pointio_text.c, the writer in
+ * pointio_write.c.
  *
  * .f64: raw little-endian doubles, point-major, no header.  The dimension
  *   comes from the name ("pts.d3.f64": 3), else from a sidecar file
@@ -14,7 +14,9 @@
  *   converted to double.  The header is checked against the file's size
  *   before anything is allocated.
  * .exr: one scanline part, FLOAT channels x0 .. x(D-1); one pixel per point,
- *   one row per set (width = points per set, height = sets). */
+ *   one row per set (width = points per set, height = sets).
+ * The list, range checks and messages every reader shares are in
+ * pointio_set.c (below this file and pointio_text.c, which this calls). */
 #include "pointio/pointio_impl.h"
 #include "common/format_double.h"
 #include "common/cli.h"
@@ -39,51 +41,6 @@ int ps_format_of(const char *path)
     if (!strcmp(ext, "bin")) return PS_BIN;
     if (!strcmp(ext, "exr")) return PS_EXR;
     return -1;
-}
-
-void ps_seterr(char *err, size_t len, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, len, fmt, ap);
-    va_end(ap);
-}
-
-void ps_list_free(struct ps_list *list)
-{
-    for (size_t k = 0; k < list->count; k++)
-        free(list->sets[k].x);
-    free(list->sets);
-    list->sets = NULL;
-    list->count = 0;
-}
-
-int ps_push_set(struct ps_list *list, struct ps_set s)
-{
-    struct ps_set *p = realloc(list->sets, (list->count + 1) * sizeof *p);
-    if (!p) {
-        free(s.x);
-        return -1;
-    }
-    p[list->count++] = s;
-    list->sets = p;
-    return 0;
-}
-
-int ps_in_range(const struct ps_read_opts *opts, size_t coord, double v)
-{
-    if (!opts || !opts->check_range || (opts->range_coords && coord >= opts->range_coords))
-        return 1;
-    return v >= opts->lo && (opts->hi_open ? v < opts->hi : v <= opts->hi);
-}
-
-const char *ps_range_text(const struct ps_read_opts *opts, char *buf, size_t len)
-{
-    char lo[32], hi[32];
-    ps_format_double(opts->lo, lo);
-    ps_format_double(opts->hi, hi);
-    snprintf(buf, len, "[%s, %s%c", lo, hi, opts->hi_open ? ')' : ']');
-    return buf;
 }
 
 /* Every coordinate of the sets from index first on, for the binary formats

@@ -1,5 +1,7 @@
 /* Shared by the point-set readers (pointio.c, pointio_text.c): building the
- * list, range checks and messages. */
+ * list, range checks and messages (pointio_set.c), and the text reader
+ * (pointio_text.c).  Calls run one way: pointio.c -> pointio_text.c ->
+ * pointio_set.c. */
 #ifndef POINTIO_IMPL_H
 #define POINTIO_IMPL_H
 
