@@ -9,6 +9,7 @@
 
 #include "sampling.h"
 #include "discrepancy/discrepancy_l2_impl.h"   /* the two instruction sets, the clamp */
+#include "core/key_sort.h"
 
 static double l2sq(enum smp_l2_kind k, const double *x, size_t n, unsigned d)
 {
@@ -586,6 +587,56 @@ static void extremes_of_the_cube(void **state)
     assert_int_equal(smp_l2_from_name("nosuch"), -1);
 }
 
+/* The double-double pi every kernel shares: pi = 0x1.921fb54442d18469898cc517p+1
+ * (hex digits of pi), split at 53 bits: hi ...d18, lo 0x1.1a62633145c07p-53
+ * (0x469898cc517... shifted, rounded to nearest). */
+static void dd_pi_digits(void **state)
+{
+    (void)state;
+    smpi_dd pi = smpi_dd_pi(), pi2 = smpi_dd_pi_squared();
+    assert_double_eq(pi.hi, 0x1.921fb54442d18p+1);
+    assert_double_eq(pi.lo, 0x1.1a62633145c07p-53);
+    /* pi^2 = 9.8696044010893586188344909998761511353136994072407906264133...:
+     * hi the double nearest, lo what that leaves (6.2652955087397...e-16,
+     * the digits less the double, in exact rationals), within 1e-30. */
+    assert_double_eq(pi2.hi, 9.869604401089358);
+    assert_close(pi2.lo, 6.2652955087397114e-16, 1e-30);
+}
+
+/* key_sort against the definition of a stable sort: record i ends at
+ * #{keys below its key} + #{equal keys of smaller index}, counted pair by
+ * pair; both the insertion sort (short runs) and the radix sort, keys with
+ * many ties, -0 among the zeros (sorted as 0). */
+static void key_sort_is_stable_by_key(void **state)
+{
+    (void)state;
+    static const size_t sizes[] = {0, 1, 2, 5, 95, 96, 97, 200, 3001};
+    uint64_t r = 12345;
+    for (size_t z = 0; z < sizeof sizes / sizeof *sizes; z++) {
+        size_t n = sizes[z];
+        struct smpi_keyed *s = malloc((n + 1) * sizeof *s);
+        double *key = malloc((n + 1) * sizeof *key);
+        for (size_t i = 0; i < n; i++) {
+            r = r * 6364136223846793005ull + 1442695040888963407ull;
+            unsigned v = (unsigned)(r >> 33);
+            key[i] = v % 3 == 0 ? (double)(v % 17) / 16 : (double)(v >> 8) * 0x1p-23;
+            if (key[i] == 0 && (v & 8))
+                key[i] = -0.0;
+            s[i] = (struct smpi_keyed){key[i], i};
+        }
+        assert_int_equal(smpi_sort_keyed(s, n), 0);
+        for (size_t i = 0; i < n; i++) {
+            size_t pos = 0;
+            for (size_t j = 0; j < n; j++)
+                pos += key[j] < key[i] || (key[j] == key[i] && j < i);
+            assert_int_equal(s[pos].index, i);
+            assert_true(memcmp(&s[pos].key, &key[i], sizeof key[i]) == 0);   /* the key as given, -0 too */
+        }
+        free(s);
+        free(key);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -607,6 +658,8 @@ int main(void)
         cmocka_unit_test(definitions_by_integration),
         cmocka_unit_test(diaphony_fourier),
         cmocka_unit_test(extremes_of_the_cube),
+        cmocka_unit_test(dd_pi_digits),
+        cmocka_unit_test(key_sort_is_stable_by_key),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -88,6 +88,20 @@ static inline smpi_dd smpi_dd_mul_d(smpi_dd a, double b)
 static inline smpi_dd smpi_dd_make(double hi) { smpi_dd r = {hi, 0.0}; return r; }
 static inline smpi_dd smpi_dd_neg(smpi_dd a) { smpi_dd r = {-a.hi, -a.lo}; return r; }
 
+/* pi: the double nearest pi and the double nearest what it leaves out
+ * (pi - 3.141592653589793 = 1.2246467991473531772e-16...). */
+static inline smpi_dd smpi_dd_pi(void)
+{
+    smpi_dd r = {3.141592653589793, 1.2246467991473532e-16};
+    return r;
+}
+
+/* pi^2, as smpi_dd_mul(pi, pi). */
+static inline smpi_dd smpi_dd_pi_squared(void)
+{
+    return smpi_dd_mul(smpi_dd_pi(), smpi_dd_pi());
+}
+
 /* p / q as a double-double, for small integers p, q (exact constants). */
 static inline smpi_dd smpi_dd_ratio(double p, double q)
 {

@@ -5,7 +5,9 @@
  * is the same in every key (the top bits of coordinates in [0, 1] often
  * are) is skipped.  About 3x faster than qsort with a comparator at
  * n = 32768 (measured), and stable, so ties stay in index order without a
- * tie-break. */
+ * tie-break.  Short runs (the small subproblems of the recursive sweeps)
+ * go by insertion instead, also stable: the same order, without the
+ * 96 KiB of counts to clear. */
 #include "core/key_sort.h"
 
 #include <stdint.h>
@@ -20,10 +22,26 @@ static uint64_t key_bits(double key)
     return b;
 }
 
+/* Straight insertion (Knuth 5.2.1 S): a record moves only past larger keys,
+ * so equal keys keep their order. */
+static void insertion_sort(struct smpi_keyed *s, size_t n)
+{
+    for (size_t i = 1; i < n; i++) {
+        struct smpi_keyed t = s[i];
+        size_t j = i;
+        for (; j > 0 && s[j - 1].key > t.key; j--)
+            s[j] = s[j - 1];
+        s[j] = t;
+    }
+}
+
 int smpi_sort_keyed(struct smpi_keyed *s, size_t n)
 {
-    if (n < 2)
+    enum { SHORT = 96 };   /* below ~130 insertion wins: 4 us against 12 at 96 (measured) */
+    if (n <= SHORT) {
+        insertion_sort(s, n);
         return 0;
+    }
     enum { W = 11, P = 6 };      /* 6 digits of 11 bits cover the 64 */
     struct smpi_keyed *tmp = malloc(n * sizeof *tmp);
     size_t (*count)[1 << W] = calloc(P, sizeof *count);   /* on the heap: 96 KiB */

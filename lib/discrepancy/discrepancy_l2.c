@@ -40,12 +40,6 @@ int smp_l2_sweep_applies(enum smp_l2_kind kind, unsigned d)
            smpi_l2_heinrich_applies(kind, d);
 }
 
-static smpi_dd pi_squared(void)
-{
-    const smpi_dd pi = {3.141592653589793, 1.2246467991473532e-16};
-    return smpi_dd_mul(pi, pi);
-}
-
 /* One-point factor g1(v) = a0 + a1 v + a2 v^2, v = x or |x - 1/2|. */
 struct g1_poly { int centred; double a0p, a0q, a1, a2; };
 
@@ -104,7 +98,7 @@ smpi_dd smpi_l2_diag_factor(enum smp_l2_kind kind, double a)
     case SMP_L2_WRAP: return smpi_dd_make(1.5);
     case SMP_L2_SYMMETRIC: return smpi_dd_make(2.0);
     case SMP_L2_DIAPHONY: /* 1 + 2 pi^2 B2(0) = 1 + pi^2/3 */
-        return smpi_dd_add_d(smpi_dd_div(pi_squared(), smpi_dd_make(3)), 1.0);
+        return smpi_dd_add_d(smpi_dd_div(smpi_dd_pi_squared(), smpi_dd_make(3)), 1.0);
     default: return smpi_dd_make(0);
     }
 }
@@ -137,7 +131,7 @@ static smpi_dd scale_factor(enum smp_l2_kind kind, unsigned d)
 {
     if (kind != SMP_L2_DIAPHONY)
         return smpi_dd_make(1);
-    smpi_dd base = smpi_dd_add_d(smpi_dd_div(pi_squared(), smpi_dd_make(3)), 1.0);
+    smpi_dd base = smpi_dd_add_d(smpi_dd_div(smpi_dd_pi_squared(), smpi_dd_make(3)), 1.0);
     return smpi_dd_div(smpi_dd_make(1), smpi_dd_add_d(smpi_dd_pow(base, d), -1.0));
 }
 

@@ -15,6 +15,7 @@
  * sum is a double-double; all terms are positive, so nothing cancels. */
 #include "discrepancy/discrepancy_l2_impl.h"
 #include "discrepancy/fenwick_dd.h"
+#include "core/key_sort.h"
 
 #include <stdlib.h>
 
@@ -30,41 +31,45 @@ struct heinrich {
 /* Below this many items a sum is done pair by pair. */
 enum { DIRECT = 24 };
 
-struct sort_key { double key; size_t idx, pos; };
-
-static int by_key(const void *pa, const void *pb)
-{
-    const struct sort_key *a = pa, *b = pb;
-    if (a->key != b->key)
-        return a->key < b->key ? -1 : 1;
-    return a->idx < b->idx ? -1 : a->idx > b->idx;
-}
-
-/* The order of the items by coordinate k (ties by index: the same order
- * every run), as positions in keys[m].pos: 24-byte keys sort faster than the
- * items themselves. */
-static void order_by(const struct heinrich *h, const struct item *it, size_t n, unsigned k,
-                     struct sort_key *keys)
+/* The order of the items by coordinate k, ties by point index (the same
+ * order every run, whatever order the items come in), as positions in
+ * keys[m].index; the keys' key fields are scratch afterwards.  key_sort
+ * keeps ties in position order (items are not in index order below the
+ * top level), so each run of equal keys is then sorted again, by index:
+ * idx < n < 2^53 is exact as a key.  0, or -1 out of memory. */
+static int order_by(const struct heinrich *h, const struct item *it, size_t n, unsigned k,
+                    struct smpi_keyed *keys)
 {
     for (size_t m = 0; m < n; m++)
-        keys[m] = (struct sort_key){h->x[it[m].idx * h->d + k], it[m].idx, m};
-    qsort(keys, n, sizeof *keys, by_key);
+        keys[m] = (struct smpi_keyed){h->x[it[m].idx * h->d + k], m};
+    if (smpi_sort_keyed(keys, n) != 0)
+        return -1;
+    for (size_t a = 0, b; a < n; a = b) {
+        for (b = a + 1; b < n && keys[b].key == keys[a].key; b++)
+            ;
+        if (b - a < 2)
+            continue;
+        for (size_t m = a; m < b; m++)
+            keys[m].key = (double)it[keys[m].index].idx;
+        if (smpi_sort_keyed(keys + a, b - a) != 0)
+            return -1;
+    }
+    return 0;
 }
 
 /* Sorts the items by coordinate k; 0, or -1 out of memory. */
 static int sort_by(struct heinrich *h, struct item *it, size_t n, unsigned k)
 {
-    struct sort_key *keys = malloc(n * sizeof *keys);
+    struct smpi_keyed *keys = malloc(n * sizeof *keys);
     struct item *tmp = malloc(n * sizeof *tmp);
-    if (!keys || !tmp) {
+    if (!keys || !tmp || order_by(h, it, n, k, keys) != 0) {
         free(keys);
         free(tmp);
         h->failed = 1;
         return -1;
     }
-    order_by(h, it, n, k, keys);
     for (size_t m = 0; m < n; m++)
-        tmp[m] = it[keys[m].pos];
+        tmp[m] = it[keys[m].index];
     for (size_t m = 0; m < n; m++)
         it[m] = tmp[m];
     free(keys);
@@ -107,10 +112,13 @@ static smpi_dd direct(const struct heinrich *h, const struct item *it, size_t n,
 static smpi_dd sweep_2d(struct heinrich *h, struct item *it, size_t n, unsigned k, int sorted,
                        struct smpi_fenwick_dd2 *trees)
 {
-    struct sort_key *keys = (struct sort_key *)(trees + 2 * n);
-    order_by(h, it, n, k + 1, keys);
+    struct smpi_keyed *keys = (struct smpi_keyed *)(trees + 2 * n);
+    if (order_by(h, it, n, k + 1, keys) != 0) {
+        h->failed = 1;
+        return smpi_dd_make(0);
+    }
     for (size_t m = 0; m < n; m++)
-        it[keys[m].pos].rank = m;
+        it[keys[m].index].rank = m;
     if (!sorted && sort_by(h, it, n, k) != 0)
         return smpi_dd_make(0);
     for (size_t m = 0; m < 2 * n; m++)
@@ -176,7 +184,7 @@ static smpi_dd bichromatic(struct heinrich *h, struct item *it, size_t n, unsign
     if (n <= DIRECT)
         return direct(h, it, n, k, 0);
     if (k + 2 == h->d) {   /* trees, and the sort keys after them */
-        struct smpi_fenwick_dd2 *trees = malloc(2 * n * sizeof *trees + n * sizeof(struct sort_key));
+        struct smpi_fenwick_dd2 *trees = malloc(2 * n * sizeof *trees + n * sizeof(struct smpi_keyed));
         if (!trees) {
             h->failed = 1;
             return smpi_dd_make(0);

@@ -134,8 +134,7 @@ static int make_pair_data(struct pair_data *c, enum smp_l2_kind kind, const doub
         return SMP_ENOMEM;
     for (unsigned q = 1; q < na; q++)
         c->a[q] = c->a[0] + q * nd;
-    const smpi_dd pi = {3.141592653589793, 1.2246467991473532e-16};
-    smpi_dd pi2 = smpi_dd_mul_d(smpi_dd_mul(pi, pi), 2.0);
+    smpi_dd pi2 = smpi_dd_mul_d(smpi_dd_pi_squared(), 2.0);
     c->diaph_c = smpi_dd_add(smpi_dd_div(smpi_dd_make(1), pi2), smpi_dd_neg(smpi_dd_ratio(1, 12)));
     for (size_t i = 0; i < n; i++)
         for (unsigned k = 0; k < d; k++)
@@ -156,11 +155,10 @@ static int cpu_has_avx2(void)
  * 2 pi^2 per coordinate. */
 static smpi_dd left_out_scale(enum smp_l2_kind kind, unsigned d)
 {
-    const smpi_dd pi = {3.141592653589793, 1.2246467991473532e-16};
     switch (kind) {
     case SMP_L2_SYMMETRIC: return smpi_dd_pow(smpi_dd_make(2.0), d);
     case SMP_L2_MIXTURE: return smpi_dd_pow(smpi_dd_make(0.5), d);
-    case SMP_L2_DIAPHONY: return smpi_dd_pow(smpi_dd_mul_d(smpi_dd_mul(pi, pi), 2.0), d);
+    case SMP_L2_DIAPHONY: return smpi_dd_pow(smpi_dd_mul_d(smpi_dd_pi_squared(), 2.0), d);
     default: return smpi_dd_make(1.0);
     }
 }

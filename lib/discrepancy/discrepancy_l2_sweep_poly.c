@@ -13,6 +13,7 @@
  * for L2-star).  All in double-double: the expansion cancels little (every
  * quantity is O(1) per point). */
 #include "discrepancy/discrepancy_l2_impl.h"
+#include "core/key_sort.h"
 
 #include <stdlib.h>
 
@@ -23,8 +24,7 @@ struct kernel_poly { smpi_dd a_const; double a_u, b, c, dcoef; };
 /* A(a) = a_const + a_u |a - 1/2|, and B, C, D. */
 static struct kernel_poly kernel_of(enum smp_l2_kind kind)
 {
-    const smpi_dd pi = {3.141592653589793, 1.2246467991473532e-16};
-    smpi_dd pi2 = smpi_dd_mul(pi, pi);
+    smpi_dd pi2 = smpi_dd_pi_squared();
     struct kernel_poly k = {smpi_dd_make(0), 0, 0, 0, 0};
     switch (kind) {
     case SMP_L2_CENTERED: k.a_const = smpi_dd_make(1); k.a_u = 0.5; k.b = -0.5; k.dcoef = 0.5; break;
@@ -50,8 +50,7 @@ static void poly_coeffs(enum smp_l2_kind kind, const struct kernel_poly *k, doub
     smpi_dd A = smpi_dd_add(k->a_const, smpi_dd_mul_d(ua, k->a_u));
     smpi_dd B = smpi_dd_make(k->b), C = smpi_dd_make(k->c);
     if (kind == SMP_L2_DIAPHONY) {   /* 1 + 2 pi^2 (t^2 - t + 1/6) */
-        const smpi_dd pi = {3.141592653589793, 1.2246467991473532e-16};
-        C = smpi_dd_mul_d(smpi_dd_mul(pi, pi), 2.0);
+        C = smpi_dd_mul_d(smpi_dd_pi_squared(), 2.0);
         B = smpi_dd_neg(C);
     }
     smpi_dd aa = smpi_dd_mul_d(smpi_dd_make(a), a);
@@ -91,16 +90,6 @@ static smpi_dd contract(const smpi_dd cx[3], const smpi_dd cy[3], const struct m
         for (int q = 0; q < 3; q++)
             s = smpi_dd_add(s, smpi_dd_mul(smpi_dd_mul(cx[p], cy[q]), m->m[3 * p + q]));
     return s;
-}
-
-struct keyed { double key; size_t index; };
-
-static int by_key(const void *pa, const void *pb)
-{
-    const struct keyed *a = pa, *b = pb;
-    if (a->key != b->key)
-        return a->key < b->key ? -1 : 1;
-    return (a->index > b->index) - (a->index < b->index);
 }
 
 struct sweep_state {
@@ -169,7 +158,7 @@ static struct moments moments_of(double x, double y)
 int smpi_l2_poly_sweep_offdiag(enum smp_l2_kind kind, const double *x, size_t n, unsigned d,
                               smpi_dd *sum)
 {
-    struct keyed *sx = malloc(n * sizeof *sx), *sy = malloc(n * sizeof *sy);
+    struct smpi_keyed *sx = malloc(n * sizeof *sx), *sy = malloc(n * sizeof *sy);
     size_t *rank = malloc(n * sizeof *rank);
     struct sweep_state w = {kind, kernel_of(kind), n, 0, d == 1, {NULL, NULL}, {{{{0, 0}}}, {{{0, 0}}}}};
     w.tree[0] = calloc(2 * n, sizeof(struct moments));
@@ -177,11 +166,14 @@ int smpi_l2_poly_sweep_offdiag(enum smp_l2_kind kind, const double *x, size_t n,
     int rc = sx && sy && rank && w.tree[0] ? SMP_OK : SMP_ENOMEM;
     if (rc == SMP_OK) {
         for (size_t i = 0; i < n; i++) {
-            sx[i] = (struct keyed){x[i * d], i};
-            sy[i] = (struct keyed){d == 2 ? x[i * d + 1] : 0.0, i};
+            sx[i] = (struct smpi_keyed){x[i * d], i};
+            sy[i] = (struct smpi_keyed){d == 2 ? x[i * d + 1] : 0.0, i};
         }
-        qsort(sx, n, sizeof *sx, by_key);
-        qsort(sy, n, sizeof *sy, by_key);
+        /* made in index order, so the stable sort leaves ties by index */
+        if (smpi_sort_keyed(sx, n) != 0 || smpi_sort_keyed(sy, n) != 0)
+            rc = SMP_ENOMEM;
+    }
+    if (rc == SMP_OK) {
         for (size_t m = n; m-- > 0;)
             rank[sy[m].index] = m + 1 < n && sy[m + 1].key == sy[m].key ? rank[sy[m + 1].index] : m;
         while (w.half < n && sy[w.half].key < 0.5)

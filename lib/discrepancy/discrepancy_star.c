@@ -20,6 +20,7 @@
 
 #include "sampling.h"
 #include "discrepancy/star_grid.h"
+#include "core/key_sort.h"
 
 /* ---- Kinetic segment tree: max over lines k_j t + b_j, t increasing ------ */
 struct kst {
@@ -224,25 +225,18 @@ static double star2_solve(struct star2 *s, const double *p, size_t m, unsigned s
 }
 
 /* ---- Sorting points by one coordinate ------------------------------------ */
-struct keyed { double key; size_t index; };
-
-static int by_key(const void *pa, const void *pb)
-{
-    const struct keyed *a = pa, *b = pb;
-    if (a->key != b->key)
-        return a->key < b->key ? -1 : 1;
-    return (a->index > b->index) - (a->index < b->index);
-}
-
-/* dst = the m points of src (stride doubles each) in increasing coordinate c. */
-static void sort_points(const double *src, size_t m, unsigned stride, unsigned c, double *dst,
-                        struct keyed *tmp)
+/* dst = the m points of src (stride doubles each) in increasing coordinate
+ * c, ties in the order of src (key_sort is stable); 0, or -1 out of memory. */
+static int sort_points(const double *src, size_t m, unsigned stride, unsigned c, double *dst,
+                       struct smpi_keyed *tmp)
 {
     for (size_t i = 0; i < m; i++)
-        tmp[i] = (struct keyed){src[i * stride + c], i};
-    qsort(tmp, m, sizeof *tmp, by_key);
+        tmp[i] = (struct smpi_keyed){src[i * stride + c], i};
+    if (smpi_sort_keyed(tmp, m) != 0)
+        return -1;
     for (size_t i = 0; i < m; i++)
         memcpy(dst + i * stride, src + tmp[i].index * stride, stride * sizeof *dst);
+    return 0;
 }
 
 /* ---- d >= 2: sweep the last coordinate, recurse -------------------------- */
@@ -250,11 +244,12 @@ struct star_ctx {
     unsigned d;
     double n, inv_n;
     double *level;          /* d levels of n * d doubles: the sorted points of each */
-    struct keyed *keys;
+    struct smpi_keyed *keys;
     struct star2 two;
     const struct smp_progress *progress;
     double done;            /* fraction of the top-level sweep finished */
     int stopped;
+    int failed;             /* out of memory in a sort (stopped too) */
 };
 
 /* Max over boxes of the m points p (first dc coordinates free, the others
@@ -263,11 +258,12 @@ static double star_rec(struct star_ctx *c, const double *p, size_t m, unsigned d
                        int open, double best)
 {
     double *q = c->level + (size_t)(dc - 1) * (c->two.cap * c->d);
-    if (dc == 2) {
-        sort_points(p, m, c->d, 0, q, c->keys);
-        return star2_solve(&c->two, q, m, c->d, w, c->n, open);
+    if (sort_points(p, m, c->d, dc == 2 ? 0 : dc - 1, q, c->keys) != 0) {
+        c->failed = c->stopped = 1;
+        return best;
     }
-    sort_points(p, m, c->d, dc - 1, q, c->keys);
+    if (dc == 2)
+        return star2_solve(&c->two, q, m, c->d, w, c->n, open);
     for (size_t i = 0; i <= m && !c->stopped;) {
         double v = i < m ? q[i * c->d + dc - 1] : 1.0;
         size_t e = i;
@@ -383,7 +379,7 @@ int smp_star_discrepancy(const double *x, size_t n, unsigned d,
         double open = star_rec(&c, x, n, d, 1.0, 1, 0.0);
         double closed = star_rec(&c, x, n, d, 1.0, 0, 0.0);
         *value = fmax(open, closed);
-        rc = c.stopped ? SMP_ERANGE : SMP_OK;
+        rc = c.failed ? SMP_ENOMEM : c.stopped ? SMP_ERANGE : SMP_OK;
     }
     star2_free(&c.two);
     free(c.level);
