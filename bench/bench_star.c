@@ -2,8 +2,10 @@
  * Usage: bench_star LIMIT D N...   One markdown row per (set, N):
  * scrambled Sobol' (Owen, seed 7) and random points (seed 7), the exact
  * value or "stopped" at LIMIT seconds, the time (the median of 3 runs where
- * three fit in LIMIT, with their spread), and smp_star_cost()'s prediction. */
+ * three fit in LIMIT, with their spread), and star_cost_seconds()'s prediction
+ * (discrep's model, tools/common/star_cost.c). */
 #include "bench_util.h"
+#include "common/star_cost.h"
 
 struct limit { double start, seconds; };
 
@@ -37,10 +39,10 @@ static void row(const char *name, enum smp_scramble sc, unsigned d, size_t n, do
     char sp[16];
     if (rc == SMP_OK)
         printf("| %u | %s | %zu | %.6g | %.3f | %s | %.3g |\n", d, name, n, v, tm.median,
-               runs > 1 ? bench_spread_text(tm, sp, sizeof sp) : "(1 run)", smp_star_cost(n, d));
+               runs > 1 ? bench_spread_text(tm, sp, sizeof sp) : "(1 run)", star_cost_seconds(n, d));
     else
         printf("| %u | %s | %zu | stopped (>= %.6g) | > %.0f | | %.3g |\n", d, name, n, v, seconds,
-               smp_star_cost(n, d));
+               star_cost_seconds(n, d));
     fflush(stdout);
     free(x);
 }

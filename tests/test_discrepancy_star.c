@@ -6,6 +6,7 @@
 #include <stdlib.h>
 
 #include "sampling.h"
+#include "common/star_cost.h"
 
 /* sup over anchored boxes: every upper corner with coordinates from the
  * points' and 1, both the open and the closed box, counted point by point. */
@@ -344,6 +345,21 @@ static void star_of_duplicates_is_exactly_one(void **state)
         }
 }
 
+/* discrep's run-time model goes through its fitted points: the measured
+ * seconds of smp_discrepancy(3)'s table (N = 3000 at d = 3: 3.85 s, ...;
+ * the model's N counts two more points) and grows with N. */
+static void star_cost_model_fits_its_table(void **state)
+{
+    (void)state;
+    static const struct { unsigned d; size_t n; double t; } fit[] = {
+        {3, 3000, 3.85}, {4, 1000, 8.55}, {5, 300, 1.69}, {6, 300, 9.72}, {7, 100, 0.43}, {8, 100, 1.13}};
+    for (size_t k = 0; k < sizeof fit / sizeof *fit; k++)
+        assert_rel(star_cost_seconds(fit[k].n - 2, fit[k].d), fit[k].t, 1e-12);
+    for (unsigned d = 1; d <= 12; d++)
+        for (size_t n = 10; n < 100000; n *= 10)
+            assert_true(star_cost_seconds(n, d) < star_cost_seconds(2 * n, d));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -359,6 +375,7 @@ int main(void)
         cmocka_unit_test(extreme_equals_brute_force),
         cmocka_unit_test(extreme_of_duplicates_is_at_most_one),
         cmocka_unit_test(star_of_duplicates_is_exactly_one),
+        cmocka_unit_test(star_cost_model_fits_its_table),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

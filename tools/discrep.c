@@ -13,6 +13,7 @@
 #include "sampling.h"
 #include "common/cli.h"
 #include "common/format_double.h"
+#include "common/star_cost.h"
 #include "pointio/pointio.h"
 
 static const char usage_text[] =
@@ -175,13 +176,13 @@ static void star_bounds(const struct ps_set *s, double budget, double known, int
     printf("star-bounds %s %s\n", a, b);
 }
 
-/* Exact when smp_star_cost() predicts it fits the limit and it finishes
+/* Exact when star_cost_seconds() predicts it fits the limit and it finishes
  * within it; else bounds (a quarter of the limit more when the exact
  * search was stopped, the whole limit when skipped). */
 static void star_measure(const struct ps_set *s, const struct options *o, int progress)
 {
     double limit = o->time_limit > 0 ? o->time_limit : STAR_DEFAULT_LIMIT, v = 0;
-    if (smp_star_cost(s->n, s->d) <= limit) {
+    if (star_cost_seconds(s->n, s->d) <= limit) {
         struct star_watch w = {now(), limit, now(), progress};
         struct smp_progress pr = {star_report, &w};
         int rc = smp_star_discrepancy(s->x, s->n, s->d, &pr, &v);

@@ -84,11 +84,6 @@ int smp_l2_sweep_applies(enum smp_l2_kind kind, unsigned d);
 int smp_star_discrepancy(const double *x, size_t n, unsigned d,
                          const struct smp_progress *progress, double *value);
 
-/* The predicted run time of smp_star_discrepancy() in seconds on one core
- * of the machine it was fitted on (see smp_discrepancy(3)): to decide up
- * front between the exact value and bounds. */
-double smp_star_cost(size_t n, unsigned d);
-
 /* A lower bound: the best local discrepancy found by threshold accepting
  * (Gnewuch, Wahlstrom and Winzen 2012), `iterations` steps for open and as
  * many for closed boxes, from seed.  d <= 255.

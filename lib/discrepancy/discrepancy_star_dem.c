@@ -96,6 +96,23 @@ static int dem_possible(const struct dem *c, const uint32_t *r)
 /* What one pass over a cell's list finds. */
 struct sweep { double exact, bound; size_t cutting; uint64_t cut_axes; };
 
+/* Takes the entries from i on of list[i]'s rank into the counts (all of
+ * them; cnt: those inside the box in every other axis; s: the others and
+ * the axes they are cut in); returns the index after them. */
+static size_t take_rank(const struct dem *c, const struct entry *list, size_t m, size_t i,
+                        size_t *all, size_t *cnt, struct sweep *s)
+{
+    uint32_t j = list[i].rd;
+    for (; i < m && list[i].rd == j; i++) {
+        int in = list[i].in == c->all_in;
+        ++*all;
+        *cnt += (size_t)in;
+        s->cutting += (size_t)!in;
+        s->cut_axes |= ~list[i].in;
+    }
+    return i;
+}
+
 /* Open boxes: the count of x_d < g_d[j] is constant between two critical
  * values, so each value is taken just below a point's x_d (at j = its rank)
  * and at q_d = 1. */
@@ -113,13 +130,7 @@ static struct sweep sweep_open(const struct dem *c, const struct entry *list, si
         s.bound = larger(s.bound, vhi * q - (double)cnt * c->inv_n);
         if (i == m)
             break;
-        for (; i < m && list[i].rd == j; i++) {
-            int in = list[i].in == c->all_in;
-            all++;
-            cnt += (size_t)in;
-            s.cutting += (size_t)!in;
-            s.cut_axes |= ~list[i].in;
-        }
+        i = take_rank(c, list, m, i, &all, &cnt, &s);
         if (i == m && j == top)
             break;
     }
@@ -137,13 +148,7 @@ static struct sweep sweep_closed(const struct dem *c, const struct entry *list, 
     size_t all = 0, cnt = 0;
     for (size_t i = 0; i < m;) {
         uint32_t j = list[i].rd;
-        for (; i < m && list[i].rd == j; i++) {
-            int in = list[i].in == c->all_in;
-            all++;
-            cnt += (size_t)in;
-            s.cutting += (size_t)!in;
-            s.cut_axes |= ~list[i].in;
-        }
+        i = take_rank(c, list, m, i, &all, &cnt, &s);
         double q = gd[j];
         s.exact = larger(s.exact, larger((double)cnt * c->inv_n - vlo * q, (double)all * c->inv_n - vhi * q));
         s.bound = larger(s.bound, (double)all * c->inv_n - vlo * q);

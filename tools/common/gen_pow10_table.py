@@ -2,7 +2,9 @@
 """Generates pow10_table.h: for p in [P_MIN, P_MAX], the 128-bit
 g(p) = floor(10^p * 2^(127 - e)) + 1 with e = floor(log2 10^p), so that
 2^127 <= g(p) < 2^128 (Giulietti, "The Schubfach way to render doubles",
-2020, section 9: g over-approximates 10^p by less than one unit).
+2020, section 9: g over-approximates 10^p by less than one unit); and the
+exact powers 10^0 .. 10^19 as uint64_t, for the writer (format_double.c)
+and the text reader (pointio_text.c).
 Run: python3 tools/common/gen_pow10_table.py > tools/common/pow10_table.h"""
 from fractions import Fraction
 
@@ -31,4 +33,10 @@ for p in range(P_MIN, P_MAX + 1):
     g = s.numerator // s.denominator + 1
     assert 2 ** 127 <= g < 2 ** 128
     print("    {0x%016x, 0x%016x}, /* %d */" % (g >> 64, g & (2 ** 64 - 1), p))
+print("};")
+print("")
+print("/* 10^k exactly, k = 0 .. 19 (10^19 < 2^64 < 10^20). */")
+print("static const uint64_t pow10_u64[20] = {")
+for k in range(0, 20, 4):
+    print("    " + " ".join("%dull," % 10 ** j for j in range(k, min(k + 4, 20))))
 print("};")

@@ -6,6 +6,7 @@
  * length.  Errors name the file and line ("pts.txt:12: 3 coordinates,
  * expected 2"). */
 #include "pointio/pointio_impl.h"
+#include "common/pow10_table.h"   /* pow10_u64 */
 
 #include <errno.h>
 #include <math.h>
@@ -44,13 +45,6 @@ static const char *token_problem(const char *t, size_t n)
 }
 
 __extension__ typedef unsigned __int128 u128;
-
-static const uint64_t pow10_u64[20] = {
-    1ull, 10ull, 100ull, 1000ull, 10000ull, 100000ull, 1000000ull, 10000000ull,
-    100000000ull, 1000000000ull, 10000000000ull, 100000000000ull, 1000000000000ull,
-    10000000000000ull, 100000000000000ull, 1000000000000000ull, 10000000000000000ull,
-    100000000000000000ull, 1000000000000000000ull, 10000000000000000000ull,
-};
 
 static int bit_length(u128 v)
 {
