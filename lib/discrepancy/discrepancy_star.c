@@ -20,6 +20,7 @@
 
 #include "sampling.h"
 #include "discrepancy/star_grid.h"
+#include "core/key_sort.h"
 
 /* ---- Kinetic segment tree: max over lines k_j t + b_j, t increasing ------ */
 struct kst {
@@ -224,25 +225,18 @@ static double star2_solve(struct star2 *s, const double *p, size_t m, unsigned s
 }
 
 /* ---- Sorting points by one coordinate ------------------------------------ */
-struct keyed { double key; size_t index; };
-
-static int by_key(const void *pa, const void *pb)
-{
-    const struct keyed *a = pa, *b = pb;
-    if (a->key != b->key)
-        return a->key < b->key ? -1 : 1;
-    return (a->index > b->index) - (a->index < b->index);
-}
-
-/* dst = the m points of src (stride doubles each) in increasing coordinate c. */
-static void sort_points(const double *src, size_t m, unsigned stride, unsigned c, double *dst,
-                        struct keyed *tmp)
+/* dst = the m points of src (stride doubles each) in increasing coordinate
+ * c, ties in the order of src (key_sort is stable); 0, or -1 out of memory. */
+static int sort_points(const double *src, size_t m, unsigned stride, unsigned c, double *dst,
+                       struct smpi_keyed *tmp)
 {
     for (size_t i = 0; i < m; i++)
-        tmp[i] = (struct keyed){src[i * stride + c], i};
-    qsort(tmp, m, sizeof *tmp, by_key);
+        tmp[i] = (struct smpi_keyed){src[i * stride + c], i};
+    if (smpi_sort_keyed(tmp, m) != 0)
+        return -1;
     for (size_t i = 0; i < m; i++)
         memcpy(dst + i * stride, src + tmp[i].index * stride, stride * sizeof *dst);
+    return 0;
 }
 
 /* ---- d >= 2: sweep the last coordinate, recurse -------------------------- */
@@ -250,11 +244,12 @@ struct star_ctx {
     unsigned d;
     double n, inv_n;
     double *level;          /* d levels of n * d doubles: the sorted points of each */
-    struct keyed *keys;
+    struct smpi_keyed *keys;
     struct star2 two;
     const struct smp_progress *progress;
     double done;            /* fraction of the top-level sweep finished */
     int stopped;
+    int failed;             /* out of memory in a sort (stopped too) */
 };
 
 /* Max over boxes of the m points p (first dc coordinates free, the others
@@ -263,11 +258,12 @@ static double star_rec(struct star_ctx *c, const double *p, size_t m, unsigned d
                        int open, double best)
 {
     double *q = c->level + (size_t)(dc - 1) * (c->two.cap * c->d);
-    if (dc == 2) {
-        sort_points(p, m, c->d, 0, q, c->keys);
-        return star2_solve(&c->two, q, m, c->d, w, c->n, open);
+    if (sort_points(p, m, c->d, dc == 2 ? 0 : dc - 1, q, c->keys) != 0) {
+        c->failed = c->stopped = 1;
+        return best;
     }
-    sort_points(p, m, c->d, dc - 1, q, c->keys);
+    if (dc == 2)
+        return star2_solve(&c->two, q, m, c->d, w, c->n, open);
     for (size_t i = 0; i <= m && !c->stopped;) {
         double v = i < m ? q[i * c->d + dc - 1] : 1.0;
         size_t e = i;
@@ -302,29 +298,6 @@ static double star_1d(double *x, size_t n)
         best = fmax(best, fmax(above, below));
     }
     return best;
-}
-
-/* Predicted seconds, t_ref (N / n_ref)^a, fitted to the scrambled Sobol'
- * times of `make bench FULL=1` of 2026-12-14 (bench/results/star.md: one
- * core of an idle 2-core AMD EPYC, the slower of the two kinds of set):
- * t_ref at the largest N that finished within 10 s; a from the last two
- * sizes that did (d = 3..6), rounded up by about 0.5 at d = 5 (the growth
- * steepens with N); at d = 7 and 8, where only N = 100 finished, a between
- * that lower bound (300 stopped) and DEM's 1 + d/2.  d = 2 from the
- * 2^16..2^20 times of discrep.md. */
-double smp_star_cost(size_t n, unsigned d)
-{
-    static const double t_ref[] = {0, 0, 0, 3.85, 8.55, 1.69, 9.72, 0.43, 1.13};
-    static const double n_ref[] = {0, 0, 0, 3000, 1000, 300, 300, 100, 100};
-    static const double a[] = {0, 0, 0, 2.25, 3.2, 2.8, 3.3, 4.0, 4.5};
-    double nn = (double)n + 2, lg = log2(nn);
-    if (d <= 1)
-        return 1e-8 * nn * lg;
-    if (d == 2)
-        return 2.5e-8 * nn * lg * lg;
-    if (d <= 8)
-        return t_ref[d] * pow(nn / n_ref[d], a[d]);
-    return t_ref[8] * pow(10.0, d - 8.0) * pow(nn / 100.0, 1.0 + d / 2.0);
 }
 
 /* Threshold-accepting steps for the seed (measured: 20000 beat 2000 by a
@@ -383,7 +356,7 @@ int smp_star_discrepancy(const double *x, size_t n, unsigned d,
         double open = star_rec(&c, x, n, d, 1.0, 1, 0.0);
         double closed = star_rec(&c, x, n, d, 1.0, 0, 0.0);
         *value = fmax(open, closed);
-        rc = c.stopped ? SMP_ERANGE : SMP_OK;
+        rc = c.failed ? SMP_ENOMEM : c.stopped ? SMP_ERANGE : SMP_OK;
     }
     star2_free(&c.two);
     free(c.level);
