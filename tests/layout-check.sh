@@ -10,22 +10,16 @@
 # It fails, with one line naming the cycle, when
 #   - the object graph has a cycle (an object needing itself is no cycle);
 #   - a module needs a module that is not below it in the allowed order:
-#       library:  core < sequence < stratified < sampler < tile
-#                 < discrepancy < filter < spectrum
+#       library:  core < sequence < stratified < discrepancy < filter
+#                 < spectrum < registry
 #       tools:    common < exr < pointio < imageio < scene < render
 #     the library as a whole below every tools part (a part may need any
 #     library module, the library no part).  A module's objects may need
 #     each other (the object check above keeps them acyclic).
 # Modules are folders (lib/MODULE, lib/stratified/bluenoise in stratified;
-# tools/PART), except the objects OVERRIDE names, which the folders would
-# put in a cycle of modules (no cycle of objects):
-#   lib/core/sampler.o, registry.o: module "sampler".  The registry is the
-#     table of every family (sequence and stratified define them) and the
-#     sampler object looks families up in it, so both sit above the
-#     families; the rest of core (key_sort.o; dd.h and hash.h are headers)
-#     is below everything.
-#   lib/stratified/tile.o: module "tile".  smp_tile_point/window read a
-#     sampler (smp_sampler_value), so it sits above "sampler".
+# tools/PART).  lib/core holds the sampler object (the families' common
+# entry points, which look nothing up by name) below every family;
+# lib/registry, the table of every family, sits on top.
 # It prints the module graph it found (module -> modules it needs, with the
 # number of object edges) before judging it.
 #
@@ -38,8 +32,7 @@ B=${B%/}
 [ -d "$B/lib" ] || { echo "layout-check: $B/lib: no such directory (build first)"; exit 2; }
 NM=${NM:-nm}
 
-LIB_ORDER="core sequence stratified sampler tile discrepancy filter spectrum"
-OVERRIDE="lib/core/sampler.o=sampler lib/core/registry.o=sampler lib/stratified/tile.o=tile"
+LIB_ORDER="core sequence stratified discrepancy filter spectrum registry"
 TOOL_ORDER="common exr pointio imageio scene render"
 
 objs=$(find "$B/lib" -name '*.o' | sort; find "$B/tools" -mindepth 2 -maxdepth 2 -name '*.o' | sort)
@@ -53,10 +46,8 @@ syms=$(for o in $objs; do
 done) || { echo "layout-check: $NM failed"; exit 2; }
 
 printf '%s\n' "$syms" | awk -v lib_order="$LIB_ORDER" -v tool_order="$TOOL_ORDER" \
-    -v allow="${LAYOUT_CHECK_ALLOW:-}" -v override="$OVERRIDE" '
+    -v allow="${LAYOUT_CHECK_ALLOW:-}" '
 function module(o,   p) {
-    if (o in modof)
-        return "lib:" modof[o]
     split(o, p, "/")                 # lib/MODULE/... or tools/PART/x.o
     return (p[1] == "lib" ? "lib:" : "tools:") p[2]
 }
@@ -85,8 +76,6 @@ BEGIN {
     for (i = 1; i <= m; i++) rank["tools:" to[i]] = 100 + i
     k = split(allow, al, " ")
     for (i = 1; i <= k; i++) skip[al[i]] = 1
-    k = split(override, ov, " ")
-    for (i = 1; i <= k; i++) { split(ov[i], pr, "="); modof[pr[1]] = pr[2] }
 }
 $1 == "D" { if (!($3 in def)) def[$3] = $2; objs[$2] = 1; next }
 $1 == "U" { nu++; uo[nu] = $2; us[nu] = $3; objs[$2] = 1 }

@@ -1,5 +1,5 @@
 /* The generic sampler object: parameter checks, dispatch.  Nothing here refers
- * to the registry (lib/core/registry.c): creating a sampler from its family
+ * to the registry (lib/registry/registry.c): creating a sampler from its family
  * handle links that family only. */
 #include <stdlib.h>
 #include <string.h>
