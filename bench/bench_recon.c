@@ -4,6 +4,7 @@
  * that figures from a shared machine can be read against its speed at the
  * time.  CPU time per operation: median of 5 runs, and their spread. */
 #include <stdio.h>
+#include <stdlib.h>
 
 #include "timing.h"
 
@@ -26,23 +27,34 @@ static double calibration(void)
 }
 
 static const char *const names[] = { "box", "tent", "gaussian", "mitchell", "lanczos", "sinc", "blackman-harris", "cosc" };
-static struct smp_filter cur;
-static struct smp_filter_table tab;
+static smp_filter *cur;
+static smp_filter_table *tab;
+static const struct smp_filter_table_view *tv;   /* tab's, for the inline look-up */
+
+/* The filter of a family's defaults, into cur (the previous one freed). */
+static void use_filter(const char *name)
+{
+    struct smp_filter_params p;
+    smp_filter_free(cur);
+    cur = NULL;
+    if (smp_filter_params_default(&p, name) != SMP_OK || smp_filter_create(&p, &cur) != SMP_OK)
+        abort();
+}
 
 static double eval_exact(void)
 {
-    double s = 0.0, r = cur.radius;
+    double s = 0.0, r = smp_filter_radius(cur);
     for (long i = 0; i < N; i++)
-        s += smp_filter_eval(&cur, r * (double)(i % 1000) / 1000.0);
+        s += smp_filter_eval(cur, r * (double)(i % 1000) / 1000.0);
     sink = s;
     return N;
 }
 
 static double eval_table(void)
 {
-    double s = 0.0, r = cur.radius;
+    double s = 0.0, r = smp_filter_radius(cur);
     for (long i = 0; i < N; i++)
-        s += smp_filter_table_eval(&tab, r * (double)(i % 1000) / 1000.0);
+        s += smp_filter_table_eval(tv, r * (double)(i % 1000) / 1000.0);
     sink = s;
     return N;
 }
@@ -109,24 +121,26 @@ int main(void)
     printf("| operation | ns (CPU, median of 5) | spread |\n|---|---|---|\n");
     printf("| calibration: dependent multiply-add | %s |\n", median_ns(calibration));
     for (size_t k = 0; k < sizeof names / sizeof *names; k++) {
-        smp_filter_init(&cur, names[k]);
+        use_filter(names[k]);
         printf("| %s, exact (long double) | %s |\n", names[k], median_ns(eval_exact));
-        if (smp_filter_table_create(&cur, 1e-6, &tab) == SMP_OK) {
-            printf("| %s, table 1e-6 (%zu cells, error %.2g) | %s |\n", names[k], tab.n, tab.max_error,
+        if (smp_filter_table_create(cur, 1e-6, &tab) == SMP_OK) {
+            tv = smp_filter_table_get_view(tab);
+            printf("| %s, table 1e-6 (%zu cells, error %.2g) | %s |\n", names[k], tv->n, tv->max_error,
                    median_ns(eval_table));
-            smp_filter_table_free(&tab);
+            smp_filter_table_free(tab);
         }
     }
     char err[256];
     scene_create("zoneplate", 1920, 1080, &zp, err, sizeof err);
     printf("| zoneplate value | %s |\n", median_ns(zoneplate));
-    smp_filter_init(&cur, "mitchell");
-    smp_filter_table_create(&cur, 1e-6, &tab);
-    film_init(&fm, 1920, 1080, 1, &cur, &tab);
+    use_filter("mitchell");
+    if (smp_filter_table_create(cur, 1e-6, &tab) != SMP_OK || film_init(&fm, 1920, 1080, 1, cur, tab))
+        abort();
     printf("| splat, mitchell r=2 table (16 pixels) | %s |\n", median_ns(splat));
     fm.robust = 0;
     printf("| splat in a pixel tile, mitchell r=2 table (as recon --sampler) | %s |\n", median_ns(splat_tile));
     film_free(&fm);
-    smp_filter_table_free(&tab);
+    smp_filter_table_free(tab);
+    smp_filter_free(cur);
     return 0;
 }

@@ -67,7 +67,7 @@ static ld blackman_harris_l(double r, double a)
     return (ld)(q0 + d * (q1 + d * (q2 + d * q3)));
 }
 
-static ld window_l(const struct smp_filter *f, double a)
+static ld window_l(const struct smp_filter_params *f, double a)
 {
     double r = f->radius;
     ld h = half_cos_l(r, a);
@@ -109,7 +109,7 @@ static ld mitchell_l(double bd, double cd, double r, double a)
     return (ld)((d0 + v * (-d1 + v * (d2 - p3 * v))) / 6);
 }
 
-static ld reference(const struct smp_filter *f, double a)
+static ld reference(const struct smp_filter_params *f, double a)
 {
     double r = f->radius;
     switch (f->kind) {
@@ -173,15 +173,16 @@ static size_t make_grid(double r, double *g, size_t cap)
 
 /* Largest error in ulp over the grid; odd kernels are compared where the
  * terms do not cancel beyond double (see cosc_is_exempt). */
-static double max_ulp(const struct smp_filter *f, double *worst_at, int (*exempt)(double))
+static double max_ulp(const smp_filter *f, double *worst_at, int (*exempt)(double))
 {
     static double g[40000];
-    size_t n = make_grid(f->radius, g, sizeof g / sizeof *g - 2);
+    const struct smp_filter_params *p = smp_filter_get_params(f);
+    size_t n = make_grid(p->radius, g, sizeof g / sizeof *g - 2);
     double worst = 0.0;
     for (size_t i = 0; i < n; i++) {
         if (exempt && exempt(g[i]))
             continue;
-        ld ref = reference(f, g[i]);
+        ld ref = reference(p, g[i]);
         double v = smp_filter_eval(f, g[i]);
         double e = fabs((double)((ld)v - ref)) / ulp_of(ref);
         if (!(e <= worst)) {
@@ -190,37 +191,38 @@ static double max_ulp(const struct smp_filter *f, double *worst_at, int (*exempt
         }
         /* Symmetry, exactly. */
         double m = smp_filter_eval(f, -g[i]);
-        if (f->kind == SMP_FILTER_COSC ? m != -v : m != v)
-            fail_msg("%s: k(-x) != +-k(x) at %.17g", smp_filter_name(f->kind), g[i]);
+        if (p->kind == SMP_FILTER_COSC ? m != -v : m != v)
+            fail_msg("%s: k(-x) != +-k(x) at %.17g", smp_filter_name(p->kind), g[i]);
     }
     return worst;
 }
 
 static int failures;
 
-static void check_kernel(const char *name, void (*tweak)(struct smp_filter *), int (*exempt)(double))
+static void check_kernel(const char *name, void (*tweak)(struct smp_filter_params *), int (*exempt)(double))
 {
-    struct smp_filter f;
-    assert_int_equal(smp_filter_init(&f, name), SMP_OK);
-    if (tweak) {
-        tweak(&f);
-        assert_int_equal(smp_filter_prepare(&f), SMP_OK);
-    }
-    double at = 0, e = max_ulp(&f, &at, exempt);
-    printf("  %-16s window %-16s max %.2f ulp at %.17g\n", name, smp_window_name(f.window), e, at);
+    struct smp_filter_params p;
+    smp_filter *f;
+    assert_int_equal(smp_filter_params_default(&p, name), SMP_OK);
+    if (tweak)
+        tweak(&p);
+    assert_int_equal(smp_filter_create(&p, &f), SMP_OK);
+    double at = 0, e = max_ulp(f, &at, exempt);
+    smp_filter_free(f);
+    printf("  %-16s window %-16s max %.2f ulp at %.17g\n", name, smp_window_name(p.window), e, at);
     if (!(e <= 4.0)) {
         printf("  ^ over 4 ulp\n");
         failures++;
     }
 }
 
-static void w_hann(struct smp_filter *f) { f->window = SMP_WINDOW_HANN; }
-static void w_blackman(struct smp_filter *f) { f->window = SMP_WINDOW_BLACKMAN; }
-static void w_kaiser(struct smp_filter *f) { f->window = SMP_WINDOW_KAISER; }
-static void w_bh(struct smp_filter *f) { f->window = SMP_WINDOW_BLACKMAN_HARRIS; }
-static void gauss_wide(struct smp_filter *f) { f->radius = 3.0; f->sigma = 0.7; }
-static void mitchell_odd(struct smp_filter *f) { f->radius = 2.5; f->b = 0.2; f->c = 0.6; }
-static void lanczos2(struct smp_filter *f) { f->radius = 2.0; f->tau = 2.0; }
+static void w_hann(struct smp_filter_params *f) { f->window = SMP_WINDOW_HANN; }
+static void w_blackman(struct smp_filter_params *f) { f->window = SMP_WINDOW_BLACKMAN; }
+static void w_kaiser(struct smp_filter_params *f) { f->window = SMP_WINDOW_KAISER; }
+static void w_bh(struct smp_filter_params *f) { f->window = SMP_WINDOW_BLACKMAN_HARRIS; }
+static void gauss_wide(struct smp_filter_params *f) { f->radius = 3.0; f->sigma = 0.7; }
+static void mitchell_odd(struct smp_filter_params *f) { f->radius = 2.5; f->b = 0.2; f->c = 0.6; }
+static void lanczos2(struct smp_filter_params *f) { f->radius = 2.0; f->tau = 2.0; }
 
 /* cosc's zeros besides 0 are the roots of tan(pi x) = pi x (transcendental,
  * no exact reduction): within 1e-3 of them the relative error grows as the
@@ -262,14 +264,17 @@ static void kernels_within_4_ulp(void **state)
 static void cosc_near_its_zeros_is_absolutely_accurate(void **state)
 {
     (void)state;
-    struct smp_filter f;
-    smp_filter_init(&f, "cosc");
-    for (double x = 1.4292; x <= f.radius; x += 1.37e-6) {
+    struct smp_filter_params p;
+    smp_filter *f;
+    assert_int_equal(smp_filter_params_default(&p, "cosc"), SMP_OK);
+    assert_int_equal(smp_filter_create(&p, &f), SMP_OK);
+    for (double x = 1.4292; x <= p.radius; x += 1.37e-6) {
         if (!cosc_is_exempt(x))
             continue;
-        ld ref = reference(&f, x);
-        assert_close(smp_filter_eval(&f, x), (double)ref, 8.0 * DBL_EPSILON);
+        ld ref = reference(&p, x);
+        assert_close(smp_filter_eval(f, x), (double)ref, 8.0 * DBL_EPSILON);
     }
+    smp_filter_free(f);
 }
 
 int main(void)

@@ -15,9 +15,10 @@
 #include "pointio/pointio.h"
 #include "scene/scene.h"
 
-static struct smp_filter filter(const char *spec)
+/* The filter of a spec; freed by the caller. */
+static smp_filter *filter(const char *spec)
 {
-    struct smp_filter f;
+    smp_filter *f = NULL;
     char err[256];
     assert_int_equal(filter_from_spec(spec, &f, err, sizeof err), 0);
     return f;
@@ -29,16 +30,17 @@ static struct smp_filter filter(const char *spec)
 static void gaussian_wide_radius(void **state)
 {
     (void)state;
-    struct smp_filter f = filter("gaussian:radius=92");
-    assert_double_eq(smp_filter_eval(&f, 0.0), 1.0);
-    assert_rel(smp_filter_eval(&f, 1.0), exp(-2.0), 1e-15);
-    assert_rel(smp_filter_eval(&f, -0.75), exp(-1.125), 1e-15);
-    assert_rel(smp_filter_eval2(&f, 0.5, 0.25), exp(-0.5) * exp(-0.125), 1e-15);
-    assert_double_eq(smp_filter_eval(&f, 92.5), 0.0);
+    smp_filter *f = filter("gaussian:radius=92");
+    assert_double_eq(smp_filter_eval(f, 0.0), 1.0);
+    assert_rel(smp_filter_eval(f, 1.0), exp(-2.0), 1e-15);
+    assert_rel(smp_filter_eval(f, -0.75), exp(-1.125), 1e-15);
+    assert_rel(smp_filter_eval2(f, 0.5, 0.25), exp(-0.5) * exp(-0.125), 1e-15);
+    assert_double_eq(smp_filter_eval(f, 92.5), 0.0);
     double out[2];
-    smp_filter_response(&f, 0.5, out);
+    smp_filter_response(f, 0.5, out);
     /* the Gaussian's transform, s sqrt(2 pi) exp(-2 pi^2 s^2 nu^2) */
     assert_rel(out[0], 0.5 * sqrt(2 * M_PI) * exp(-2 * M_PI * M_PI * 0.25 * 0.25), 1e-6);
+    smp_filter_free(f);
 }
 
 /* Either side of the switch (r^2/2s^2 = 11000) the two forms agree. */
@@ -48,9 +50,10 @@ static void gaussian_switch_is_continuous(void **state)
     char spec[64];
     for (int side = -1; side <= 1; side += 2) {
         snprintf(spec, sizeof spec, "gaussian:radius=%.17g", sqrt(0.5 * (11000 + side)));
-        struct smp_filter f = filter(spec);
-        assert_rel(smp_filter_eval(&f, 1.0), exp(-2.0), 1e-15);
-        assert_rel(smp_filter_eval(&f, 10.0), exp(-200.0), 1e-14);
+        smp_filter *f = filter(spec);
+        assert_rel(smp_filter_eval(f, 1.0), exp(-2.0), 1e-15);
+        assert_rel(smp_filter_eval(f, 10.0), exp(-200.0), 1e-14);
+        smp_filter_free(f);
     }
 }
 

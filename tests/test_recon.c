@@ -35,16 +35,17 @@ static double uniform(void)
 /* Brute force: every pixel against every sample, the filter at the offset
  * of the pixel centre, no support bookkeeping; the documented guard: where
  * sum(w) <= sum(|w|)/10, the |w|-weighted mean. */
-static void brute_force(const struct smp_filter *f, int w, int h, int n, const double *xy,
+static void brute_force(const smp_filter *f, int w, int h, int n, const double *xy,
                         const double *v, double *img)
 {
+    int radial = smp_filter_get_params(f)->shape == SMP_FILTER_RADIAL;
     for (int py = 0; py < h; py++)
         for (int px = 0; px < w; px++) {
             long double s = 0, ws = 0, as = 0, aws = 0;
             for (int i = 0; i < n; i++) {
                 double dx = px + 0.5 - xy[2 * i] * w, dy = py + 0.5 - xy[2 * i + 1] * h;
-                double k = f->shape == SMP_FILTER_RADIAL ? smp_filter_eval(f, hypot(dx, dy))
-                                                         : smp_filter_eval(f, dx) * smp_filter_eval(f, dy);
+                double k = radial ? smp_filter_eval(f, hypot(dx, dy))
+                                   : smp_filter_eval(f, dx) * smp_filter_eval(f, dy);
                 s += k * v[i];
                 ws += k;
                 as += fabsl(k) * v[i];
@@ -68,22 +69,24 @@ static void splatting_matches_brute_force(void **state)
     }
     for (int shape = 0; shape < 2; shape++)
         for (size_t k = 0; k < sizeof names / sizeof *names; k++) {
-            struct smp_filter f;
-            smp_filter_init(&f, names[k]);
-            f.shape = shape ? SMP_FILTER_RADIAL : SMP_FILTER_SEPARABLE;
-            smp_filter_prepare(&f);
+            struct smp_filter_params p;
+            smp_filter *f;
+            assert_int_equal(smp_filter_params_default(&p, names[k]), SMP_OK);
+            p.shape = shape ? SMP_FILTER_RADIAL : SMP_FILTER_SEPARABLE;
+            assert_int_equal(smp_filter_create(&p, &f), SMP_OK);
             struct film fm;
             struct image im;
-            assert_int_equal(film_init(&fm, W, H, 1, &f, NULL), 0);
+            assert_int_equal(film_init(&fm, W, H, 1, f, NULL), 0);
             for (int i = 0; i < N; i++)
                 film_splat(&fm, xy[2 * i] * W, xy[2 * i + 1] * H, &v[i]);
             assert_int_equal(image_alloc(&im, W, H, 1), 0);
             assert_true(film_resolve(&fm, &im) <= 2);
-            brute_force(&f, W, H, N, xy, v, ref);
-            for (int p = 0; p < W * H; p++)
-                assert_close(im.px[p], ref[p], 1e-6);
+            brute_force(f, W, H, N, xy, v, ref);
+            for (int q = 0; q < W * H; q++)
+                assert_close(im.px[q], ref[q], 1e-6);
             image_free(&im);
             film_free(&fm);
+            smp_filter_free(f);
         }
 }
 
@@ -94,20 +97,23 @@ static void constant_is_exact(void **state)
     (void)state;
     const char *names[] = { "box", "mitchell", "catmull-rom", "lanczos", "sinc", "gaussian" };
     for (size_t k = 0; k < sizeof names / sizeof *names; k++) {
-        struct smp_filter f;
-        smp_filter_init(&f, names[k]);
+        struct smp_filter_params p;
+        smp_filter *f;
+        assert_int_equal(smp_filter_params_default(&p, names[k]), SMP_OK);
+        assert_int_equal(smp_filter_create(&p, &f), SMP_OK);
         struct film fm;
         struct image im;
-        assert_int_equal(film_init(&fm, 16, 9, 1, &f, NULL), 0);
+        assert_int_equal(film_init(&fm, 16, 9, 1, f, NULL), 0);
         double c = 0.3;
         for (int i = 0; i < 16 * 9 * 30; i++)
             film_splat(&fm, uniform() * 16, uniform() * 9, &c);
         assert_int_equal(image_alloc(&im, 16, 9, 1), 0);
         film_resolve(&fm, &im);
-        for (int p = 0; p < 16 * 9; p++)
-            assert_close(im.px[p], (float)0.3, 1e-7);
+        for (int q = 0; q < 16 * 9; q++)
+            assert_close(im.px[q], (float)0.3, 1e-7);
         image_free(&im);
         film_free(&fm);
+        smp_filter_free(f);
     }
 }
 
@@ -126,18 +132,20 @@ static void pixel_tiles_match_brute_force(void **state)
     enum { W = 8, H = 4, K = 16, N = W * H * K };
     static double xy[2 * N], v[N], ref[W * H];
     for (size_t k = 0; k < sizeof names / sizeof *names; k++) {
-        struct smp_filter f;
-        struct smp_filter_table tab;
+        struct smp_filter_params fp;
+        smp_filter *f;
+        smp_filter_table *tab;
         struct film fm;
         struct image im;
-        smp_filter_init(&f, names[k]);
-        assert_int_equal(smp_filter_table_create(&f, 1e-10, &tab), SMP_OK);
-        assert_int_equal(film_init(&fm, W, H, 1, &f, &tab), 0);
+        assert_int_equal(smp_filter_params_default(&fp, names[k]), SMP_OK);
+        assert_int_equal(smp_filter_create(&fp, &f), SMP_OK);
+        assert_int_equal(smp_filter_table_create(f, 1e-10, &tab), SMP_OK);
+        assert_int_equal(film_init(&fm, W, H, 1, f, tab), 0);
         fm.robust = 0;
         assert_true(film_tiles(&fm));
         for (int p = 0; p < W * H; p++) {
             double x[K], y[K];
-            int edges = smp_filter_eval(&f, f.radius) == 0.0;
+            int edges = smp_filter_eval(f, fp.radius) == 0.0;
             for (int j = 0; j < K; j++) {
                 x[j] = p % W + (edges && j == 0 ? 0.0 : edges && j == 1 ? 0.5 : uniform());
                 y[j] = p / W + (edges && j == 2 ? 0.0 : edges && j == 3 ? 0.5 : uniform());
@@ -147,7 +155,7 @@ static void pixel_tiles_match_brute_force(void **state)
             }
             film_splat_pixel(&fm, p % W, p / W, K, x, y, &v[p * K]);
         }
-        brute_force(&f, W, H, N, xy, v, ref);
+        brute_force(f, W, H, N, xy, v, ref);
         assert_int_equal(image_alloc(&im, W, H, 1), 0);
         film_resolve(&fm, &im);
         for (int p = 0; p < W * H; p++) {
@@ -155,7 +163,8 @@ static void pixel_tiles_match_brute_force(void **state)
         }
         image_free(&im);
         film_free(&fm);
-        smp_filter_table_free(&tab);
+        smp_filter_table_free(tab);
+        smp_filter_free(f);
     }
 }
 

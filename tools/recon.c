@@ -194,8 +194,8 @@ static void print_error(const char *label, double e)
 
 struct run {
     struct options o;
-    struct smp_filter filter;
-    struct smp_filter_table table;
+    smp_filter *filter;
+    smp_filter_table *table;     /* with --table, or NULL */
     struct scene scene;
     struct ps_list points;       /* without --sampler */
     int have_scene, channels;
@@ -203,7 +203,7 @@ struct run {
 
 static void make_film(const struct run *r, struct film *fm)
 {
-    if (film_init(fm, r->o.w, r->o.h, r->channels, &r->filter, r->o.table > 0 ? &r->table : NULL))
+    if (film_init(fm, r->o.w, r->o.h, r->channels, r->filter, r->table))
         cli_data_error("out of memory for a %dx%d image", r->o.w, r->o.h);
 }
 
@@ -230,7 +230,7 @@ static uint64_t render_main(struct run *r, struct image *im, int adaptive, unsig
             cli_data_error("%s", err);
         }
         smp_filter_sampler *fis = NULL;
-        if (r->o.fis && smp_filter_sampler_create(&r->filter, 0, &fis) != SMP_OK)
+        if (r->o.fis && smp_filter_sampler_create(r->filter, 0, &fis) != SMP_OK)
             cli_data_error("out of memory for the filter sampler");
         /* With K >= 4 samples of its own in every pixel, stratified, the
          * sum of weights stays near the filter's integral and the |w| guard
@@ -289,7 +289,7 @@ static void setup(struct run *r)
     if (filter_from_spec(r->o.filter, &r->filter, err, sizeof err))
         cli_usage_error("%s", err);
     if (r->o.table > 0) {
-        int rc = smp_filter_table_create(&r->filter, r->o.table, &r->table);
+        int rc = smp_filter_table_create(r->filter, r->o.table, &r->table);
         if (rc == SMP_ERANGE)   /* smp_filter(3): more than 2^24 entries */
             cli_usage_error("--table %g: too small a tolerance (the table would pass 2^24 entries)",
                             r->o.table);
@@ -376,7 +376,8 @@ int main(int argc, char **argv)
     image_free(&ref);
     if (r.have_scene)
         scene_free(&r.scene);
-    smp_filter_table_free(&r.table);
+    smp_filter_table_free(r.table);
+    smp_filter_free(r.filter);
     ps_list_free(&r.points);
     return 0;
 }

@@ -346,7 +346,7 @@ static void image_spectrum(const struct opts *o, struct spectrum *sp)
 
 /* The response normalised to 1 at DC (the kernel's integral), its real part:
  * the kernels are even, so the imaginary part is rounding. */
-static double filter_h(const struct smp_filter *f, double u, double v, double dc)
+static double filter_h(const smp_filter *f, double u, double v, double dc)
 {
     double r[2];
     smp_filter_response2(f, u, v, r);
@@ -358,13 +358,13 @@ static double filter_h(const struct smp_filter *f, double u, double v, double dc
  * sp->power; the power |H|^2 for the anisotropy in sq. */
 static void filter_spectrum(const struct opts *o, struct spectrum *sp, double **sq)
 {
-    struct smp_filter f;
+    smp_filter *f;
     char err[512];
     if (filter_from_spec(o->filter, &f, err, sizeof err))
         cli_usage_error("--filter: %s", err);
     unsigned res = o->res ? o->res : 257;
     double fmax = o->fmax ? o->fmax : 2.0;
-    double dc = filter_h(&f, 0, 0, 1.0);
+    double dc = filter_h(f, 0, 0, 1.0);
     if (!(fabs(dc) > 0))
         cli_usage_error("--filter: '%s' integrates to 0: no response to normalise", o->filter);
     sp->dim = 2;
@@ -379,14 +379,15 @@ static void filter_spectrum(const struct opts *o, struct spectrum *sp, double **
     if (!sp->power || !*sq || !axis)
         cli_data_error("out of memory");
     for (unsigned a = 0; a < res; a++)
-        axis[a] = filter_h(&f, ((double)a - (double)(res / 2)) * sp->step, 0, dc) + 0.0;
+        axis[a] = filter_h(f, ((double)a - (double)(res / 2)) * sp->step, 0, dc) + 0.0;
     /* radial kernels: H depends on (|u|, |v|) unordered only -- an eighth */
     size_t c = res / 2, nc = c + 1;
-    double *oct = f.shape == SMP_FILTER_SEPARABLE ? NULL : malloc(nc * nc * sizeof *oct);
+    int separable = smp_filter_get_params(f)->shape == SMP_FILTER_SEPARABLE;
+    double *oct = separable ? NULL : malloc(nc * nc * sizeof *oct);
     for (size_t i = 0; oct && i < nc; i++)
         for (size_t j = 0; j <= i; j++)
-            oct[i * nc + j] = filter_h(&f, (double)i * sp->step, (double)j * sp->step, dc) + 0.0;
-    if (f.shape != SMP_FILTER_SEPARABLE && !oct)
+            oct[i * nc + j] = filter_h(f, (double)i * sp->step, (double)j * sp->step, dc) + 0.0;
+    if (!separable && !oct)
         cli_data_error("out of memory");
     for (unsigned b = 0; b < res; b++)
         for (unsigned a = 0; a < res; a++) {
@@ -397,6 +398,7 @@ static void filter_spectrum(const struct opts *o, struct spectrum *sp, double **
         }
     free(oct);
     free(axis);
+    smp_filter_free(f);
 }
 
 /* ---- Outputs ------------------------------------------------------------- */

@@ -7,13 +7,6 @@
  * direct form with the exactly reduced sinpi/cospi. */
 #include "filter/filter_impl.h"
 
-static void cosc_defaults(struct smp_filter *f)
-{
-    f->radius = 3.0;
-    f->window = SMP_WINDOW_NONE;
-    f->alpha = 4.0;
-}
-
 static smpi_ld cosc_series(smpi_ld z)
 {
     /* term_k = (-1)^k 2k z^(2k-1)/(2k+1)!, summed smallest first. */
@@ -45,5 +38,6 @@ static double cosc_eval(const struct smp_filter *f, double a)
 }
 
 const struct smpi_filter_family smpi_filter_cosc = {
-    .name = "cosc", .defaults = cosc_defaults, .eval = cosc_eval, .odd = 1, .negative_lobes = 1,
+    .name = "cosc", .defaults = { .kind = SMP_FILTER_COSC, .radius = 3.0, .window = SMP_WINDOW_NONE, .alpha = 4.0 },
+    .eval = cosc_eval, .odd = 1, .negative_lobes = 1,
 };

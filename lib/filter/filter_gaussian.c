@@ -6,20 +6,14 @@
  * overflows, whatever r / s. */
 #include "filter/filter_impl.h"
 
-static void gaussian_defaults(struct smp_filter *f)
-{
-    f->radius = 1.5;
-    f->sigma = 0.5;
-}
-
 static int gaussian_prepare(struct smp_filter *f)
 {
-    return f->sigma > 0.0 && f->sigma < 1e6 ? SMP_OK : SMP_EINVAL;
+    return smpi_filter_scale_ok(f->p.sigma) ? SMP_OK : SMP_EINVAL;
 }
 
 static double gaussian_eval(const struct smp_filter *f, double a)
 {
-    smpi_ld r = f->radius, s2 = 2.0L * f->sigma * f->sigma;
+    smpi_ld r = f->p.radius, s2 = 2.0L * f->p.sigma * f->p.sigma;
     /* exp(-a^2/2s^2) - exp(-r^2/2s^2) as -exp(-a^2/2s^2) expm1(-(r - a)(r + a)
      * / 2s^2): no cancellation near the radius, and, the larger exponential
      * factored out, neither overflow nor 0 * inf once r^2/2s^2 exceeds the
@@ -31,12 +25,13 @@ static double gaussian_eval(const struct smp_filter *f, double a)
 /* int_{-r}^{r} = s sqrt(2 pi) erf(r / (s sqrt 2)) - 2 r E. */
 static double gaussian_integral(const struct smp_filter *f)
 {
-    smpi_ld s = f->sigma, r = f->radius;
+    smpi_ld s = f->p.sigma, r = f->p.radius;
     return (double)(s * sqrtl(2.0L * SMP_PI_L) * erfl(r / (s * 1.414213562373095048801688724209698L)) -
                     2.0L * r * expl(-r * r / (2.0L * s * s)));
 }
 
 const struct smpi_filter_family smpi_filter_gaussian = {
-    .name = "gaussian", .defaults = gaussian_defaults, .prepare = gaussian_prepare,
+    .name = "gaussian", .defaults = { .kind = SMP_FILTER_GAUSSIAN, .radius = 1.5, .sigma = 0.5 },
+    .prepare = gaussian_prepare,
     .eval = gaussian_eval, .integral = gaussian_integral,
 };

@@ -9,11 +9,21 @@
 
 #define SMP_PI 3.14159265358979323846264338327950288
 
+/* A filter: its parameters, validated, its family and the constants
+ * derived from them (set once, by smp_filter_create(); nothing can change
+ * the parameters afterwards). */
+struct smp_filter {
+    struct smp_filter_params p;
+    const struct smpi_filter_family *fam;
+    double aux[2];        /* mitchell: the outer cubic's root, hi + lo */
+};
+
 struct smpi_filter_family {
     const char *name;
-    /* Fills the defaults (radius and the family's parameters). */
-    void (*defaults)(struct smp_filter *f);
-    /* Validates and sets f->aux; NULL when there is nothing to derive. */
+    /* The family's defaults (kind, radius and its own parameters). */
+    struct smp_filter_params defaults;
+    /* Validates the family's own parameters and sets f->aux; NULL when there
+     * is nothing to check or derive. */
     int (*prepare)(struct smp_filter *f);
     /* The kernel at a = |x|, 0 <= a <= radius (odd kernels: at x > 0). */
     double (*eval)(const struct smp_filter *f, double a);
@@ -31,6 +41,15 @@ struct smpi_filter_family {
 extern const struct smpi_filter_family smpi_filter_box, smpi_filter_tent,
     smpi_filter_gaussian, smpi_filter_mitchell, smpi_filter_lanczos, smpi_filter_sinc,
     smpi_filter_blackman_harris, smpi_filter_cosc;
+
+/* The family of a kind (lib/filter/filter_family.c), NULL out of range. */
+const struct smpi_filter_family *smpi_filter_family_of(enum smp_filter_kind k);
+
+/* A length or scale parameter (radius, sigma, tau): in (0, 1e6), not NaN. */
+static inline int smpi_filter_scale_ok(double v)
+{
+    return v > 0.0 && v < 1e6;
+}
 
 /* The kernels are evaluated in long double and rounded once at the end:
  * on x86-64 (64-bit significand) that leaves each well-conditioned formula
@@ -93,12 +112,19 @@ smpi_ld smpi_bessel_i0(smpi_ld x);
 /* The 4-term Blackman-Harris window at a, 0 <= a <= r. */
 smpi_ld smpi_blackman_harris_window(double r, double a);
 
-/* 2 int_0^r k(x) cos(2 pi nu x) dx by quadrature (lib/filter/filter.c), for the
- * families whose closed form loses accuracy somewhere. */
-double smpi_filter_response_quadrature(const struct smp_filter *f, double nu);
+/* Quadrature over [0, radius] (lib/filter/filter_quadrature.c): panels end
+ * at the family's breakpoints and are at most a quarter of a unit wide. */
+enum smpi_filter_integrand {
+    SMPI_QUAD_K,          /* k(a) */
+    SMPI_QUAD_COS,        /* k(a) cos(2 pi nu a) */
+    SMPI_QUAD_SIN,        /* k(a) sin(2 pi nu a) */
+    SMPI_QUAD_HANKEL      /* 2 pi a k(a) J0(2 pi nu a) */
+};
+double smpi_filter_quad_half(const struct smp_filter *f, double nu,
+                             enum smpi_filter_integrand what);
 
-/* Gauss-Legendre quadrature of g over [a, b] in `panels` equal panels. */
-double smpi_quad_gl(double (*g)(const void *ctx, double x), const void *ctx,
-                   double a, double b, unsigned panels);
+/* 2 int_0^r k(x) cos(2 pi nu x) dx by quadrature, for the families whose
+ * closed form loses accuracy somewhere. */
+double smpi_filter_response_quadrature(const struct smp_filter *f, double nu);
 
 #endif

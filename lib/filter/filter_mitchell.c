@@ -8,22 +8,15 @@
  * subtraction (Sterbenz) and one rounding. */
 #include "filter/filter_impl.h"
 
-static void mitchell_defaults(struct smp_filter *f)
-{
-    f->radius = 2.0;
-    f->b = 1.0 / 3.0;
-    f->c = 1.0 / 3.0;
-}
-
 /* aux: the root of the outer cubic in |x|, r (B + 3C)/(B + 6C), as hi + lo
  * (long double where the platform has more precision than double). */
 static int mitchell_prepare(struct smp_filter *f)
 {
-    if (!isfinite(f->b) || !isfinite(f->c) || fabs(f->b) > 1e3 || fabs(f->c) > 1e3)
+    if (!isfinite(f->p.b) || !isfinite(f->p.c) || fabs(f->p.b) > 1e3 || fabs(f->p.c) > 1e3)
         return SMP_EINVAL;
-    long double bb = f->b, cc = f->c;
+    long double bb = f->p.b, cc = f->p.c;
     long double den = bb + 6.0L * cc;
-    long double root = den != 0.0L ? (long double)f->radius * (bb + 3.0L * cc) / den : 0.0L;
+    long double root = den != 0.0L ? (long double)f->p.radius * (bb + 3.0L * cc) / den : 0.0L;
     f->aux[0] = (double)root;
     f->aux[1] = (double)(root - (long double)f->aux[0]);
     return SMP_OK;
@@ -39,7 +32,7 @@ static smpi_ld mitchell_inner(smpi_ld b, smpi_ld c, smpi_ld t, smpi_ld u)
 
 static double mitchell_eval(const struct smp_filter *f, double a)
 {
-    smpi_ld r = f->radius, half = 0.5L * r, b = f->b, c = f->c;
+    smpi_ld r = f->p.radius, half = 0.5L * r, b = f->p.b, c = f->p.c;
     if (a < half)
         return (double)(mitchell_inner(b, c, a / half, (half - a) / half) / 6);
     smpi_ld s = (r - a) / half, k = b + 6 * c;
@@ -49,7 +42,7 @@ static double mitchell_eval(const struct smp_filter *f, double a)
 }
 
 /* The family integrates to 1 over t in [-2, 2] for every B, C. */
-static double mitchell_integral(const struct smp_filter *f) { return 0.5 * f->radius; }
+static double mitchell_integral(const struct smp_filter *f) { return 0.5 * f->p.radius; }
 
 /* int P(t) cos(b t) dt for a cubic P = p[0] + p[1] t + p[2] t^2 + p[3] t^3,
  * by parts: P sin/b + P' cos/b^2 - P'' sin/b^3 - P''' cos/b^4. */
@@ -66,18 +59,19 @@ static smpi_ld cubic_cos_antiderivative(const smpi_ld p[4], smpi_ld b, smpi_ld t
  * terms (up to 1/b^4) would cancel, and quadrature is used instead. */
 static double mitchell_response(const struct smp_filter *f, double nu)
 {
-    smpi_ld b = SMP_PI_L * nu * f->radius, B = f->b, C = f->c;
+    smpi_ld b = SMP_PI_L * nu * f->p.radius, B = f->p.b, C = f->p.c;
     if (b < 1.0L)
         return smpi_filter_response_quadrature(f, nu);
     const smpi_ld inner[4] = { 6 - 2 * B, 0, -18 + 12 * B + 6 * C, 12 - 9 * B - 6 * C };
     const smpi_ld outer[4] = { 8 * B + 24 * C, -12 * B - 48 * C, 6 * B + 30 * C, -B - 6 * C };
     smpi_ld sum = cubic_cos_antiderivative(inner, b, 1) - cubic_cos_antiderivative(inner, b, 0) +
                  cubic_cos_antiderivative(outer, b, 2) - cubic_cos_antiderivative(outer, b, 1);
-    return (double)(f->radius * sum / 6);
+    return (double)(f->p.radius * sum / 6);
 }
 
 const struct smpi_filter_family smpi_filter_mitchell = {
-    .name = "mitchell", .defaults = mitchell_defaults, .prepare = mitchell_prepare,
+    .name = "mitchell", .defaults = { .kind = SMP_FILTER_MITCHELL, .radius = 2.0, .b = 1.0 / 3.0, .c = 1.0 / 3.0 },
+    .prepare = mitchell_prepare,
     .eval = mitchell_eval, .integral = mitchell_integral, .response = mitchell_response,
     .negative_lobes = 1,
     .breaks = { 0.5, 0.0 },

@@ -1,7 +1,12 @@
 /* Gauss-Legendre quadrature, 16 nodes per panel: exact for polynomials of
  * degree 31, so a smooth kernel on panels a fraction of a lobe wide is
  * integrated to rounding.  Nodes and weights from the roots of P16 (computed
- * to 40 digits with mpmath; Abramowitz & Stegun table 25.4 agrees). */
+ * to 40 digits with mpmath; Abramowitz & Stegun table 25.4 agrees).  Over a
+ * filter's support the panels end at the kernel's breakpoints and are at most
+ * a quarter of a unit (a quarter lobe of sinc) wide.  The kernel is reached
+ * through the filter's own family pointer: this file depends on no other of
+ * the filter's. */
+#define _XOPEN_SOURCE 700   /* j0(), the Bessel function, is XSI */
 #include "filter/filter_impl.h"
 
 static const double gl16[8][2] = {
@@ -15,8 +20,9 @@ static const double gl16[8][2] = {
     { 0.0950125098376374401853, 0.189450610455068496285 },
 };
 
-double smpi_quad_gl(double (*g)(const void *ctx, double x), const void *ctx,
-                   double a, double b, unsigned panels)
+/* Gauss-Legendre quadrature of g over [a, b] in `panels` equal panels. */
+static double quad_gl(double (*g)(const void *ctx, double x), const void *ctx,
+                      double a, double b, unsigned panels)
 {
     double h = (b - a) / panels, sum = 0.0, comp = 0.0;
     for (unsigned p = 0; p < panels; p++) {
@@ -30,4 +36,45 @@ double smpi_quad_gl(double (*g)(const void *ctx, double x), const void *ctx,
         sum = t;
     }
     return sum;
+}
+
+struct quad_ctx {
+    const struct smp_filter *f;
+    double nu;
+    enum smpi_filter_integrand what;
+};
+
+static double quad_integrand(const void *ctx, double a)
+{
+    const struct quad_ctx *q = ctx;
+    double k = q->f->fam->eval(q->f, a);
+    switch (q->what) {
+    case SMPI_QUAD_COS: return k * cos(2.0 * SMP_PI * q->nu * a);
+    case SMPI_QUAD_SIN: return k * sin(2.0 * SMP_PI * q->nu * a);
+    case SMPI_QUAD_HANKEL: return 2.0 * SMP_PI * a * k * j0(2.0 * SMP_PI * q->nu * a);
+    default: return k;
+    }
+}
+
+double smpi_filter_quad_half(const struct smp_filter *f, double nu, enum smpi_filter_integrand what)
+{
+    const struct quad_ctx q = { f, nu, what };
+    double r = f->p.radius, lo = 0.0, sum = 0.0;
+    double step = 0.25 / (1.0 + 2.0 * fabs(nu));
+    double ends[3] = { 0, 0, r };
+    for (int k = 0; k < 2; k++)
+        ends[k] = f->fam->breaks[k] > 0.0 ? f->fam->breaks[k] * r : 0.0;
+    for (int k = 0; k < 3; k++) {
+        if (!(ends[k] > lo))
+            continue;
+        double panels = ceil((ends[k] - lo) / step);
+        sum += quad_gl(quad_integrand, &q, lo, ends[k], panels < 1e6 ? (unsigned)panels : 1000000u);
+        lo = ends[k];
+    }
+    return sum;
+}
+
+double smpi_filter_response_quadrature(const struct smp_filter *f, double nu)
+{
+    return 2.0 * smpi_filter_quad_half(f, fabs(nu), SMPI_QUAD_COS);
 }

@@ -10,7 +10,7 @@
 #include <stdlib.h>
 
 struct smp_filter_sampler {
-    struct smp_filter f;
+    struct smp_filter f; /* a copy: the caller's filter may be freed first */
     unsigned n;          /* cells per axis over [-r, r] */
     double h;            /* cell width */
     double *cdf1;        /* n + 1: the 1-D density's running sums, cdf1[n] = total */
@@ -20,7 +20,7 @@ struct smp_filter_sampler {
 
 /* The density's value on a cell: the largest |k| of five points, so that a
  * cell where k is anywhere non-zero gets a non-zero density. */
-static double cell_value(const struct smp_filter *f, double lo, double h, double y, int radial)
+static double cell_value(const smp_filter *f, double lo, double h, double y, int radial)
 {
     double m = 0.0;
     for (int k = 0; k <= 4; k++) {
@@ -49,9 +49,9 @@ static int build_radial(smp_filter_sampler *s, double *tmp)
     for (unsigned j = 0; j < n; j++) {
         /* Row j: the maximum over five lines of the cell, like columns. */
         for (unsigned i = 0; i < n; i++) {
-            double m = 0.0, xlo = -s->f.radius + i * s->h;
+            double m = 0.0, xlo = -s->f.p.radius + i * s->h;
             for (int k = 0; k <= 4; k++)
-                m = fmax(m, cell_value(&s->f, xlo, s->h, -s->f.radius + (j + 0.25 * k) * s->h, 1));
+                m = fmax(m, cell_value(&s->f, xlo, s->h, -s->f.p.radius + (j + 0.25 * k) * s->h, 1));
             tmp[i] = m;
         }
         running_sums(s->cdf2 + (size_t)j * (n + 1), tmp, n);
@@ -61,11 +61,11 @@ static int build_radial(smp_filter_sampler *s, double *tmp)
     return SMP_OK;
 }
 
-int smp_filter_sampler_create(const struct smp_filter *f, unsigned cells, smp_filter_sampler **out)
+int smp_filter_sampler_create(const smp_filter *f, unsigned cells, smp_filter_sampler **out)
 {
     if (!f || !out || cells > 4096)
         return SMP_EINVAL;
-    double nn = ceil(2.0 * f->radius * (cells ? cells : 32));
+    double nn = ceil(2.0 * f->p.radius * (cells ? cells : 32));
     if (!(nn >= 1.0 && nn <= 8192.0))
         return SMP_ERANGE;
     smp_filter_sampler *s = calloc(1, sizeof *s);
@@ -74,15 +74,15 @@ int smp_filter_sampler_create(const struct smp_filter *f, unsigned cells, smp_fi
     if (rc == SMP_OK) {
         s->f = *f;
         s->n = (unsigned)nn;
-        s->h = 2.0 * f->radius / s->n;
+        s->h = 2.0 * f->p.radius / s->n;
         s->cdf1 = malloc(sizeof(double) * (s->n + 1));
         rc = s->cdf1 ? SMP_OK : SMP_ENOMEM;
     }
     if (rc == SMP_OK) {
         for (unsigned i = 0; i < s->n; i++)
-            tmp[i] = cell_value(f, -f->radius + i * s->h, s->h, 0.0, 0);
+            tmp[i] = cell_value(f, -f->p.radius + i * s->h, s->h, 0.0, 0);
         running_sums(s->cdf1, tmp, s->n);
-        if (f->shape == SMP_FILTER_RADIAL)
+        if (f->p.shape == SMP_FILTER_RADIAL)
             rc = build_radial(s, tmp);
     }
     free(tmp);
@@ -127,21 +127,21 @@ static double invert(const double *cdf, unsigned n, double u, double *frac)
 double smp_filter_sample1(const smp_filter_sampler *s, double u, double *x)
 {
     double fr, p = invert(s->cdf1, s->n, u, &fr);
-    *x = -s->f.radius + fr * s->h;
+    *x = -s->f.p.radius + fr * s->h;
     double pdf = p / s->h;
     return pdf > 0.0 ? smp_filter_eval(&s->f, *x) / pdf : 0.0;
 }
 
 double smp_filter_sample(const smp_filter_sampler *s, double u0, double u1, double *x, double *y)
 {
-    if (s->f.shape == SMP_FILTER_SEPARABLE)
+    if (s->f.p.shape == SMP_FILTER_SEPARABLE)
         return smp_filter_sample1(s, u0, x) * smp_filter_sample1(s, u1, y);
     double fy, fx;
     double py = invert(s->marg, s->n, u1, &fy);
     unsigned row = (unsigned)fy;
     double px = invert(s->cdf2 + (size_t)row * (s->n + 1), s->n, u0, &fx);
-    *x = -s->f.radius + fx * s->h;
-    *y = -s->f.radius + fy * s->h;
+    *x = -s->f.p.radius + fx * s->h;
+    *y = -s->f.p.radius + fy * s->h;
     double pdf = py * px / (s->h * s->h);
     return pdf > 0.0 ? smp_filter_eval2(&s->f, *x, *y) / pdf : 0.0;
 }

@@ -7,9 +7,15 @@
 
 #include <stdlib.h>
 
-static double max_second_derivative(const struct smp_filter *f)
+/* The view and, after it, the n + 2 values, in one allocation. */
+struct smp_filter_table {
+    struct smp_filter_table_view view;
+    double v[];
+};
+
+static double max_second_derivative(const smp_filter *f)
 {
-    double r = f->radius, h = r / 4096.0, m = 0.0;
+    double r = f->p.radius, h = r / 4096.0, m = 0.0;
     for (int i = 1; i < 4096; i++) {
         double x = i * h;
         double d2 = (smp_filter_eval(f, x - h) - 2.0 * smp_filter_eval(f, x) + smp_filter_eval(f, x + h)) / (h * h);
@@ -18,36 +24,41 @@ static double max_second_derivative(const struct smp_filter *f)
     return m;
 }
 
-int smp_filter_table_create(const struct smp_filter *f, double tol, struct smp_filter_table *t)
+int smp_filter_table_create(const smp_filter *f, double tol, smp_filter_table **out)
 {
-    if (!f || !t || !(tol > 0.0) || f->kind == SMP_FILTER_COSC)
-        return f && f->kind == SMP_FILTER_COSC ? SMP_ENOTSUP : SMP_EINVAL;
-    double r = f->radius, k2 = max_second_derivative(f);
+    if (!f || !out || !(tol > 0.0) || f->p.kind == SMP_FILTER_COSC)
+        return f && out && f->p.kind == SMP_FILTER_COSC ? SMP_ENOTSUP : SMP_EINVAL;
+    double r = f->p.radius, k2 = max_second_derivative(f);
     double n = k2 > 0.0 ? ceil(r / sqrt(8.0 * tol / k2)) : 1.0;
     if (!(n >= 1.0 && n <= (double)(1u << 24)))
         return SMP_ERANGE;
-    t->n = (size_t)n;
-    t->radius = r;
-    t->scale = t->n / r;
-    t->limit = (double)t->n;
-    t->v = malloc(sizeof(double) * (t->n + 2));
-    if (!t->v)
+    smp_filter_table *t = malloc(sizeof *t + sizeof(double) * ((size_t)n + 2));
+    if (!t)
         return SMP_ENOMEM;
-    for (size_t i = 0; i <= t->n; i++)
-        t->v[i] = smp_filter_eval(f, i == t->n ? r : i / t->scale);
-    t->v[t->n + 1] = 0.0;
-    t->max_error = 0.0;
-    for (size_t i = 0; i < 16 * t->n; i++) {
-        double x = (i + 0.5) / (16.0 * t->scale);
-        t->max_error = fmax(t->max_error, fabs(smp_filter_table_eval(t, x) - smp_filter_eval(f, x)));
+    struct smp_filter_table_view *tv = &t->view;
+    tv->n = (size_t)n;
+    tv->radius = r;
+    tv->scale = tv->n / r;
+    tv->limit = (double)tv->n;
+    tv->v = t->v;
+    for (size_t i = 0; i <= tv->n; i++)
+        t->v[i] = smp_filter_eval(f, i == tv->n ? r : i / tv->scale);
+    t->v[tv->n + 1] = 0.0;
+    tv->max_error = 0.0;
+    for (size_t i = 0; i < 16 * tv->n; i++) {
+        double x = (i + 0.5) / (16.0 * tv->scale);
+        tv->max_error = fmax(tv->max_error, fabs(smp_filter_table_eval(tv, x) - smp_filter_eval(f, x)));
     }
+    *out = t;
     return SMP_OK;
 }
 
-void smp_filter_table_free(struct smp_filter_table *t)
+void smp_filter_table_free(smp_filter_table *t)
 {
-    if (t) {
-        free(t->v);
-        t->v = NULL;
-    }
+    free(t);
+}
+
+const struct smp_filter_table_view *smp_filter_table_get_view(const smp_filter_table *t)
+{
+    return &t->view;
 }

@@ -37,9 +37,9 @@ smpi_ld smpi_blackman_harris_window(double r, double a)
 
 smpi_ld smpi_window_eval(const struct smp_filter *f, double a)
 {
-    double r = f->radius;
+    double r = f->p.radius;
     smpi_ld s;
-    switch (f->window) {
+    switch (f->p.window) {
     case SMP_WINDOW_HANN:
         s = half_cos(r, a);
         return s * s;
@@ -50,8 +50,8 @@ smpi_ld smpi_window_eval(const struct smp_filter *f, double a)
     case SMP_WINDOW_KAISER:
         /* I0(alpha sqrt(1 - (a/r)^2)) / I0(alpha), with 1 - (a/r)^2 as
          * (r - a)(r + a) / r^2, exact-argument at the radius. */
-        return smpi_bessel_i0(f->alpha * sqrtl(((smpi_ld)r - a) * ((smpi_ld)r + a)) / r) /
-               smpi_bessel_i0(f->alpha);
+        return smpi_bessel_i0(f->p.alpha * sqrtl(((smpi_ld)r - a) * ((smpi_ld)r + a)) / r) /
+               smpi_bessel_i0(f->p.alpha);
     case SMP_WINDOW_BLACKMAN_HARRIS:
         return smpi_blackman_harris_window(r, a);
     default:

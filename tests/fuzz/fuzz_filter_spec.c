@@ -16,7 +16,7 @@ static void check_finite(double v)
         abort();
 }
 
-static void evaluate(const struct smp_filter *f)
+static void evaluate(const smp_filter *f)
 {
     double r = smp_filter_radius(f);
     const double at[] = {0.0, -0.0, 0x1p-1074, 0.25 * r, 0.5 * r, nextafter(r, 0), r,
@@ -47,11 +47,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     char text[1025];
     memcpy(text, data, size);
     text[size] = '\0';
-    struct smp_filter f;
+    smp_filter *f;
     char err[256];
-    if (filter_from_spec(text, &f, err, sizeof err) == 0)
-        evaluate(&f);
-    else if (!memchr(err, '\0', sizeof err) || (strchr(err, '\n') && !strchr(text, '\n')))
+    if (filter_from_spec(text, &f, err, sizeof err) == 0) {
+        evaluate(f);
+        smp_filter_free(f);
+    } else if (!memchr(err, '\0', sizeof err) || (strchr(err, '\n') && !strchr(text, '\n')))
         abort(); /* an error is one line (but for a newline the spec holds) */
     return 0;
 }

@@ -7,7 +7,7 @@
 #include "common/cli.h"
 #include "common/spec.h"
 
-static double *number_key(struct smp_filter *f, const char *key)
+static double *number_key(struct smp_filter_params *f, const char *key)
 {
     if (!strcmp(key, "radius")) return &f->radius;
     if (!strcmp(key, "sigma")) return &f->sigma;
@@ -18,7 +18,7 @@ static double *number_key(struct smp_filter *f, const char *key)
     return NULL;
 }
 
-static int set_key(struct smp_filter *f, const char *key, const char *val, char *err, size_t errlen)
+static int set_key(struct smp_filter_params *f, const char *key, const char *val, char *err, size_t errlen)
 {
     double *d = number_key(f, key);
     if (d) {
@@ -45,12 +45,13 @@ static int set_key(struct smp_filter *f, const char *key, const char *val, char 
     return -1;
 }
 
-int filter_from_spec(const char *text, struct smp_filter *f, char *err, size_t errlen)
+int filter_from_spec(const char *text, smp_filter **out, char *err, size_t errlen)
 {
     struct spec sp;
+    struct smp_filter_params p, *f = &p;
     if (spec_parse(text, &sp, err, errlen))
         return -1;
-    if (smp_filter_init(f, sp.name) != SMP_OK) {
+    if (smp_filter_params_default(f, sp.name) != SMP_OK) {
         snprintf(err, errlen, "unknown filter '%s' (see recon --help)", sp.name);
         return -1;
     }
@@ -62,8 +63,12 @@ int filter_from_spec(const char *text, struct smp_filter *f, char *err, size_t e
         snprintf(err, errlen, "filter %s takes no window", sp.name);
         return -1;
     }
-    if (smp_filter_prepare(f) != SMP_OK) {
-        snprintf(err, errlen, "filter '%s': a parameter is out of range", text);
+    int rc = smp_filter_create(f, out);
+    if (rc != SMP_OK) {
+        if (rc == SMP_ENOMEM)
+            snprintf(err, errlen, "filter '%s': out of memory", text);
+        else
+            snprintf(err, errlen, "filter '%s': a parameter is out of range", text);
         return -1;
     }
     return 0;

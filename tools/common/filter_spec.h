@@ -7,7 +7,8 @@
 
 #include "sampling.h"
 
-/* -1 with one line in err for an unknown name, key or value. */
-int filter_from_spec(const char *spec, struct smp_filter *f, char *err, size_t errlen);
+/* Makes *f (the caller frees it with smp_filter_free()); -1 with one line in
+ * err for an unknown name, key or value, *f then untouched. */
+int filter_from_spec(const char *spec, smp_filter **f, char *err, size_t errlen);
 
 #endif

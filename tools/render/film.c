@@ -5,15 +5,16 @@
 #include <stdlib.h>
 #include <string.h>
 
-int film_init(struct film *fm, int w, int h, int c, const struct smp_filter *f,
-              const struct smp_filter_table *tab)
+int film_init(struct film *fm, int w, int h, int c, const smp_filter *f,
+              const smp_filter_table *tab)
 {
     memset(fm, 0, sizeof *fm);
     fm->w = w;
     fm->h = h;
     fm->c = c;
-    fm->f = *f;
-    fm->tab = f->shape == SMP_FILTER_SEPARABLE ? tab : NULL;
+    fm->f = f;
+    fm->radial = smp_filter_get_params(f)->shape == SMP_FILTER_RADIAL;
+    fm->tab = !fm->radial && tab ? smp_filter_table_get_view(tab) : NULL;
     fm->r = smp_filter_radius(f);
     fm->neg = smp_filter_has_negative_lobes(f);
     fm->robust = 1;
@@ -116,10 +117,10 @@ void film_splat(struct film *fm, double x, double y, const double *v)
     span(y, fm->r, fm->h, &y0, &y1);
     if (x0 > x1 || y0 > y1)
         return;
-    if (fm->f.shape == SMP_FILTER_RADIAL) {
+    if (fm->radial) {
         for (int j = y0; j <= y1; j++)
             for (int i = x0; i <= x1; i++) {
-                double w = smp_filter_eval2(&fm->f, i + 0.5 - x, j + 0.5 - y);
+                double w = smp_filter_eval2(fm->f, i + 0.5 - x, j + 0.5 - y);
                 if (w != 0.0)
                     film_add(fm, i, j, w, v);
             }
@@ -132,9 +133,9 @@ void film_splat(struct film *fm, double x, double y, const double *v)
             fm->wy[j - y0] = smp_filter_table_eval(fm->tab, j + 0.5 - y);
     } else {
         for (int i = x0; i <= x1; i++)
-            fm->wx[i - x0] = smp_filter_eval(&fm->f, i + 0.5 - x);
+            fm->wx[i - x0] = smp_filter_eval(fm->f, i + 0.5 - x);
         for (int j = y0; j <= y1; j++)
-            fm->wy[j - y0] = smp_filter_eval(&fm->f, j + 0.5 - y);
+            fm->wy[j - y0] = smp_filter_eval(fm->f, j + 0.5 - y);
     }
     if (fm->c == 1) {
         /* The common case, kept tight: one value, the four sums of a pixel

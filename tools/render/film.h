@@ -10,8 +10,9 @@
 
 struct film {
     int w, h, c;
-    struct smp_filter f;
-    const struct smp_filter_table *tab;   /* the fast path, or NULL */
+    const smp_filter *f;                  /* borrowed: outlives the film */
+    const struct smp_filter_table_view *tab;   /* the fast path, or NULL */
+    int radial;                           /* the filter's shape is radial */
     double r;
     int neg;                              /* negative lobes */
     int robust;                           /* splats keep the |w| sums (default) */
@@ -24,8 +25,9 @@ struct film {
     double *tvd;                          /* tiles: the table as (v[i], v[i+1] - v[i]) */
 };
 
-int film_init(struct film *fm, int w, int h, int c, const struct smp_filter *f,
-              const struct smp_filter_table *tab);
+/* f and tab (NULL: none) must outlive the film. */
+int film_init(struct film *fm, int w, int h, int c, const smp_filter *f,
+              const smp_filter_table *tab);
 void film_free(struct film *fm);
 /* A sample at (x, y) in pixels (0..w, 0..h) with c values.  With
  * fm->robust cleared (c = 1 only), splats keep no |w| sums and the

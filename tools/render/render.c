@@ -116,11 +116,12 @@ void render_reference(const struct scene *s, unsigned k, uint64_t seed, struct f
 {
     unsigned m = (unsigned)ceil(sqrt((double)k)), dims = s->kind->dims;
     double u[16];
+    const struct smp_filter_params *fp = smp_filter_get_params(fm->f);
+    int unit_box = fp->kind == SMP_FILTER_BOX && fp->radius == 0.5 && fp->shape == SMP_FILTER_SEPARABLE;
     for (int py = 0; py < fm->h; py++)
         for (int px = 0; px < fm->w; px++) {
             uint64_t pix = (uint64_t)py * fm->w + px;
-            if (s->kind->box && fm->f.kind == SMP_FILTER_BOX && fm->f.radius == 0.5 &&
-                fm->f.shape == SMP_FILTER_SEPARABLE) {
+            if (s->kind->box && unit_box) {
                 double v = s->kind->box(s, px, py);
                 film_add(fm, px, py, 1.0, &v);
                 continue;
