@@ -5,6 +5,8 @@
 
 #include <stdint.h>
 
+#include "core/bits.h"
+
 /* The 64-bit finalizer of SplitMix64 (Steele, Lea, Flood 2014): a bijection
  * with full avalanche, used to turn (seed, counter) into independent bits. */
 static inline uint64_t smpi_mix64(uint64_t x)
@@ -21,14 +23,6 @@ static inline uint64_t smpi_mix64(uint64_t x)
 static inline uint64_t smpi_hash3(uint64_t seed, uint64_t a, uint64_t b)
 {
     return smpi_mix64(smpi_mix64(smpi_mix64(seed + 0x9e3779b97f4a7c15u) ^ a) + b);
-}
-
-/* The top 53 bits as a double in [0,1): exact, never 1.0.  Converted through
- * int64_t (the value fits in 53 bits): one instruction on x86-64, where an
- * unsigned 64-bit conversion takes a branch and several. */
-static inline double smpi_unit_from_bits(uint64_t bits)
-{
-    return (double)(int64_t)(bits >> 11) * 0x1p-53;
 }
 
 /* A uniform integer in [0, bound) from 64 random bits, by the multiply-shift

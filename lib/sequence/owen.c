@@ -1,22 +1,19 @@
 /* Base-2 scrambles of binary fractions: bit reversal, exact nested uniform
  * (Owen 1995) scrambling and its hash-based approximation (Laine and Karras
  * 2011, Burley 2020, "Practical Hash-based Owen Scrambling", JCGT 9(4)). */
+#include "core/bits.h"
 #include "core/hash.h"
 #include "sequence/owen.h"
 #include "sampling.h"
 
 uint32_t smp_reverse_bits32(uint32_t v)
 {
-    v = ((v >> 1) & 0x55555555u) | ((v & 0x55555555u) << 1);
-    v = ((v >> 2) & 0x33333333u) | ((v & 0x33333333u) << 2);
-    v = ((v >> 4) & 0x0f0f0f0fu) | ((v & 0x0f0f0f0fu) << 4);
-    v = ((v >> 8) & 0x00ff00ffu) | ((v & 0x00ff00ffu) << 8);
-    return (v >> 16) | (v << 16);
+    return smpi_reverse32(v);
 }
 
 uint64_t smp_reverse_bits64(uint64_t v)
 {
-    return smpi_reverse64_inline(v);
+    return smpi_reverse64(v);
 }
 
 uint64_t smpi_owen_key64(uint64_t seed)
@@ -26,7 +23,7 @@ uint64_t smpi_owen_key64(uint64_t seed)
 
 uint64_t smp_owen_scramble64(uint64_t v, uint64_t seed)
 {
-    return v ^ smpi_owen_flips64(v, smpi_owen_key64(seed), 0);
+    return smpi_owen64(v, smpi_owen_key64(seed));
 }
 
 uint32_t smp_owen_scramble32(uint32_t v, uint32_t seed)
@@ -34,7 +31,7 @@ uint32_t smp_owen_scramble32(uint32_t v, uint32_t seed)
     /* the 32-bit fraction is the top half of a 64-bit one with zero low bits;
      * the zeros' coins come from the last run's hash and are dropped */
     uint64_t w = (uint64_t)v << 32;
-    return (uint32_t)((w ^ smpi_owen_flips64(w, smpi_owen_key64(seed), 0)) >> 32);
+    return (uint32_t)(smpi_owen64(w, smpi_owen_key64(seed)) >> 32);
 }
 
 /* Burley's Laine-Karras-style hash on reversed bits: each step (add, odd
@@ -54,6 +51,5 @@ uint32_t smp_fastowen_scramble32(uint32_t v, uint32_t seed)
 /* The same on 64 bits, with even constants of our own (owen.h). */
 uint64_t smp_fastowen_scramble64(uint64_t v, uint64_t seed)
 {
-    uint64_t x = smpi_fastowen_reversed64(smpi_reverse64_inline(v), seed, smpi_mix64(seed) | 1u);
-    return smpi_reverse64_inline(x);
+    return smpi_fastowen64(v, seed, smpi_mix64(seed) | 1u);
 }

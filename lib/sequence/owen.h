@@ -4,55 +4,8 @@
 
 #include <stdint.h>
 
-/* Position of the most significant set bit of v != 0. */
-static inline unsigned smpi_top_bit64(uint64_t v)
-{
-#if defined(__GNUC__) || defined(__clang__)
-    return 63u - (unsigned)__builtin_clzll(v);
-#else
-    unsigned k = 0;
-    while (v >>= 1)
-        k++;
-    return k;
-#endif
-}
-
-/* Number of trailing zero bits of v != 0. */
-static inline unsigned smpi_low_bit64(uint64_t v)
-{
-#if defined(__GNUC__) || defined(__clang__)
-    return (unsigned)__builtin_ctzll(v);
-#else
-    unsigned k = 0;
-    while (!(v & 1)) {
-        v >>= 1;
-        k++;
-    }
-    return k;
-#endif
-}
-
-/* The top 53 bits as a double in [0,1), exact (through int64_t: below 2^53
- * the signed conversion is one instruction where unsigned is not). */
-static inline double smpi_bits_to_unit_inline(uint64_t bits)
-{
-    return (double)(int64_t)(bits >> 11) * 0x1p-53;
-}
-
-/* Bits mirrored, byte swap first where the compiler has one. */
-static inline uint64_t smpi_reverse64_inline(uint64_t v)
-{
-#if defined(__GNUC__) || defined(__clang__)
-    v = __builtin_bswap64(v);
-#else
-    v = (v >> 32) | (v << 32);
-    v = ((v >> 16) & 0x0000ffff0000ffffu) | ((v & 0x0000ffff0000ffffu) << 16);
-    v = ((v >> 8) & 0x00ff00ff00ff00ffu) | ((v & 0x00ff00ff00ff00ffu) << 8);
-#endif
-    v = ((v >> 4) & 0x0f0f0f0f0f0f0f0fu) | ((v & 0x0f0f0f0f0f0f0f0fu) << 4);
-    v = ((v >> 2) & 0x3333333333333333u) | ((v & 0x3333333333333333u) << 2);
-    return ((v >> 1) & 0x5555555555555555u) | ((v & 0x5555555555555555u) << 1);
-}
+#include "core/bits.h"
+#include "core/hash.h"
 
 /* The 64-bit Laine-Karras-style hash on a bit-reversed value x: each step
  * (xor with an even multiple, add, odd multiply) changes a bit only as a
@@ -70,16 +23,6 @@ static inline uint64_t smpi_fastowen_reversed64(uint64_t x, uint64_t seed, uint6
 /* The seed as the scramble's hashes use it. */
 uint64_t smpi_owen_key64(uint64_t seed);
 
-/* The coins of one run: SplitMix64's finalizer (hash.h's smpi_mix64). */
-static inline uint64_t smpi_owen_coins(uint64_t x)
-{
-    x ^= x >> 30;
-    x *= 0xbf58476d1ce4e5b9u;
-    x ^= x >> 27;
-    x *= 0x94d049bb133111ebu;
-    return x ^ (x >> 31);
-}
-
 /*
  * The flip mask of smp_owen_scramble64 for the bits of v below its top len
  * bits; len is 0 or follows a set bit of v (a run boundary).
@@ -88,24 +31,51 @@ static inline uint64_t smpi_owen_coins(uint64_t x)
  * k-1 bits above it.  A node's prefix is some q ending in a set bit (or
  * empty) followed by z zeros; its coin is bit 63-|q|-z of one hash of q.
  * The pairs (q, z) name every node once, so all coins are independent, and a
- * value costs one hash per run: popcount(v) + 1 hashes.
+ * value costs one hash per run: popcount(v) + 1 hashes, each coin word
+ * smpi_mix64(q ^ key) (SplitMix64's finaliser).
+ *
+ * smpi_owen_run walks the runs: the run after the top len bits of v has
+ * node q and covers the bits of mask; it returns the next run's len (64
+ * after the last).  The Sobol' sampler's cached and block-batched forms
+ * (seq_sobol.c) walk the same runs with it.
  */
+static inline unsigned smpi_owen_run(uint64_t v, unsigned len, uint64_t *q, uint64_t *mask)
+{
+    /* the node q (the top len bits of v), marked by a leading 1 */
+    *q = len ? (v >> (64 - len)) | (UINT64_C(1) << len) : 1;
+    uint64_t open = ~UINT64_C(0) >> len, rest = v & open;
+    if (!rest) {
+        *mask = open;
+        return 64;
+    }
+    /* this run covers the zeros down to and including the next set bit */
+    unsigned b = smpi_top_bit64(rest);
+    *mask = open & ~((UINT64_C(1) << b) - 1);
+    return 64 - b;
+}
+
 static inline uint64_t smpi_owen_flips64(uint64_t v, uint64_t key, unsigned len)
 {
     uint64_t flips = 0;
     while (len < 64) {
-        /* the node q (the top len bits of v), marked by a leading 1 */
-        uint64_t q = len ? (v >> (64 - len)) | (UINT64_C(1) << len) : 1;
-        uint64_t coins = smpi_owen_coins(q ^ key);
-        uint64_t open = ~UINT64_C(0) >> len, rest = v & open;
-        if (!rest)
-            return flips | (coins & open);
-        /* this run covers the zeros down to and including the next set bit */
-        unsigned b = smpi_top_bit64(rest);
-        flips |= coins & open & ~((UINT64_C(1) << b) - 1);
-        len = 64 - b;
+        uint64_t q, mask;
+        len = smpi_owen_run(v, len, &q, &mask);
+        flips |= smpi_mix64(q ^ key) & mask;
     }
     return flips;
+}
+
+/* Owen's scramble of the 64-bit fraction v, key = smpi_owen_key64(seed):
+ * smp_owen_scramble64, with the key hashed once. */
+static inline uint64_t smpi_owen64(uint64_t v, uint64_t key)
+{
+    return v ^ smpi_owen_flips64(v, key, 0);
+}
+
+/* smp_fastowen_scramble64 with its multiplier given: mul = smpi_mix64(seed) | 1. */
+static inline uint64_t smpi_fastowen64(uint64_t v, uint64_t seed, uint64_t mul)
+{
+    return smpi_reverse64(smpi_fastowen_reversed64(smpi_reverse64(v), seed, mul));
 }
 
 #endif

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 
 #include "core/hash.h"
+#include "sequence/chunked_fill.h"
 #include "sequence/radix.h"
 #include "core/sampler_impl.h"
 
@@ -283,8 +284,9 @@ static void fill_radix_dim(const struct halton_state *st, const struct halton_di
 /* Points in chunks, every dimension of a chunk while it is in cache. */
 enum { FILL_CHUNK = 1024 };
 
-static void fill_chunk(const smp_sampler *s, uint64_t start, uint64_t count, double *out)
+static void fill_chunk(const void *ctx, uint64_t start, uint64_t count, double *out)
 {
+    const smp_sampler *s = ctx;
     const struct halton_state *st = s->state;
     for (unsigned j = 0; j < st->dims; j++) {
         const struct halton_dim *hd = &st->d[j];
@@ -300,10 +302,7 @@ static void fill_chunk(const smp_sampler *s, uint64_t start, uint64_t count, dou
 static void halton_fill(const smp_sampler *s, uint64_t start, uint64_t count, double *out)
 {
     const struct halton_state *st = s->state;
-    for (uint64_t done = 0; done < count; done += FILL_CHUNK) {
-        uint64_t n = count - done < FILL_CHUNK ? count - done : FILL_CHUNK;
-        fill_chunk(s, start + done, n, out + done * st->dims);
-    }
+    smpi_fill_in_chunks(s, st->dims, FILL_CHUNK, start, count, out, fill_chunk);
 }
 
 static void halton_fini(smp_sampler *s)

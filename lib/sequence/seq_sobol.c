@@ -14,7 +14,9 @@
 #define SOBOL_AVX2_PATH 1
 #endif
 
+#include "core/bits.h"
 #include "core/hash.h"
+#include "sequence/chunked_fill.h"
 #include "sequence/owen.h"
 #include "core/sampler_impl.h"
 
@@ -63,7 +65,7 @@ static unsigned owen_levels_for(unsigned dims, uint64_t n)
  */
 static inline size_t owen_slot(uint64_t x, unsigned levels)
 {
-    return (size_t)(smpi_reverse64_inline(x) & ((UINT64_C(1) << levels) - 1));
+    return (size_t)(smpi_reverse64(x) & ((UINT64_C(1) << levels) - 1));
 }
 
 /* Entry s is the scrambled value v ^ flips(v) of v = the slot mirrored, so
@@ -79,10 +81,10 @@ static int build_owen_top(struct sobol_dim *sd, unsigned levels)
     top[0] = smpi_owen_flips64(0, sd->key, 0);
     for (size_t s = 1; s < n; s++) {
         unsigned hb = smpi_top_bit64(s), b = 63 - hb, len = hb + 1;
-        uint64_t v = smpi_reverse64_inline(s), below = (UINT64_C(1) << b) - 1;
+        uint64_t v = smpi_reverse64(s), below = (UINT64_C(1) << b) - 1;
         uint64_t q = (v >> (64 - len)) | (UINT64_C(1) << len);
         uint64_t parent = top[s ^ ((size_t)1 << hb)] ^ (v ^ (UINT64_C(1) << b));
-        top[s] = ((parent & ~below) | (smpi_owen_coins(q ^ sd->key) & below)) ^ v;
+        top[s] = ((parent & ~below) | (smpi_mix64(q ^ sd->key) & below)) ^ v;
     }
     return SMP_OK;
 }
@@ -136,7 +138,7 @@ static int sobol_state_new(smp_sampler *s, unsigned count, unsigned (*dim_of)(un
 static inline uint64_t owen_cached(const struct sobol_dim *sd, unsigned levels, uint64_t x)
 {
     if (levels == 0)
-        return x ^ smpi_owen_flips64(x, sd->key, 0);
+        return smpi_owen64(x, sd->key);
     uint64_t flips = sd->owen_top[owen_slot(x, levels)] ^ (x & ~(~UINT64_C(0) >> levels));
     uint64_t rest = x & (~UINT64_C(0) >> levels);
     if (rest) {
@@ -154,7 +156,7 @@ static inline uint64_t scramble_bits(const struct sobol_state *st, const struct 
     case SMP_SCRAMBLE_XOR: return x ^ sd->key;     /* random digital shift */
     case SMP_SCRAMBLE_OWEN: return owen_cached(sd, st->owen_levels, x);
     case SMP_SCRAMBLE_FASTOWEN:
-        return smp_reverse_bits64(smpi_fastowen_reversed64(smp_reverse_bits64(x), sd->key, sd->mul));
+        return smpi_fastowen64(x, sd->key, sd->mul);
     default: return x;
     }
 }
@@ -175,7 +177,7 @@ static double sobol_value(const smp_sampler *s, uint64_t i, unsigned dim)
     if (dim >= st->dims)
         return 0.0;
     const struct sobol_dim *sd = &st->d[dim];
-    return smpi_bits_to_unit_inline(scramble_bits(st, sd, smp_sobol_bits(sd->col, i)));
+    return smpi_unit_from_bits(scramble_bits(st, sd, smp_sobol_bits(sd->col, i)));
 }
 
 /* Consecutive indices: i -> i+1 flips bits 0 .. ctz(i+1), one XOR a point;
@@ -188,7 +190,7 @@ static inline void fill_dim(const struct sobol_state *st, const struct sobol_dim
         uint64_t y = sc == SMP_SCRAMBLE_SHIFT ? x + sd->key
                    : sc == SMP_SCRAMBLE_XOR ? x ^ sd->key
                    : sc == SMP_SCRAMBLE_OWEN ? owen_cached(sd, st->owen_levels, x) : x;
-        *o = smpi_bits_to_unit_inline(y);
+        *o = smpi_unit_from_bits(y);
         if (++i)
             x ^= sd->step[smpi_low_bit64(i)];
     }
@@ -210,7 +212,7 @@ static inline __m128i mirror2(__m128i v)
     return _mm_or_si128(_mm_and_si128(_mm_srli_epi16(v, 1), m1), _mm_slli_epi16(_mm_and_si128(v, m1), 1));
 }
 
-/* smpi_bits_to_unit_inline on two lanes, exact: the top 53 bits split into
+/* smpi_unit_from_bits on two lanes, exact: the top 53 bits split into
  * 21 + 32, each made a double by the 2^52 exponent trick, then summed (the
  * sum has 53 bits: one exact result, the same as the scalar conversion). */
 static inline __m128d units2(__m128i v)
@@ -266,7 +268,7 @@ static void units_from_bits_avx2(const uint64_t *y, uint64_t count, bool mirror,
         _mm_storeh_pd(o + 3 * (size_t)stride, d23);
     }
     for (; n < count; n++, o += stride)
-        *o = smpi_bits_to_unit_inline(mirror ? smpi_reverse64_inline(y[n]) : y[n]);
+        *o = smpi_unit_from_bits(mirror ? smpi_reverse64(y[n]) : y[n]);
 }
 #endif
 
@@ -290,7 +292,7 @@ static void units_from_bits(const uint64_t *y, uint64_t count, bool mirror, doub
     }
 #endif
     for (; n < count; n++, o += stride)
-        *o = smpi_bits_to_unit_inline(mirror ? smpi_reverse64_inline(y[n]) : y[n]);
+        *o = smpi_unit_from_bits(mirror ? smpi_reverse64(y[n]) : y[n]);
 }
 
 /* fastowen hashes the bit-reversed value: keep the reversed value instead;
@@ -326,19 +328,17 @@ static void owen_block(const struct sobol_dim *sd, unsigned levels, uint64_t res
     unsigned shift[64], runs = 0, b = smpi_top_bit64(rest);
     uint64_t tail[64], mask[64], keep = ~((UINT64_C(1) << b) - 1);
     for (unsigned len = 64 - b; len < 64; runs++) {
-        uint64_t open = ~UINT64_C(0) >> len, below = rest & open;
-        unsigned next = below ? smpi_top_bit64(below) : 0;
-        mask[runs] = below ? open & ~((UINT64_C(1) << next) - 1) : open;
         /* the node's prefix: the top L bits, then rest's bits above the run, marked */
-        tail[runs] = ((rest >> (64 - len)) | (UINT64_C(1) << len)) ^ sd->key;
+        uint64_t q;
         shift[runs] = len - levels;
-        len = below ? 64 - next : 64;
+        len = smpi_owen_run(rest, len, &q, &mask[runs]);
+        tail[runs] = q ^ sd->key;
     }
     for (size_t k = 0; k < m; k++) {
         uint64_t t = x[k] >> (64 - levels);
         uint64_t flips = (sd->owen_top[slot[k]] ^ (t << (64 - levels))) & keep;
         for (unsigned r = 0; r < runs; r++)
-            flips |= smpi_owen_coins((t << shift[r]) ^ tail[r]) & mask[r];
+            flips |= smpi_mix64((t << shift[r]) ^ tail[r]) & mask[r];
         x[k] ^= flips;
     }
 }
@@ -357,11 +357,11 @@ static void fill_dim_owen(const struct sobol_state *st, const struct sobol_dim *
     for (uint64_t n = 0; n < count;) {
         uint64_t left = (UINT64_C(1) << levels) - (i & smask);
         uint64_t m = count - n < left ? count - n : left;
-        uint64_t v = smp_sobol_bits(sd->col, i), vr = smpi_reverse64_inline(v), rest = v & low;
+        uint64_t v = smp_sobol_bits(sd->col, i), vr = smpi_reverse64(v), rest = v & low;
         double *out = o + n * st->dims;
         if (!rest) {
             for (uint64_t k = 0; k < m; k++, out += st->dims) {
-                *out = smpi_bits_to_unit_inline(sd->owen_top[vr & smask]);
+                *out = smpi_unit_from_bits(sd->owen_top[vr & smask]);
                 if (++i)
                     vr ^= sd->rstep[smpi_low_bit64(i)];
             }
@@ -382,8 +382,9 @@ static void fill_dim_owen(const struct sobol_state *st, const struct sobol_dim *
     }
 }
 
-static void fill_chunk(const struct sobol_state *st, uint64_t start, uint64_t count, double *out)
+static void fill_chunk(const void *ctx, uint64_t start, uint64_t count, double *out)
 {
+    const struct sobol_state *st = ctx;
     for (unsigned j = 0; j < st->dims; j++) {
         const struct sobol_dim *sd = &st->d[j];
         switch (st->scramble) {
@@ -404,10 +405,7 @@ static void fill_chunk(const struct sobol_state *st, uint64_t start, uint64_t co
 static void sobol_fill(const smp_sampler *s, uint64_t start, uint64_t count, double *out)
 {
     const struct sobol_state *st = s->state;
-    for (uint64_t done = 0; done < count; done += FILL_CHUNK) {
-        uint64_t n = count - done < FILL_CHUNK ? count - done : FILL_CHUNK;
-        fill_chunk(st, start + done, n, out + done * st->dims);
-    }
+    smpi_fill_in_chunks(st, st->dims, FILL_CHUNK, start, count, out, fill_chunk);
 }
 
 static void sobol_fini(smp_sampler *s)
@@ -495,7 +493,7 @@ static inline double zerotwo_at(const struct zerotwo_state *zt, unsigned dim, ui
     const struct sobol_dim *sd = &st->d[dim];
     /* Sobol' dimension 0 is the identity matrix: its bits are j reversed */
     uint64_t x = dim & 1u ? smp_sobol_bits(sd->col, j) : smp_reverse_bits64(j);
-    return smpi_bits_to_unit_inline(scramble_bits(st, sd, x));
+    return smpi_unit_from_bits(scramble_bits(st, sd, x));
 }
 
 static double zerotwo_value(const smp_sampler *s, uint64_t i, unsigned dim)

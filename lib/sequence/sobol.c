@@ -1,6 +1,6 @@
 /* Sobol' generator matrices from the Joe-Kuo direction numbers (Joe and Kuo
  * 2008; Bratley and Fox 1988, algorithm 659) and sampling from them. */
-#include "sequence/owen.h"
+#include "core/bits.h"
 #include "sampling.h"
 #include "sequence/sobol_table.h"
 
@@ -41,7 +41,7 @@ uint64_t smp_sobol_bits(const uint64_t col[SMP_SOBOL_COLUMNS], uint64_t i)
 
 double smp_bits_to_unit(uint64_t bits)
 {
-    return smpi_bits_to_unit_inline(bits);
+    return smpi_unit_from_bits(bits);
 }
 
 double smp_sobol_sample(const uint64_t col[SMP_SOBOL_COLUMNS], uint64_t i)

@@ -17,17 +17,8 @@
 #include <stdlib.h>
 
 #include "core/sampler_impl.h"
+#include "core/bits.h"
 #include "core/hash.h"
-
-/* Van der Corput in base 2: the 32 bits of i mirrored. */
-static uint32_t reverse32(uint32_t v)
-{
-    v = ((v >> 1) & 0x55555555u) | ((v & 0x55555555u) << 1);
-    v = ((v >> 2) & 0x33333333u) | ((v & 0x33333333u) << 2);
-    v = ((v >> 4) & 0x0f0f0f0fu) | ((v & 0x0f0f0f0fu) << 4);
-    v = ((v >> 8) & 0x00ff00ffu) | ((v & 0x00ff00ffu) << 8);
-    return (v >> 16) | (v << 16);
-}
 
 /* Sobol' dimension 2 (primitive polynomial x + 1): the generator matrix is
  * Pascal's triangle mod 2; column k is v_k = v_{k-1} ^ (v_{k-1} >> 1). */
@@ -74,7 +65,7 @@ static double pmj02_value(const smp_sampler *s, uint64_t i, unsigned dim)
     uint32_t idx = (uint32_t)i;
     if (pair > 0)
         idx = block_shuffle(idx, smpi_hash3(s->params.seed, pair, 0x73687566u));
-    return owen_to_double(dim % 2 ? sobol2(idx) : reverse32(idx), key);
+    return owen_to_double(dim % 2 ? sobol2(idx) : smpi_reverse32(idx), key);
 }
 
 const struct smpi_family smpi_family_pmj02 = {

@@ -122,43 +122,21 @@ static void keep_random_subset(double *xy, uint64_t count, uint64_t n, struct sm
     }
 }
 
-static int bridson_run(smp_sampler *s, double r, double **pts)
+/* The whole square filled, then N of its points kept at random. */
+static int bridson_place(struct disk_grid *dg, struct smpi_pcg32 *rng, const struct smp_params *p)
 {
-    const struct smp_params *p = &s->params;
-    struct disk_grid dg;
-    if (smpi_dg_init(&dg, r, p->torus))
-        return SMP_ERANGE;
-    struct smpi_pcg32 rng;
-    smpi_pcg32_seed(&rng, p->seed, 0x62726964u);
-    if (bridson_grow(&dg, &rng, p->max_attempts ? p->max_attempts : 7) ||
-        smpi_dg_fill_maximal(&dg, &rng, UINT64_MAX, 1, 1)) {
-        smpi_dg_free(&dg);
-        return SMP_ENOMEM;
-    }
-    if (dg.count > p->n)
-        keep_random_subset(dg.pts, dg.count, p->n, &rng);
-    s->count = dg.count < p->n ? dg.count : p->n;
-    *pts = dg.pts;
-    dg.pts = NULL;
-    smpi_dg_free(&dg);
-    return s->count == p->n ? SMP_OK : SMP_EFULL;
+    if (bridson_grow(dg, rng, p->max_attempts ? p->max_attempts : 7) ||
+        smpi_dg_fill_maximal(dg, rng, UINT64_MAX, 1, 1))
+        return -1;
+    if (dg->count > p->n)
+        keep_random_subset(dg->pts, dg->count, p->n, rng);
+    return 0;
 }
 
 static int bridson_init(smp_sampler *s)
 {
-    if (s->params.dims != 2 || !(s->params.radius >= 0 && s->params.radius < 0.5))
-        return SMP_EINVAL;
-    int derived = s->params.radius == 0;
-    double r = derived ? radius_for_density(s->params.n, 0.615) : s->params.radius;
-    for (int tries = 0;; tries++) {
-        double *pts = NULL;
-        int rc = bridson_run(s, r, &pts);
-        free(s->state);
-        s->state = pts;
-        if (rc != SMP_EFULL || !derived || tries == 40)
-            return rc;
-        r *= 0.97;
-    }
+    static const struct smpi_disk_set kind = { bridson_place, 0x62726964u, 0.615, 0.97 };
+    return smpi_disk_set_init(s, &kind);
 }
 
 const struct smpi_family smpi_family_bridson = {

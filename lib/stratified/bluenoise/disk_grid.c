@@ -4,6 +4,7 @@
 
 #include "stratified/bluenoise/disk_grid.h"
 #include "stratified/strata.h"
+#include "stratified/bluenoise/whole_set.h"
 
 /* The cell offsets (dx, dy) of the cells that can hold a point within
  * `reach2` (squared) of a point of the centre cell, sorted by that lower
@@ -353,4 +354,41 @@ int smpi_dg_fill_maximal(struct disk_grid *dg, struct smpi_pcg32 *rng, uint64_t 
     free(l.sq);
     free(l.next);
     return rc;
+}
+
+/* One placement at radius r; its xy pairs in *pts. */
+static int disk_set_run(smp_sampler *s, const struct smpi_disk_set *kind, double r, double **pts)
+{
+    const struct smp_params *p = &s->params;
+    struct disk_grid dg;
+    if (smpi_dg_init(&dg, r, p->torus))
+        return SMP_ERANGE;
+    struct smpi_pcg32 rng;
+    smpi_pcg32_seed(&rng, p->seed, kind->stream);
+    if (kind->place(&dg, &rng, p)) {
+        smpi_dg_free(&dg);
+        return SMP_ENOMEM;
+    }
+    s->count = dg.count < p->n ? dg.count : p->n;
+    *pts = dg.pts;
+    dg.pts = NULL;
+    smpi_dg_free(&dg);
+    return s->count == p->n ? SMP_OK : SMP_EFULL;
+}
+
+int smpi_disk_set_init(smp_sampler *s, const struct smpi_disk_set *kind)
+{
+    if (s->params.dims != 2 || !(s->params.radius >= 0 && s->params.radius < 0.5))
+        return SMP_EINVAL;
+    int derived = s->params.radius == 0;
+    double r = derived ? radius_for_density(s->params.n, kind->phi) : s->params.radius;
+    for (int tries = 0;; tries++) {
+        double *pts = NULL;
+        int rc = disk_set_run(s, kind, r, &pts);
+        free(s->state);
+        s->state = pts;
+        if (rc != SMP_EFULL || !derived || tries == 40)
+            return rc;
+        r *= kind->shrink;
+    }
 }

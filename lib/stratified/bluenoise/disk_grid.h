@@ -9,6 +9,7 @@
 #include <stdint.h>
 
 #include "core/hash.h"
+#include "core/sampler_impl.h"
 
 /* A border of DG_PAD cells (>= any reach, r < 1/2) around the grid, so a
  * test needs no bounds checks and no wrapping. */
@@ -49,5 +50,22 @@ void smpi_dg_insert(struct disk_grid *dg, double x, double y);
  * allocation failure. */
 int smpi_dg_fill_maximal(struct disk_grid *dg, struct smpi_pcg32 *rng, uint64_t stop,
                     unsigned attempts, int sweep);
+
+/* A Poisson-disk sampler's set-up: how it places points on a grid of
+ * radius r (0, or -1 on allocation failure; it may place more than p->n,
+ * of which the first p->n are kept), its generator's stream, the density
+ * phi of the radius derived from N (N pi r^2 = phi) and the factor that
+ * shrinks a derived radius when a set comes out short. */
+struct smpi_disk_set {
+    int (*place)(struct disk_grid *dg, struct smpi_pcg32 *rng, const struct smp_params *p);
+    uint64_t stream;
+    double phi, shrink;
+};
+
+/* The init of such a sampler: parameters checked (2-D, 0 <= radius < 1/2),
+ * the points placed as xy pairs in s->state, s->count of them; with radius
+ * 0 the radius is derived from N and shrunk and the set placed again (up to
+ * 40 times) while fewer than N fit.  SMP_OK, or SMP_EFULL when short. */
+int smpi_disk_set_init(smp_sampler *s, const struct smpi_disk_set *kind);
 
 #endif

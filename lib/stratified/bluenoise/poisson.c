@@ -16,41 +16,16 @@
 #include "stratified/bluenoise/disk_grid.h"
 #include "stratified/bluenoise/whole_set.h"
 
-/* Places up to p->n points at radius r; their xy pairs in *pts. */
-static int poisson_run(smp_sampler *s, double r, double **pts)
+/* Darts until N points are placed or no square is left. */
+static int poisson_place(struct disk_grid *dg, struct smpi_pcg32 *rng, const struct smp_params *p)
 {
-    const struct smp_params *p = &s->params;
-    struct disk_grid dg;
-    if (smpi_dg_init(&dg, r, p->torus))
-        return SMP_ERANGE;
-    struct smpi_pcg32 rng;
-    smpi_pcg32_seed(&rng, p->seed, 0x706f6973u);
-    if (smpi_dg_fill_maximal(&dg, &rng, p->n, p->max_attempts ? p->max_attempts : 2, 0)) {
-        smpi_dg_free(&dg);
-        return SMP_ENOMEM;
-    }
-    s->count = dg.count;
-    *pts = dg.pts;
-    dg.pts = NULL;
-    smpi_dg_free(&dg);
-    return s->count == p->n ? SMP_OK : SMP_EFULL;
+    return smpi_dg_fill_maximal(dg, rng, p->n, p->max_attempts ? p->max_attempts : 2, 0);
 }
 
 static int poisson_init(smp_sampler *s)
 {
-    if (s->params.dims != 2 || !(s->params.radius >= 0 && s->params.radius < 0.5))
-        return SMP_EINVAL;
-    int derived = s->params.radius == 0;
-    double r = derived ? radius_for_density(s->params.n, 0.5) : s->params.radius;
-    for (int tries = 0;; tries++) {
-        double *pts = NULL;
-        int rc = poisson_run(s, r, &pts);
-        free(s->state);
-        s->state = pts;
-        if (rc != SMP_EFULL || !derived || tries == 40)
-            return rc;
-        r *= 0.95;
-    }
+    static const struct smpi_disk_set kind = { poisson_place, 0x706f6973u, 0.5, 0.95 };
+    return smpi_disk_set_init(s, &kind);
 }
 
 const struct smpi_family smpi_family_poisson = {
