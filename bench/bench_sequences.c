@@ -4,7 +4,9 @@
  * (bench/timing.h); not a test.
  *
  *   bench_sequences [sampler scramble dims n [value]] ...
- * With no arguments it runs the standard table printed by bench_sequences.sh. */
+ * With no arguments it runs the standard table printed by bench_sequences.sh,
+ * then the pure smp_radical_inverse beside a pbrt-style digit loop.
+ *   bench_sequences radical      that second table alone */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -61,8 +63,75 @@ static void row(const char *name, const char *scramble, unsigned dims, uint64_t 
            ra ? "value" : "fill", ns.runs ? ns.median : -1.0, bench_spread_text(ns, sp, sizeof sp));
 }
 
+/* The peer: pbrt-v4's RadicalInverse (sampling/lowdiscrepancy.h) in
+ * double, written out here: one 64-bit division a digit, the reversed digits
+ * in a uint64 times the product of the 1/b (which rounds once a digit, and
+ * whose uint64 overflows past b^D > 2^64: the peer is timed, not trusted). */
+__attribute__((noinline)) static double pbrt_radical_inverse(unsigned base, uint64_t a)
+{
+    double inv_base = 1.0 / base, inv_base_m = 1;
+    uint64_t reversed = 0;
+    while (a) {
+        uint64_t next = a / base;
+        uint64_t digit = a - next * base;
+        reversed = reversed * base + digit;
+        inv_base_m *= inv_base;
+        a = next;
+    }
+    double v = (double)reversed * inv_base_m;
+    return v < SMP_ONE_MINUS_EPSILON ? v : SMP_ONE_MINUS_EPSILON;
+}
+
+enum { RI_CALLS = 1 << 20 };
+
+/* ns per call over RI_CALLS indices: consecutive from 0 (small) or a
+ * 64-bit LCG's words (large, almost all beyond b^J: the tail path). */
+static struct bench_timing time_ri(double (*f)(unsigned, uint64_t), unsigned base, int large)
+{
+    double t[RUNS];
+    /* read through a volatile: no call is specialised for a constant base */
+    volatile unsigned vbase = base;
+    for (int run = -1; run < RUNS; run++) {
+        uint64_t x = 0x853c49e6748fea9bu;
+        double acc = 0, t0 = bench_wall();
+        for (uint64_t k = 0; k < RI_CALLS; k++) {
+            uint64_t i = k;
+            if (large)
+                i = x = x * 6364136223846793005u + 1442695040888963407u;
+            acc += f(vbase, i);
+        }
+        sink = acc;
+        if (run >= 0)
+            t[run] = (bench_wall() - t0) * 1e9 / RI_CALLS;
+    }
+    return bench_timing_of(t, RUNS);
+}
+
+static void radical_table(void)
+{
+    printf("\n## smp_radical_inverse (pure call) against a pbrt-style loop, ns per call, median of %d\n",
+           RUNS);
+    printf("%-5s %-22s %9s %7s %9s %7s %7s\n", "base", "indices", "lib ns", "spread", "pbrt ns",
+           "spread", "ratio");
+    static const unsigned bases[] = { 2, 3, 1021 };
+    for (int large = 0; large < 2; large++)
+        for (int k = 0; k < 3; k++) {
+            struct bench_timing a = time_ri(smp_radical_inverse, bases[k], large);
+            struct bench_timing b = time_ri(pbrt_radical_inverse, bases[k], large);
+            char sa[16], sb[16];
+            printf("%-5u %-22s %9.2f %7s %9.2f %7s %6.1fx\n", bases[k],
+                   large ? "64-bit LCG words" : "0 .. 2^20-1", a.median,
+                   bench_spread_text(a, sa, sizeof sa), b.median, bench_spread_text(b, sb, sizeof sb),
+                   b.median / a.median);
+        }
+}
+
 int main(int argc, char **argv)
 {
+    if (argc == 2 && strcmp(argv[1], "radical") == 0) {
+        radical_table();
+        return 0;
+    }
     printf("%-12s %-9s %5s %9s %-6s %9s %7s\n", "sampler", "scramble", "dims", "n", "path", "ns/coord", "spread");
     if (argc > 1) {
         for (int a = 1; a + 3 < argc; a += 4) {
@@ -96,5 +165,6 @@ int main(int argc, char **argv)
     row("halton", "owen", 2, 1 << 12, 0);
     row("halton-zaremba", "none", 2, 1 << 16, 0);
     row("hammersley", "xor", 2, 1 << 16, 0);
+    radical_table();
     return 0;
 }

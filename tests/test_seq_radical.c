@@ -3,6 +3,7 @@
  * long-double sums, hand tables). */
 #include "check.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -143,6 +144,152 @@ static void exact_rounding(void **state)
         assert_double_eq(smp_sampler_value(h, cases[t].i, j), cases[t].v);
     }
     smp_sampler_free(h);
+}
+
+/* An exact rational reference: Phi_b(i) = rev / b^n for the n digits of i,
+ * numerator and denominator as 128-bit integers in two words (below 2^81:
+ * b^n <= b * 2^64), the quotient's bits by long division and rounded to
+ * nearest, ties to even, then held below 1 as the library does. */
+struct u128 { uint64_t hi, lo; };
+
+static struct u128 u128_mul_add(struct u128 a, uint64_t m /* < 2^32 */, uint64_t add)
+{
+    uint64_t l0 = (a.lo & 0xffffffffu) * m + (add & 0xffffffffu);
+    uint64_t l1 = (a.lo >> 32) * m + (l0 >> 32) + (add >> 32);
+    struct u128 r = { a.hi * m + (l1 >> 32), (l1 << 32) | (l0 & 0xffffffffu) };
+    return r;
+}
+
+static int u128_ge(struct u128 a, struct u128 b)
+{
+    return a.hi != b.hi ? a.hi > b.hi : a.lo >= b.lo;
+}
+
+static struct u128 u128_sub(struct u128 a, struct u128 b)
+{
+    struct u128 r = { a.hi - b.hi - (a.lo < b.lo), a.lo - b.lo };
+    return r;
+}
+
+static struct u128 u128_twice(struct u128 a)
+{
+    struct u128 r = { (a.hi << 1) | (a.lo >> 63), a.lo << 1 };
+    return r;
+}
+
+static double exact_radical_inverse(unsigned b, uint64_t i)
+{
+    struct u128 num = { 0, 0 }, den = { 0, 1 };
+    for (; i; i /= b) {
+        num = u128_mul_add(num, b, i % b);
+        den = u128_mul_add(den, b, 0);
+    }
+    if (!num.hi && !num.lo)
+        return 0.0;
+    /* bits of num / den < 1: bit k has weight 2^-k */
+    uint64_t mant = 0;
+    int k = 0, first = 0, got = 0;
+    while (got < 53) {
+        num = u128_twice(num);
+        k++;
+        unsigned bit = u128_ge(num, den);
+        if (bit)
+            num = u128_sub(num, den);
+        if (bit && !first)
+            first = k;
+        if (first) {
+            mant = mant << 1 | bit;
+            got++;
+        }
+    }
+    num = u128_twice(num);
+    unsigned round = u128_ge(num, den);
+    if (round)
+        num = u128_sub(num, den);
+    int sticky = num.hi || num.lo;
+    if (round && (sticky || (mant & 1)))
+        mant++;   /* 2^53 at most: still exact as a double */
+    double v = ldexp((double)mant, -(first + 52));
+    return v < SMP_ONE_MINUS_EPSILON ? v : SMP_ONE_MINUS_EPSILON;
+}
+
+/* The pure function's every bit against the exact reference: every base to
+ * 1024 and the largest bases (the largest prime below 2^16 among them, and
+ * the powers of two and bases where b^J * b passes 2^64), at indices near
+ * 0, 2^31 (where its digit loop changes), b^k for every k (b^J - 1, b^J and
+ * b^J + 1 among them: where the tail starts), 2^53 and 2^64, and at random
+ * (about 400 indices a base, 420 000 in all).  Every bit is exact except
+ * where the first J digits of i are zero (below). */
+static void exact_reference_everywhere(void **state)
+{
+    (void)state;
+    unsigned bases[1100], nb = 0;
+    for (unsigned b = 2; b <= 1024; b++)
+        bases[nb++] = b;
+    static const unsigned more[] = { 1031, 2039, 2048, 4093, 4096, 7132, 7919, 8161, 8192, 8884,
+                                     16381, 32749, 32768, 46337, 46349, 65519, 65521, 65535 };
+    for (size_t t = 0; t < sizeof more / sizeof more[0]; t++)
+        bases[nb++] = more[t];
+    bases[nb++] = smp_prime(smp_prime_count() - 1);
+    uint64_t x = 0x2545f4914f6cdd1du;
+    unsigned tail_only = 0, misrounded = 0, max_ulps = 0;
+    for (unsigned t = 0; t < nb; t++) {
+        unsigned b = bases[t];
+        uint64_t idx[400];
+        unsigned n = 0;
+        static const uint64_t fixed[] = {
+            0, 1, 2, 3, (UINT64_C(1) << 31) - 1, UINT64_C(1) << 31, (UINT64_C(1) << 31) + 1,
+            (UINT64_C(1) << 53) - 1, UINT64_C(1) << 53, (UINT64_C(1) << 53) + 1,
+            UINT64_MAX - 2, UINT64_MAX - 1, UINT64_MAX,
+        };
+        for (size_t j = 0; j < sizeof fixed / sizeof fixed[0]; j++)
+            idx[n++] = fixed[j];
+        for (uint64_t p = b; ; p *= b) {
+            idx[n++] = p - 1;
+            idx[n++] = p;
+            idx[n++] = p + 1;
+            if (p > UINT64_MAX / b)
+                break;
+        }
+        while (n < 400) {
+            x ^= x >> 12;
+            x ^= x << 25;
+            x ^= x >> 27;
+            uint64_t w = x * 0x2545f4914f6cdd1du;
+            idx[n] = w >> (n % 64);
+            n++;
+        }
+        /* b^J, the largest power of b <= 2^53 */
+        uint64_t bj = 1;
+        while (bj <= (UINT64_C(1) << 53) / b)
+            bj *= b;
+        for (unsigned j = 0; j < n; j++) {
+            double want = exact_radical_inverse(b, idx[j]), got = smp_radical_inverse(b, idx[j]);
+            if (idx[j] && idx[j] % bj == 0) {
+                /* the first J digits zero (the head sum 0), the value below
+                 * b^-J: the tail's products round twice (radix.h); measured
+                 * within two ulps of the exact value, never more */
+                unsigned ulps = 0;
+                for (double w = want; w != got && ulps < 9; ulps++)
+                    w = nextafter(w, got);
+                if (ulps > max_ulps)
+                    max_ulps = ulps;
+                tail_only++;
+                misrounded += got != want;
+                continue;
+            }
+            if (got != want)
+                print_error("base %u index %llu: %a, exact %a\n", b, (unsigned long long)idx[j],
+                            got, want);
+            assert_double_eq(got, want);
+        }
+    }
+    /* the tail-only values are misrounded a third of the time: the reason
+     * they are not held to exactness (their bits are kept as they were) */
+    print_message("tail-only values: %u, misrounded %u, at most %u ulps off\n", tail_only,
+                  misrounded, max_ulps);
+    assert_true(tail_only > 0 && misrounded < tail_only);
+    assert_true(max_ulps <= 2);
 }
 
 static int is_prime(unsigned n)
@@ -422,6 +569,7 @@ int main(void)
         cmocka_unit_test(small_indices_round_once),
         cmocka_unit_test(large_indices_in_range),
         cmocka_unit_test(exact_rounding),
+        cmocka_unit_test(exact_reference_everywhere),
         cmocka_unit_test(primes_are_the_first_primes),
         cmocka_unit_test(digit_permutations),
         cmocka_unit_test(folded_radical_inverse),

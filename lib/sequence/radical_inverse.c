@@ -3,6 +3,7 @@
  * sums the same D digit positions with the head/tail split of radix.h, so the
  * rounding is the same for all and the Halton odometer reproduces it bit for
  * bit. */
+#include "core/bits.h"
 #include "core/hash.h"
 #include "sequence/radix.h"
 
@@ -25,15 +26,15 @@ void smpi_radix_init(struct smpi_radix *r, unsigned base)
     r->digits = smp_radical_inverse_digits(base);
     uint64_t bj = 1;
     r->head = 0;
-    while (bj * base <= (UINT64_C(1) << 53)) {
+    /* bj <= 2^53 / b, not bj * b <= 2^53: the product can pass 2^64 and
+     * wrap (base 8192 looped for ever, 7132 and 8884 got a wrong J) */
+    while (bj <= (UINT64_C(1) << 53) / base) {
         bj *= base;
         r->head++;
     }
     r->head_scale = (double)bj;
     r->inv_head_scale = 1.0 / r->head_scale;
-    double c = 134217729.0 * r->head_scale;
-    r->hs_hi = c - (c - r->head_scale);
-    r->hs_lo = r->head_scale - r->hs_hi;
+    smpi_veltkamp_split(r->head_scale, &r->hs_hi, &r->hs_lo);
     uint64_t w = 1;
     for (unsigned k = r->digits; k > r->head; k--) {
         r->weight[k - 1] = w;
@@ -131,20 +132,76 @@ double smpi_radix_owen(const struct smpi_radix *r, uint64_t i, uint64_t seed)
     return radix_sum(r, d);
 }
 
+/*
+ * The pure function without a prepared radix: the same head and tail sums as
+ * smpi_radix_plain (the digits reversed by Horner's rule, as in pbrt's
+ * RadicalInverse, but as integers) and the same constants b^J, 1/b^J, its
+ * split and 1/b^(D-J), so the same value bit for bit, at the cost of the
+ * digits alone.  Below b^J (every index below 2^53 / b at least) the tail is
+ * zero and the value is rev / b^n for the n digits of i: the same quotient
+ * as head / b^J = rev b^(J-n) / b^J, two exact doubles divided once.
+ *
+ * Digits of a < 2^31 by reciprocal multiplication (Granlund and Montgomery
+ * 1994): q = (a M) >> s, s = 31 + ceil(log2 b), M = floor(2^s / b) + 1,
+ * exact there; above 2^31 by 64-bit division.
+ */
+struct ri_digits {
+    uint64_t base, recip;
+    unsigned shift;
+};
+
+static inline uint64_t ri_next_digit(const struct ri_digits *dv, uint64_t *a)
+{
+    uint64_t q = *a < (UINT64_C(1) << 31) ? (*a * dv->recip) >> dv->shift : *a / dv->base;
+    uint64_t d = *a - q * dv->base;
+    *a = q;
+    return d;
+}
+
 double smp_radical_inverse(unsigned base, uint64_t i)
 {
     if (base == 2) {
         /* what smpi_radix_value computes for base 2 (b^J = 2^53: products
          * by powers of two are exact and the remainder is 0) */
-        uint64_t rev = smp_reverse_bits64(i);
+        uint64_t rev = smpi_reverse64(i);
         double v = (double)(int64_t)(rev >> 11) * 0x1p-53 + (double)(int64_t)(rev & 0x7ff) * 0x1p-64;
         return v < SMP_ONE_MINUS_EPSILON ? v : SMP_ONE_MINUS_EPSILON;
     }
     if (base < 2 || base > MAX_BASE)
         return 0.0;
-    struct smpi_radix r;
-    smpi_radix_init(&r, base);
-    return smpi_radix_plain(&r, i);
+    struct ri_digits dv = { base, 0, 31 + smpi_top_bit64(2 * (uint64_t)base - 1) };
+    dv.recip = (UINT64_C(1) << dv.shift) / base + 1;
+    uint64_t rev = 0, pw = 1;
+    if (i < (UINT64_C(1) << 31)) {
+        /* at most ceil(31 / log2 b) digits: b^n < b 2^31 < 2^53, no tail */
+        for (uint64_t a = i; a;) {
+            uint64_t q = (a * dv.recip) >> dv.shift;
+            rev = rev * base + (a - q * base);
+            pw *= base;
+            a = q;
+        }
+        double v = (double)(int64_t)rev / (double)(int64_t)pw;
+        return v < SMP_ONE_MINUS_EPSILON ? v : SMP_ONE_MINUS_EPSILON;
+    }
+    /* pw = b^n <= 2^53 after n digits; one more digit fits while pw <= limit */
+    const uint64_t limit = (UINT64_C(1) << 53) / base;
+    while (i && pw <= limit) {
+        rev = rev * base + ri_next_digit(&dv, &i);
+        pw *= base;
+    }
+    double hs = (double)(int64_t)pw;
+    if (!i) {
+        double v = (double)(int64_t)rev / hs;
+        return v < SMP_ONE_MINUS_EPSILON ? v : SMP_ONE_MINUS_EPSILON;
+    }
+    /* i >= b^J: pw = b^J, rev is the head; the tail's D - J positions are
+     * the digits of UINT64_MAX / b^J (D is the digit count of UINT64_MAX) */
+    uint64_t tail = 0, ts = 1;
+    for (uint64_t m = UINT64_MAX / pw; m; m /= base, ts *= base)
+        tail = tail * base + ri_next_digit(&dv, &i);
+    double hs_hi, hs_lo;
+    smpi_veltkamp_split(hs, &hs_hi, &hs_lo);
+    return smpi_radix_value_scaled(rev, tail, hs, 1.0 / hs, hs_hi, hs_lo, 1.0 / (double)ts);
 }
 
 double smp_scrambled_radical_inverse(unsigned base, uint64_t i, const uint16_t *perm)

@@ -9,7 +9,12 @@
  * index below b^J, i.e. below 2^53 in base 2); otherwise an approximate
  * quotient plus (remainder + tail / b^(D-J)) / b^J, the remainder found
  * (almost always exactly) by a two-product: one final rounding, within half
- * an ulp and a tiny fraction more of the exact D-digit sum. */
+ * an ulp and a tiny fraction more of the exact D-digit sum.  Except where the
+ * head is zero (i a nonzero multiple of b^J, values below b^-J, e.g. i = b^k
+ * for k >= J): the value is then tail * (1/b^(D-J)) * (1/b^J), rounded
+ * twice with rounded reciprocals, within two ulps and misrounded a third of
+ * the time (tests/test_seq_radical.c, exact_reference_everywhere).  Kept so:
+ * its bits are the library's output. */
 #ifndef SMP_RADIX_H
 #define SMP_RADIX_H
 
@@ -37,6 +42,14 @@ struct smpi_radix {
 /* base in 2 .. 65535. */
 void smpi_radix_init(struct smpi_radix *r, unsigned base);
 
+/* Veltkamp's split of a into hi + lo, each of at most 26 significant bits. */
+static inline void smpi_veltkamp_split(double a, double *hi, double *lo)
+{
+    double c = 134217729.0 * a;
+    *hi = c - (c - a);
+    *lo = a - *hi;
+}
+
 /* head - q b^J for q close to head / b^J: Dekker's two-product (Veltkamp
  * splits; b^J's split once in hs_hi, hs_lo) gives q b^J = p + err exactly
  * with no fma, and head - p is exact (Sterbenz), so only the last
@@ -45,7 +58,8 @@ void smpi_radix_init(struct smpi_radix *r, unsigned base);
 static inline double smpi_radix_remainder(double head, double q, double hs, double hs_hi,
                                          double hs_lo)
 {
-    double c = 134217729.0 * q, q_hi = c - (c - q), q_lo = q - q_hi;
+    double q_hi, q_lo;
+    smpi_veltkamp_split(q, &q_hi, &q_lo);
     double p = q * hs;
     double err = ((q_hi * hs_hi - p) + q_hi * hs_lo + q_lo * hs_hi) + q_lo * hs_lo;
     return (head - p) - err;
@@ -54,19 +68,29 @@ static inline double smpi_radix_remainder(double head, double q, double hs, doub
 /* The value from the two sums (see above); scalars so loops keep them in
  * registers.  With a tail, q = head / b^J by the reciprocal, corrected by
  * (remainder + tail / b^(D-J)) / b^J: the correction's own rounding is far
- * below q's ulp. */
-static inline double smpi_radix_value_of(const struct smpi_radix *r, uint64_t head, uint64_t tail)
+ * below q's ulp.  hs = b^J, inv_hs = 1 / hs, (hs_hi, hs_lo) its split and
+ * inv_ts = 1 / b^(D-J), as smpi_radix_init makes them: the pure
+ * smp_radical_inverse makes the same constants for its base. */
+static inline double smpi_radix_value_scaled(uint64_t head, uint64_t tail, double hs,
+                                             double inv_hs, double hs_hi, double hs_lo,
+                                             double inv_ts)
 {
     double h = (double)(int64_t)head;   /* exact: head < 2^53 */
     double q;
     if (!tail) {
-        q = h / r->head_scale;
+        q = h / hs;
     } else {
-        q = h * r->inv_head_scale;
-        double rem = smpi_radix_remainder(h, q, r->head_scale, r->hs_hi, r->hs_lo);
-        q += (rem + (double)(int64_t)tail * r->inv_tail_scale) * r->inv_head_scale;
+        q = h * inv_hs;
+        double rem = smpi_radix_remainder(h, q, hs, hs_hi, hs_lo);
+        q += (rem + (double)(int64_t)tail * inv_ts) * inv_hs;
     }
     return q < SMP_ONE_MINUS_EPSILON ? q : SMP_ONE_MINUS_EPSILON;
+}
+
+static inline double smpi_radix_value_of(const struct smpi_radix *r, uint64_t head, uint64_t tail)
+{
+    return smpi_radix_value_scaled(head, tail, r->head_scale, r->inv_head_scale, r->hs_hi,
+                                   r->hs_lo, r->inv_tail_scale);
 }
 
 static inline double smpi_radix_value(const struct smpi_radix *r, uint64_t head, uint64_t tail)
