@@ -19,6 +19,16 @@ struct smp_sampler;
  * shuffle of jitter, nrooks and cmj.  O(1) expected, no storage; 0 if n <= 1. */
 uint64_t smp_permute(uint64_t i, uint64_t n, uint64_t seed);
 
+/* Correlated multi-jittered sampling as a pure function (Kensler 2013,
+ * "Correlated Multi-Jittered Sampling", Pixar TM 13-01: cmj(s, m, n, p)):
+ * coordinate dim of sample i (taken mod m n) of the m x n pattern keyed by
+ * seed.  Each of the m x n cells holds one point of a pair of dimensions,
+ * and each axis's m n fine strata one each (N-rooks); dimensions 2k, 2k+1
+ * are pair k, its own pattern.  The cmj sampler's values for N = m n
+ * (m x n its most balanced factorisation, m >= n), seed and jitter 1.
+ * Values in [0,1); 0.0 when m or n is 0 or m n > 2^52. */
+double smp_cmj(uint64_t i, uint32_t m, uint32_t n, uint64_t seed, unsigned dim);
+
 /* Point k of tile (tx, ty) of a tiled 2-D whole set (bestcandidate, or
  * poisson/bridson made with --torus): ((tx + x_k) tile, (ty + y_k) tile).
  * SMP_EINVAL for a bad sampler or tile <= 0, SMP_ERANGE for k >= count. */

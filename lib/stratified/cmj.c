@@ -10,7 +10,8 @@
  * Kensler uses his hashed permutation); each pair of dimensions uses its own
  * seed, so pairs are randomly associated.  Random access, O(1); the row
  * and column permutations are tabulated at creation (O(m + n) memory per
- * pair of dimensions, up to 2^22 entries; larger ones are computed). */
+ * pair of dimensions, up to 2^22 entries; larger ones are computed).
+ * smp_cmj (below) is the same pattern as a pure function, no tables. */
 #include <stdlib.h>
 
 #include "core/sampler_impl.h"
@@ -153,6 +154,25 @@ static CMJ_INLINE void cmj_order(const struct cmj_state *c, const struct cmj_pai
     *row = b;
 }
 
+/* The point of cell (col, row) of an m x n pattern of N = m n points:
+ * x in column col, sub-column sub_x; y in row row, sub-row sub_y; jittered
+ * by one hash of the cell, 32 bits of jitter per axis (2^-32 of a stratum
+ * is plenty), of amplitude amp.  Shared by the sampler and smp_cmj. */
+static CMJ_INLINE void cmj_cell_point(uint64_t key, uint64_t m, uint64_t n, double inv_total,
+                                      double amp, uint64_t col, uint64_t row, uint64_t sub_x,
+                                      uint64_t sub_y, double xy[2])
+{
+    uint64_t h = smpi_mix64(key ^ ((row * m + col) * 0x9e3779b97f4a7c15u));
+    double jx = 0.5 + amp * ((double)(uint32_t)(h >> 32) * 0x1p-32 - 0.5);
+    double jy = 0.5 + amp * ((double)(uint32_t)h * 0x1p-32 - 0.5);
+    /* times 1/N: the jitter stays 2^-32 of a stratum from its edge, far
+     * beyond the rounding, so the strata are kept; below 1 as ever */
+    double x = ((double)(int64_t)(col * n + sub_x) + jx) * inv_total;
+    double y = ((double)(int64_t)(row * m + sub_y) + jy) * inv_total;
+    xy[0] = x < SMP_ONE_MINUS_EPSILON ? x : SMP_ONE_MINUS_EPSILON;
+    xy[1] = y < SMP_ONE_MINUS_EPSILON ? y : SMP_ONE_MINUS_EPSILON;
+}
+
 /* Kensler's pattern for the sample in cell (col, row) of pair p: x in
  * column col, sub-column rows(row); y in row row, sub-row cols(col). */
 static CMJ_INLINE void cmj_point(const smp_sampler *s, const struct cmj_state *c, unsigned p,
@@ -161,20 +181,10 @@ static CMJ_INLINE void cmj_point(const smp_sampler *s, const struct cmj_state *c
     const struct cmj_pair *pr = &c->pair[p];
     uint64_t col, row;
     cmj_order(c, pr, i, a, b, &col, &row);
-    uint64_t smp = row * c->m + col;
-    /* one hash, 32 bits of jitter per axis: 2^-32 of a stratum is plenty */
-    uint64_t h = smpi_mix64(pr->key ^ (smp * 0x9e3779b97f4a7c15u));
-    double amp = s->params.jitter;
-    double jx = 0.5 + amp * ((double)(uint32_t)(h >> 32) * 0x1p-32 - 0.5);
-    double jy = 0.5 + amp * ((double)(uint32_t)h * 0x1p-32 - 0.5);
     uint64_t sub_x = pr->row_table ? pr->row_table[row] : smpi_perm_apply(&pr->rows, row);
     uint64_t sub_y = pr->col_table ? pr->col_table[col] : smpi_perm_apply(&pr->cols, col);
-    /* times 1/N: the jitter stays 2^-32 of a stratum from its edge, far
-     * beyond the rounding, so the strata are kept; below 1 as ever */
-    double x = ((double)(int64_t)(col * c->n + sub_x) + jx) * c->inv_n_total;
-    double y = ((double)(int64_t)(row * c->m + sub_y) + jy) * c->inv_n_total;
-    xy[0] = x < SMP_ONE_MINUS_EPSILON ? x : SMP_ONE_MINUS_EPSILON;
-    xy[1] = y < SMP_ONE_MINUS_EPSILON ? y : SMP_ONE_MINUS_EPSILON;
+    cmj_cell_point(pr->key, c->m, c->n, c->inv_n_total, s->params.jitter, col, row, sub_x, sub_y,
+                   xy);
 }
 
 static double cmj_value(const smp_sampler *s, uint64_t i, unsigned dim)
@@ -208,6 +218,54 @@ static void cmj_fill(const smp_sampler *s, uint64_t start, uint64_t count, doubl
             b++;
         }
     }
+}
+
+/*
+ * The pure function: Kensler's cmj(s, m, n, p) (2013, listing 2 with the
+ * sample shuffle of listing 3) in this library's construction, every table
+ * entry of the sampler computed where it is needed -- the keys of pair
+ * dim / 2, the order (the two Feistel half-rounds or the hashed
+ * permutation, chosen as cmj_order chooses), the row and column
+ * permutations, the jitter at amplitude 1.  So smp_cmj(i, m, n, seed, dim)
+ * is the cmj sampler's value(i, dim) for N = m n points, seed and the
+ * default jitter, where m x n is the sampler's factorisation of N (the
+ * most balanced, m >= n); any m, n >= 1 give a complete pattern.  About
+ * ten hashed permutations a call instead of table look-ups.
+ */
+double smp_cmj(uint64_t i, uint32_t m, uint32_t n, uint64_t seed, unsigned dim)
+{
+    uint64_t total = (uint64_t)m * n;
+    if (!total || total > (UINT64_C(1) << 52))
+        return 0.0;
+    i %= total;
+    uint64_t k = smpi_hash3(seed, dim / 2, 0x636d6au), col, row;
+    if (n < 8 || m > CMJ_TABLE_MAX || n > CMJ_TABLE_MAX) {
+        struct smpi_perm order;
+        smpi_perm_init(&order, total, k + 1);
+        uint64_t o = smpi_perm_apply(&order, i);
+        row = o / m;
+        col = o % m;
+    } else {
+        /* cmj_order's rounds: shift_col[b] and shift_row[a] are the entries
+         * of offset_table, ord_col and ord_row those of perm_table */
+        struct smpi_perm oc, orr;
+        smpi_perm_init(&oc, m, k + 9);
+        smpi_perm_init(&orr, n, k + 10);
+        uint64_t a = i % m, b = i / m;
+        a += smpi_bounded(smpi_hash3(k + 11, b, 0x6f6666u), m);
+        a = smpi_perm_apply(&oc, a >= m ? a - m : a);
+        b += smpi_bounded(smpi_hash3(k + 12, a, 0x6f6666u), n);
+        b = smpi_perm_apply(&orr, b >= n ? b - n : b);
+        col = a;
+        row = b;
+    }
+    struct smpi_perm cols, rows;
+    smpi_perm_init(&cols, m, k + 2);
+    smpi_perm_init(&rows, n, k + 3);
+    double xy[2];
+    cmj_cell_point(k + 4, m, n, 1.0 / (double)total, 1.0, col, row, smpi_perm_apply(&rows, row),
+                   smpi_perm_apply(&cols, col), xy);
+    return xy[dim % 2];
 }
 
 const struct smpi_family smpi_family_cmj = {
