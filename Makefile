@@ -1,7 +1,16 @@
 # libsampling: the library (C11, libc + libm only), four tools, tests, man pages.
 # Conventions: PREFIX, DESTDIR, CFLAGS, CPPFLAGS, LDFLAGS honoured; quiet unless V=1.
 
-VERSION    := 0.1.0
+# The version has one source, include/sampling.h (SMP_VERSION_MAJOR, _MINOR,
+# _PATCH); the shared library's soname carries the major number.
+smp_version_part = $(shell sed -n 's/^\#define SMP_VERSION_$(1)  *\([0-9][0-9]*\).*/\1/p' include/sampling.h)
+VERSION_MAJOR := $(call smp_version_part,MAJOR)
+VERSION_MINOR := $(call smp_version_part,MINOR)
+VERSION_PATCH := $(call smp_version_part,PATCH)
+VERSION    := $(VERSION_MAJOR).$(VERSION_MINOR).$(VERSION_PATCH)
+ifneq ($(words $(VERSION_MAJOR) $(VERSION_MINOR) $(VERSION_PATCH)),3)
+  $(error include/sampling.h: SMP_VERSION_MAJOR, _MINOR and _PATCH not found)
+endif
 PREFIX     ?= /usr/local
 BINDIR     ?= $(PREFIX)/bin
 LIBDIR     ?= $(PREFIX)/lib
@@ -54,7 +63,24 @@ CMOCKA_LIBS := $(shell pkg-config --libs cmocka 2>/dev/null || echo -lcmocka)
 LIB_MODULES := core sequence stratified discrepancy filter spectrum
 LIB_SRC    := $(sort $(foreach m,$(LIB_MODULES),$(wildcard lib/$(m)/*.c lib/$(m)/*/*.c)))
 LIB_OBJ    := $(LIB_SRC:%.c=$(BUILD)/%.o)
-LIBA       := $(if $(filter 1,$(SANITIZE) $(SEPARATE)),$(BUILD)/libsampling.a,lib/libsampling.a)
+LIBDIR_B   := $(if $(filter 1,$(SANITIZE) $(SEPARATE)),$(BUILD),lib)
+LIBA       := $(LIBDIR_B)/libsampling.a
+# The shared library: libsampling.so.MAJOR.MINOR.PATCH, soname
+# libsampling.so.MAJOR, and the links libsampling.so.MAJOR and libsampling.so.
+SONAME     := libsampling.so.$(VERSION_MAJOR)
+SOFILE     := libsampling.so.$(VERSION)
+LIBSO      := $(LIBDIR_B)/$(SOFILE)
+LIBSO_LINKS := $(LIBDIR_B)/$(SONAME) $(LIBDIR_B)/libsampling.so
+# One object set for both: position independent (as PIE, Debian's default for
+# the tools, already is), every symbol hidden but the public API (the headers
+# say so with #pragma GCC visibility), no interposition of the library's own
+# calls.  The static archive's symbols keep the prefixes smp_ and smpi_.
+LIB_PICFLAGS := -fPIC -fvisibility=hidden -fno-semantic-interposition
+# Every undefined symbol of the .so resolved by libc and libm (not with the
+# sanitizers, whose run-time comes with the executable).
+LIBSO_MAP  := lib/libsampling.map
+LIBSO_LDFLAGS := -shared -Wl,-soname,$(SONAME) -Wl,--version-script,$(LIBSO_MAP) \
+  -Wl,-Bsymbolic-functions $(if $(SANFLAGS),,-Wl,-z,defs)
 
 # The tools' own code, one small archive per concern; each tool links only
 # the archives it uses (sampgen and discrep need no libpng).
@@ -87,7 +113,7 @@ MAN_PAGES  := $(sort $(wildcard man/*.1 man/*.3))
 .PHONY: all lib tools test check test-valgrind test-determinism deps demo bench bench-deps bench-bin install uninstall clean man-lint FORCE fuzz fuzz-bin
 all: lib tools
 
-lib: $(LIBA)
+lib: $(LIBA) $(LIBSO) $(LIBSO_LINKS)
 tools: $(TOOL_BIN)
 
 $(LIBA): $(LIB_OBJ)
@@ -95,12 +121,21 @@ $(LIBA): $(LIB_OBJ)
 	$(Q)mkdir -p $(dir $@)
 	$(Q)rm -f $@ && $(AR) rcs $@ $^
 
+$(LIBSO): $(LIB_OBJ) $(LIBSO_MAP)
+	$(say) LD $@
+	$(Q)mkdir -p $(dir $@)
+	$(Q)$(CC) $(ALL_CFLAGS) $(LDFLAGS) $(LIBSO_LDFLAGS) $(LIB_OBJ) -lm -o $@
+
+$(LIBDIR_B)/$(SONAME) $(LIBDIR_B)/libsampling.so: $(LIBSO)
+	$(say) LN $@
+	$(Q)ln -sf $(SOFILE) $@
+
 # The library: libc and libm only; its modules include each other's internal
 # headers as "module/name.h" (-Ilib), the public ones as "sampling.h".
 $(BUILD)/lib/%.o: lib/%.c
 	$(say) CC $<
 	$(Q)mkdir -p $(dir $@)
-	$(Q)$(CC) $(ALL_CPPFLAGS) -Ilib $(ALL_CFLAGS) $(DEPFLAGS) -c $< -o $@
+	$(Q)$(CC) $(ALL_CPPFLAGS) -Ilib $(ALL_CFLAGS) $(LIB_PICFLAGS) $(DEPFLAGS) -c $< -o $@
 
 TOOL_CPPFLAGS = $(ALL_CPPFLAGS) -Itools $(EXR_CFLAGS) $(PNG_CFLAGS)
 $(BUILD)/tools/%.o: tools/%.c
@@ -133,13 +168,37 @@ $(BUILD)/tests/test_%: $(BUILD)/tests/test_%.o $(TEST_SUPPORT_OBJ) $(ALL_PARTS_A
 	$(say) LD $@
 	$(Q)$(CC) $(ALL_CFLAGS) $(LDFLAGS) $^ $(CMOCKA_LIBS) $(TOOL_LIBS) -o $@
 
-# Tests: every cmocka binary, then the man pages; a summary line closes the run.
-test check: deps $(TEST_BIN) $(TOOL_BIN)
-	$(Q)SAMPLING_BIN=$(abspath $(BINDIR_B)) $(if $(filter 1,$(SANITIZE)),SAMPLING_SANITIZE=1) \
-	  sh tests/run-all.sh $(TEST_BIN)
-	$(Q)$(MAKE) --no-print-directory man-lint
-	$(Q)$(if $(filter 1,$(SANITIZE) $(SEPARATE)),echo "determinism: skipped in this build",$(MAKE) --no-print-directory test-determinism)
-	$(Q)$(if $(filter 1,$(SANITIZE)),echo "install-check: skipped in the sanitized build",MAKE=$(MAKE) sh tests/install-check.sh)
+# Tests: every cmocka binary and every check is a target of its own, a log
+# in $(BUILD)/tests (tests/run-one.sh: the output and the exit status, never
+# a make error), so make -j test runs them side by side; then
+# tests/summary.sh prints them in a fixed order (the failing logs whole) and
+# the closing line "make test: N passed, M failed", exit status 1 on a
+# failure.  The logs are made again on every make test (FORCE); the slowest
+# start first, so that make -j ends sooner.
+TEST_SLOW  := $(addprefix $(BUILD)/tests/,test_strat_bestcandidate test_discrepancy_l2 \
+  test_filter test_format_double test_stress_discrepancy_million test_stress_discrepancy \
+  test_stress_sequences test_recon test_spectrum)
+TEST_ORDER := $(filter $(TEST_BIN),$(TEST_SLOW)) $(filter-out $(TEST_SLOW),$(TEST_BIN))
+TEST_LOG   := $(TEST_BIN:=.log)
+CHECKS     := man-lint determinism install-check exported-symbols
+CHECK_LOG  := $(CHECKS:%=$(BUILD)/tests/check-%.log)
+TEST_ENV    = SAMPLING_BIN=$(abspath $(BINDIR_B)) $(if $(filter 1,$(SANITIZE)),SAMPLING_SANITIZE=1)
+RUN_CHECK   = sh tests/run-one.sh check $(1) $@
+
+test check: deps $(TEST_BIN) $(TOOL_BIN) $(BUILD)/tests/check-determinism.log $(TEST_ORDER:=.log) $(CHECK_LOG)
+	$(Q)sh tests/summary.sh $(TEST_LOG) $(CHECK_LOG)
+
+$(BUILD)/tests/test_%.log: $(BUILD)/tests/test_% $(TOOL_BIN) FORCE
+	$(Q)$(TEST_ENV) sh tests/run-one.sh cmocka $@ $<
+
+$(BUILD)/tests/check-man-lint.log: FORCE
+	+$(Q)$(call RUN_CHECK,man-lint) $(MAKE) --no-print-directory -s man-lint
+$(BUILD)/tests/check-determinism.log: $(TOOL_BIN) FORCE
+	+$(Q)$(if $(filter 1,$(SANITIZE) $(SEPARATE)),$(call RUN_CHECK,determinism) echo "determinism: skipped in this build",$(call RUN_CHECK,determinism) $(MAKE) --no-print-directory -s test-determinism)
+$(BUILD)/tests/check-install-check.log: $(LIBA) $(LIBSO) $(LIBSO_LINKS) $(TOOL_BIN) FORCE
+	+$(Q)$(if $(filter 1,$(SANITIZE)),$(call RUN_CHECK,install-check) echo "install-check: skipped in the sanitized build",MAKE=$(MAKE) $(call RUN_CHECK,install-check) sh tests/install-check.sh)
+$(BUILD)/tests/check-exported-symbols.log: $(LIBA) $(LIBSO) $(LIBSO_LINKS) FORCE
+	$(Q)$(if $(filter 1,$(SANITIZE)),$(call RUN_CHECK,exported-symbols) echo "exported-symbols: skipped in the sanitized build",$(call RUN_CHECK,exported-symbols) sh tests/exported-symbols.sh $(LIBDIR_B) include)
 
 # The same bytes across runs, thread counts and -O0/-O2: the tools built again
 # at -O0 in build/o0 (CFLAGS=-O0 only), the outputs compared.
@@ -186,6 +245,8 @@ bench-deps: deps
 bench: bench-deps tools bench-bin
 	$(Q)FULL=$(FULL) ONLY="$(ONLY)" sh bench/run.sh $(abspath bin) $(abspath $(BUILD)/bench)
 
+# pkg-config: --libs gives -lsampling (the shared library, which needs libm
+# itself); --static adds Libs.private, -lm, for the archive.
 sampling.pc: FORCE
 	$(say) GEN $@
 	$(Q)printf '%s\n' 'prefix=$(PREFIX)' 'libdir=$(LIBDIR)' 'includedir=$(INCLUDEDIR)' '' \
@@ -197,6 +258,9 @@ install: all sampling.pc
 	  $(DESTDIR)$(INCLUDEDIR)/sampling $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(MANDIR)/man3
 	install -m 755 $(TOOL_BIN) $(DESTDIR)$(BINDIR)
 	install -m 644 $(LIBA) $(DESTDIR)$(LIBDIR)
+	install -m 755 $(LIBSO) $(DESTDIR)$(LIBDIR)
+	ln -sf $(SOFILE) $(DESTDIR)$(LIBDIR)/$(SONAME)
+	ln -sf $(SOFILE) $(DESTDIR)$(LIBDIR)/libsampling.so
 	install -m 644 include/sampling.h $(DESTDIR)$(INCLUDEDIR)
 	install -m 644 include/sampling/*.h $(DESTDIR)$(INCLUDEDIR)/sampling
 	install -m 644 sampling.pc $(DESTDIR)$(PKGCONFIGDIR)
@@ -205,13 +269,14 @@ install: all sampling.pc
 
 uninstall:
 	rm -f $(TOOLS:%=$(DESTDIR)$(BINDIR)/%) $(DESTDIR)$(LIBDIR)/libsampling.a \
+	  $(DESTDIR)$(LIBDIR)/$(SOFILE) $(DESTDIR)$(LIBDIR)/$(SONAME) $(DESTDIR)$(LIBDIR)/libsampling.so \
 	  $(DESTDIR)$(INCLUDEDIR)/sampling.h $(DESTDIR)$(PKGCONFIGDIR)/sampling.pc \
 	  $(patsubst man/%,$(DESTDIR)$(MANDIR)/man1/%,$(wildcard man/*.1)) \
 	  $(patsubst man/%,$(DESTDIR)$(MANDIR)/man3/%,$(wildcard man/*.3))
 	rm -rf $(DESTDIR)$(INCLUDEDIR)/sampling
 
 clean:
-	rm -rf build bin lib/libsampling.a sampling.pc demo-out
+	rm -rf build bin lib/libsampling.a lib/libsampling.so lib/libsampling.so.* sampling.pc demo-out
 
 -include $(LIB_OBJ:.o=.d) $(COMMON_OBJ:.o=.d) $(TEST_BIN:=.d) $(TOOLS:%=$(BUILD)/tools/%.d) $(TEST_SUPPORT_OBJ:.o=.d)
 

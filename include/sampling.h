@@ -16,10 +16,25 @@
 extern "C" {
 #endif
 
-#define SMP_VERSION "0.1.0"
+/* The public API: visible from the shared library, whose other symbols are
+ * hidden (-fvisibility=hidden). */
+#if defined(__GNUC__)
+#pragma GCC visibility push(default)
+#endif
 
-/* The largest double below 1: every value the library returns is <= this. */
-#define SMP_ONE_MINUS_EPSILON 0x1.fffffffffffffp-1
+/* The version of these headers, as numbers and as a string (the same), and
+ * the one of the library linked, at run time: the shared library's soname
+ * is libsampling.so.SMP_VERSION_MAJOR. */
+#define SMP_VERSION_MAJOR 0
+#define SMP_VERSION_MINOR 1
+#define SMP_VERSION_PATCH 0
+#define SMP_VERSION "0.1.0"
+const char *smp_version(void);
+
+/* The largest double below 1, 1 - 2^-53, exactly (a decimal literal, for
+ * C++11 and C89 have no hexadecimal floats): every value the library
+ * returns is <= this. */
+#define SMP_ONE_MINUS_EPSILON 0.99999999999999988897769753748434595763683319091796875
 
 enum smp_status {
     SMP_OK = 0,
@@ -105,6 +120,10 @@ double smp_sampler_value(const smp_sampler *s, uint64_t i, unsigned dim);
 /* The fast path: points start .. start+count-1, all dimensions, point-major,
  * into the caller's buffer of count * dims doubles. */
 int smp_sampler_fill(const smp_sampler *s, uint64_t start, uint64_t count, double *out);
+
+#if defined(__GNUC__)
+#pragma GCC visibility pop
+#endif
 
 #ifdef __cplusplus
 }

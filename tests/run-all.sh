@@ -1,23 +1,15 @@
 #!/bin/sh
-# Runs every cmocka test binary given; prints each one's summary and a total.
-# Exit status 1 when any test failed or a binary crashed.
-passed=0 failed=0 crashed=0
+# Runs every cmocka test binary given, one after another; prints each one's
+# summary and a total (tests/summary.sh).  Exit status 1 when any test failed
+# or a binary crashed.  (make test runs them through make instead, -j-able;
+# make test-valgrind through this.)
+here=$(dirname "$0")
+logs=$(mktemp -d "${TMPDIR:-/tmp}/smprun.XXXXXX") || exit 1
+trap 'rm -rf "$logs"' EXIT
+k=0 list=
 for t in "$@"; do
-    log=$(mktemp)
-    "$t" >"$log" 2>&1
-    rc=$?
-    p=$(sed -n 's/^\[  PASSED  \] \([0-9]*\) test.*/\1/p' "$log" | tail -n 1)
-    f=$(sed -n 's/^\[  FAILED  \] \([0-9]*\) test.*/\1/p' "$log" | tail -n 1)
-    passed=$((passed + ${p:-0}))
-    failed=$((failed + ${f:-0}))
-    if [ "$rc" -ne 0 ] || [ -n "$f" ]; then
-        cat "$log"
-        if [ -z "$f" ]; then crashed=$((crashed + 1)); echo "$t: exited with status $rc"; fi
-    else
-        printf '%-40s %s passed\n' "$(basename "$t")" "${p:-0}"
-    fi
-    rm -f "$log"
+    k=$((k + 1))
+    sh "$here/run-one.sh" cmocka "$logs/$k.log" "$t"
+    list="$list $logs/$k.log"
 done
-failed=$((failed + crashed))
-echo "make test: $passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+sh "$here/summary.sh" $list

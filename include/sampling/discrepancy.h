@@ -11,6 +11,9 @@
 #ifdef __cplusplus
 extern "C" {
 #endif
+#if defined(__GNUC__)
+#pragma GCC visibility push(default)  /* the public API; see sampling.h */
+#endif
 
 /* A caller-supplied "parallel for", so that the library stays thread-free:
  * run() must call task(arg, k) exactly once for every k in [0, count), in any
@@ -131,6 +134,10 @@ int smp_nn_stats_parallel(const double *x, size_t n, unsigned d, int torus,
  * (hexagonal): sqrt(2 / (sqrt(3) n)); mindist divided by it is PSA's
  * normalised minimum distance. */
 double smp_hex_spacing(size_t n);
+
+#if defined(__GNUC__)
+#pragma GCC visibility pop
+#endif
 
 #ifdef __cplusplus
 }

@@ -15,6 +15,9 @@
 #ifdef __cplusplus
 extern "C" {
 #endif
+#if defined(__GNUC__)
+#pragma GCC visibility push(default)  /* the public API; see sampling.h */
+#endif
 
 enum smp_filter_kind {
     SMP_FILTER_BOX = 0,
@@ -121,6 +124,10 @@ static inline double smp_filter_table_eval(const struct smp_filter_table *t, dou
     double fr = a - (double)i;
     return t->v[i] + fr * (t->v[i + 1] - t->v[i]);
 }
+
+#if defined(__GNUC__)
+#pragma GCC visibility pop
+#endif
 
 #ifdef __cplusplus
 }

@@ -10,6 +10,9 @@
 #ifdef __cplusplus
 extern "C" {
 #endif
+#if defined(__GNUC__)
+#pragma GCC visibility push(default)  /* the public API; see sampling.h */
+#endif
 
 /* ---- Primes: the bases of Halton and Hammersley ------------------------- */
 /* How many primes smp_prime() knows (1024), and the k-th prime from k = 0
@@ -80,6 +83,10 @@ double smp_bits_to_unit(uint64_t bits);
 
 /* The Sobol' value of point i: smp_bits_to_unit(smp_sobol_bits(col, i)). */
 double smp_sobol_sample(const uint64_t col[SMP_SOBOL_COLUMNS], uint64_t i);
+
+#if defined(__GNUC__)
+#pragma GCC visibility pop
+#endif
 
 #ifdef __cplusplus
 }

@@ -9,6 +9,9 @@
 #ifdef __cplusplus
 extern "C" {
 #endif
+#if defined(__GNUC__)
+#pragma GCC visibility push(default)  /* the public API; see sampling.h */
+#endif
 
 /* The frequency window: res frequencies along each axis, frequency
  * f(a) = (a - res/2) * step for a = 0 .. res-1, so DC sits at index res/2
@@ -84,6 +87,10 @@ void smp_fft_exec(const smp_fft *p, double *data, int sign, double *work);
  * out[b*w + a] = |DFT(b - h/2, a - w/2)|^2 / (w h), DC at (h/2, w/2); the
  * image mean is subtracted first when nodc is set.  SMP_OK, EINVAL, ENOMEM. */
 int smp_image_spectrum(const double *img, size_t w, size_t h, int nodc, double *out);
+
+#if defined(__GNUC__)
+#pragma GCC visibility pop
+#endif
 
 #ifdef __cplusplus
 }

@@ -11,6 +11,9 @@
 #ifdef __cplusplus
 extern "C" {
 #endif
+#if defined(__GNUC__)
+#pragma GCC visibility push(default)  /* the public API; see sampling.h */
+#endif
 
 struct smp_sampler;
 
@@ -30,6 +33,10 @@ int smp_tile_point(const struct smp_sampler *s, double tile, int64_t tx, int64_t
  * SMP_ERANGE when more than cap (the first cap are written). */
 int smp_tile_window(const struct smp_sampler *s, double tile, double x0, double y0, double x1,
                     double y1, double *out, uint64_t cap, uint64_t *found);
+
+#if defined(__GNUC__)
+#pragma GCC visibility pop
+#endif
 
 #ifdef __cplusplus
 }
