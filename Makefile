@@ -76,8 +76,9 @@ LIBSO_LINKS := $(LIBDIR_B)/$(SONAME) $(LIBDIR_B)/libsampling.so
 # say so with #pragma GCC visibility), no interposition of the library's own
 # calls.  The static archive's symbols keep the prefixes smp_ and smpi_.
 LIB_PICFLAGS := -fPIC -fvisibility=hidden -fno-semantic-interposition
-# Every undefined symbol of the .so resolved by libc and libm (not with the
-# sanitizers, whose run-time comes with the executable).
+# The .so exports smp_* only (lib/libsampling.map), binds its own calls to
+# itself, and has every undefined symbol resolved by libc and libm (not with
+# the sanitizers, whose run-time comes with the executable).
 LIBSO_MAP  := lib/libsampling.map
 LIBSO_LDFLAGS := -shared -Wl,-soname,$(SONAME) -Wl,--version-script,$(LIBSO_MAP) \
   -Wl,-Bsymbolic-functions $(if $(SANFLAGS),,-Wl,-z,defs)
@@ -192,12 +193,14 @@ $(BUILD)/tests/test_%.log: $(BUILD)/tests/test_% $(TOOL_BIN) FORCE
 	$(Q)$(TEST_ENV) sh tests/run-one.sh cmocka $@ $<
 
 $(BUILD)/tests/check-man-lint.log: FORCE
-	+$(Q)$(call RUN_CHECK,man-lint) $(MAKE) --no-print-directory -s man-lint
+	$(Q)$(call RUN_CHECK,man-lint) $(MAKE) --no-print-directory -s man-lint
 $(BUILD)/tests/check-determinism.log: $(TOOL_BIN) FORCE
-	+$(Q)$(if $(filter 1,$(SANITIZE) $(SEPARATE)),$(call RUN_CHECK,determinism) echo "determinism: skipped in this build",$(call RUN_CHECK,determinism) $(MAKE) --no-print-directory -s test-determinism)
-$(BUILD)/tests/check-install-check.log: $(LIBA) $(LIBSO) $(LIBSO_LINKS) $(TOOL_BIN) FORCE
-	+$(Q)$(if $(filter 1,$(SANITIZE)),$(call RUN_CHECK,install-check) echo "install-check: skipped in the sanitized build",MAKE=$(MAKE) $(call RUN_CHECK,install-check) sh tests/install-check.sh)
-$(BUILD)/tests/check-exported-symbols.log: $(LIBA) $(LIBSO) $(LIBSO_LINKS) FORCE
+	$(Q)$(if $(filter 1,$(SANITIZE) $(SEPARATE)),$(call RUN_CHECK,determinism) echo "determinism: skipped in this build",$(call RUN_CHECK,determinism) $(MAKE) --no-print-directory -s test-determinism)
+# (Skipped in the sanitized build: its shared library is not what is installed.)
+CHECK_LIBS := $(if $(filter 1,$(SANITIZE)),,$(LIBA) $(LIBSO) $(LIBSO_LINKS) $(TOOL_BIN))
+$(BUILD)/tests/check-install-check.log: $(CHECK_LIBS) FORCE
+	$(Q)$(if $(filter 1,$(SANITIZE)),$(call RUN_CHECK,install-check) echo "install-check: skipped in the sanitized build",MAKE=$(MAKE) $(call RUN_CHECK,install-check) sh tests/install-check.sh)
+$(BUILD)/tests/check-exported-symbols.log: $(CHECK_LIBS) FORCE
 	$(Q)$(if $(filter 1,$(SANITIZE)),$(call RUN_CHECK,exported-symbols) echo "exported-symbols: skipped in the sanitized build",$(call RUN_CHECK,exported-symbols) sh tests/exported-symbols.sh $(LIBDIR_B) include)
 
 # The same bytes across runs, thread counts and -O0/-O2: the tools built again
