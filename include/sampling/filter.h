@@ -26,6 +26,9 @@
 #ifdef __cplusplus
 extern "C" {
 #endif
+#if defined(__GNUC__)
+#pragma GCC visibility push(default)  /* the public API; see sampling.h */
+#endif
 
 enum smp_filter_kind {
     SMP_FILTER_BOX = 0,
@@ -143,6 +146,10 @@ static inline double smp_filter_table_eval(const struct smp_filter_table_view *t
     double fr = a - (double)i;
     return t->v[i] + fr * (t->v[i + 1] - t->v[i]);
 }
+
+#if defined(__GNUC__)
+#pragma GCC visibility pop
+#endif
 
 #ifdef __cplusplus
 }
