@@ -33,10 +33,11 @@ absinc=$(cd "$incdir" && pwd)
     echo "exported-symbols: $AUX_CC -aux-info failed (needs GCC)"; exit 1; }
 grep -F "/* $absinc/" "$tmp/aux" | sed 's:^/\*[^*]*\*/ *::' | grep -v '^static ' |
     sed -n 's/.*[^a-zA-Z0-9_]\(smp_[a-zA-Z0-9_]*\) *(.*/\1/p' | sort -u >"$tmp/functions"
-# Data: "extern T smp_name;" or "extern T smp_name[N];" in the preprocessed
-# headers (no function declaration of theirs says extern).
+# Data: "extern T smp_a, smp_b[N];" in the preprocessed headers, every name
+# of the list (no function declaration of theirs says extern).
 "$AUX_CC" -std=c11 -I"$incdir" -E -P "$tmp/h.c" | tr '\n' ' ' | tr ';' '\n' |
-    sed -n 's/^[ {}]*extern [^(]*[^a-zA-Z0-9_]\(smp_[a-zA-Z0-9_]*\) *\(\[[^]]*\]\)* *$/\1/p' |
+    grep -E '^[ {}]*extern [^(]*$' | tr ',' '\n' |
+    sed -n 's/.*[^a-zA-Z0-9_]\(smp_[a-zA-Z0-9_]*\) *\(\[[^]]*\]\)* *$/\1/p' |
     sort -u >"$tmp/data"
 sort -u "$tmp/functions" "$tmp/data" >"$tmp/declared"
 nfun=$(wc -l <"$tmp/functions") ndata=$(wc -l <"$tmp/data")
