@@ -1,6 +1,6 @@
 #!/bin/sh
 # recon at 1920x1080, 16 samples per pixel (33 million samples), sampling
-# included, one core: the zone plate through several filters, exact and
+# included, one core (-j 1; and a row on two threads, -j 2): the zone plate through several filters, exact and
 # tabulated, with the error against a 64 spp reference at 480x270 beside.
 # Writes bench/results/recon.md.  The machine is shared: the load average
 # and a calibration loop are recorded with the figures.
@@ -31,15 +31,18 @@ EOF2
     echo
     echo "| filter | options | user s | spread | wall s | samples/s | rmse vs 64 spp (480x270) |"
     echo "|---|---|---|---|---|---|---|"
-    run "mitchell r=2, table 1e-6" -f mitchell --table 1e-6
-    run "box r=0.5, table" -f box --table 1e-6
+    run "mitchell r=2, table 1e-6" -f mitchell --table 1e-6 -j 1
+    # The same on two threads (bands of rows; the same bytes as -j 1): user
+    # time is both threads', wall time is what -j buys.
+    run "mitchell r=2, table 1e-6, 2 threads" -f mitchell --table 1e-6 -j 2
+    run "box r=0.5, table" -f box --table 1e-6 -j 1
     if [ "${FULL:-0}" = 1 ]; then   # the whole sweep only: a minute more
-        run "mitchell r=2, exact" -f mitchell
-        run "gaussian r=1.5, table" -f gaussian --table 1e-6
-        run "lanczos r=3, table" -f lanczos --table 1e-6
+        run "mitchell r=2, exact" -f mitchell -j 1
+        run "gaussian r=1.5, table" -f gaussian --table 1e-6 -j 1
+        run "lanczos r=3, table" -f lanczos --table 1e-6 -j 1
     fi
     echo
-    echo "The target of the issue: \`recon -r 1920x1080 --sampler $sampler --spp 16 -f mitchell --table 1e-6 --stats\` under 3 s of user time on one core: the first row (the machine's speed at the time is the calibration line below).  In recon the splat keeps two sums per pixel (every pixel has 16 stratified samples of its own, see recon(1)); the splat line below keeps the four of the guarded path."
+    echo "The target of the issue: \`recon -r 1920x1080 --sampler $sampler --spp 16 -f mitchell --table 1e-6 --stats\` under 3 s of user time on one core: the first row; the second, the same at -j 2, whose wall time against the first is the threads' speed-up (on a shared machine, only when a second core is free) (the machine's speed at the time is the calibration line below).  In recon the splat keeps two sums per pixel (every pixel has 16 stratified samples of its own, see recon(1)); the splat line below keeps the four of the guarded path."
     echo
     echo "Costs of the parts (bench_recon; the calibration line tells the machine's speed at the time: about 2.5 ns on an idle 3 GHz core):"
     echo

@@ -5,7 +5,8 @@
 #   BIN, BIN_O0: directories holding sampgen, discrep, spectrum and recon.
 # A fixed list of commands (every sampler; every randomization of sobol,
 # halton and zerotwo with seeds 0 and 2^64 - 1, near index 2^52; every
-# discrep measure; a spectrum; a reconstruction) is run with BIN at -j 1,
+# discrep measure; a spectrum; reconstructions: sampled, adaptive, filter
+# importance sampled, from points, with values, and a reference) is run with BIN at -j 1,
 # again at -j 1, at -j 4, and with BIN_O0 at -j 3; every output file must be
 # the same bytes.  Prints one line; exit status 1 on a difference.
 set -u
@@ -44,8 +45,19 @@ run() {
     "$b/discrep" -m l2star,cd,wd,md,sd,gl2,ul2,diaphony --squared -j "$j" "$o/random.txt" \
         >"$o/discrep-squared.txt" 2>&1
     "$b/spectrum" -r 24 -j "$j" "$o/pmj02.txt" >"$o/spectrum.txt" 2>&1
-    "$b/recon" -r 48x32 --sampler sobol --spp 4 -f lanczos -q -o "$o/recon.exr" >/dev/null 2>&1
-    "$b/recon" -r 48x32 -f gaussian -q -o "$o/recon-points.exr" "$o/bestcandidate.txt" >/dev/null 2>&1
+    "$b/recon" -r 48x32 --sampler sobol --spp 4 -f lanczos -q -j "$j" -o "$o/recon.exr" >/dev/null 2>&1
+    "$b/recon" -r 48x32 -f gaussian -q -j "$j" -o "$o/recon-points.exr" "$o/bestcandidate.txt" >/dev/null 2>&1
+    # Tall enough for several bands of rows at -j 3 and 4 (recon's threads):
+    # the tiled splat, the guarded one, adaptive, filter importance sampling,
+    # points with values, and the reference.
+    "$b/recon" -r 40x150 --sampler pmj02 --spp 16 -f mitchell --table 1e-6 -q -j "$j" \
+        -o "$o/recon-tiles.exr" >/dev/null 2>&1
+    "$b/recon" -r 40x150 --sampler sobol --spp 32 --adaptive 0.02 -f lanczos:shape=radial -q -j "$j" \
+        -o "$o/recon-adaptive.exr" --ref-spp 4 >"$o/recon-adaptive.txt" 2>&1
+    "$b/recon" -r 40x150 --sampler halton --spp 8 --fis -f catmull-rom -q -j "$j" \
+        -o "$o/recon-fis.exr" >/dev/null 2>&1
+    "$b/recon" -r 30x120 -f gaussian --values -q -j "$j" -o "$o/recon-values.exr" \
+        "$o/sobol-owen-0.txt" >/dev/null 2>&1
     rm -f "$o/list" "$o/names"
 }
 

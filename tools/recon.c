@@ -8,6 +8,7 @@
 
 #include "sampling.h"
 #include "common/cli.h"
+#include "common/progress.h"
 #include "render/film.h"
 #include "common/filter_spec.h"
 #include "imageio/imageio.h"
@@ -20,7 +21,7 @@ static const char usage_text[] =
 "usage: recon [--scene NAME[:k=v,...]] [-r WxH] [-f FILTER[:k=v,...]]\n"
 "             [--sampler S --spp K [--seed S] [--adaptive TOL]] [--values]\n"
 "             [--fis] [--table TOL] [-o OUT.exr|OUT.png] [--ref FILE | --ref-spp K]\n"
-"             [--stats] [-q] [-h|--help] [--version] [FILE]\n"
+"             [--stats] [-j N] [-q] [-h|--help] [--version] [FILE]\n"
 "Reconstructs a WxH image from sample points (FILE, '-' or stdin: the first\n"
 "two coordinates in [0,1) on the image plane) or from samples made with\n"
 "--sampler, of a scene, or of the values the points carry (--values:\n"
@@ -32,8 +33,8 @@ static const char usage_text[] =
 
 struct options {
     const char *scene, *filter, *sampler, *out, *ref, *input;
-    int w, h, values, fis, stats;
-    unsigned spp, ref_spp;
+    int w, h, values, fis, stats, quiet;
+    unsigned spp, ref_spp, jobs;
     uint64_t seed;
     double adaptive, table;
 };
@@ -65,15 +66,17 @@ static void parse_options(int argc, char **argv, struct options *o)
         {"ref", required_argument, 0, OPT_REF}, {"ref-spp", required_argument, 0, OPT_REFSPP},
         {"stats", no_argument, 0, OPT_STATS}, {"fis", no_argument, 0, OPT_FIS},
         {"table", required_argument, 0, OPT_TABLE}, {"filter", required_argument, 0, 'f'},
+        {"jobs", required_argument, 0, 'j'}, {"quiet", no_argument, 0, 'q'},
         {"help", no_argument, 0, 'h'}, {"version", no_argument, 0, OPT_VERSION}, {0, 0, 0, 0}};
     opterr = 0;
     int c;
-    while ((c = getopt_long(argc, argv, ":r:f:o:qh", longopts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, ":r:f:o:j:qh", longopts, NULL)) != -1) {
         switch (c) {
         case 'r': parse_resolution(optarg, o); break;
         case 'f': o->filter = optarg; break;
         case 'o': o->out = optarg; break;
-        case 'q': break;
+        case 'q': o->quiet = 1; break;
+        case 'j': o->jobs = cli_opt_jobs("-j", optarg); break;
         case 'h': fputs(usage_text, stdout); exit(0);
         case OPT_VERSION: printf("recon (libsampling) %s\n", SMP_VERSION); exit(0);
         case OPT_SCENE: o->scene = optarg; break;
@@ -143,13 +146,13 @@ static void read_points(const struct options *o, struct ps_list *list)
         cli_data_error("%s", err);
 }
 
-/* Every point of every set, splatted; values from the scene or carried. */
-static uint64_t splat_points(const struct options *o, const struct ps_list *list,
-                             const struct scene *sc, struct film *fm)
+/* Every point of every set checked, before any thread starts. */
+static uint64_t check_points(const struct options *o, const struct ps_list *list,
+                             const struct scene *sc, int c)
 {
     const char *path = o->input ? o->input : "-";
     uint64_t n = 0;
-    unsigned need = o->values ? 2 + (unsigned)fm->c : sc->kind->dims;
+    unsigned need = o->values ? 2 + (unsigned)c : sc->kind->dims;
     for (size_t s = 0; s < list->count; s++) {
         const struct ps_set *set = &list->sets[s];
         if (set->d < need)
@@ -159,10 +162,53 @@ static uint64_t splat_points(const struct options *o, const struct ps_list *list
             const double *x = set->x + i * set->d;
             if (!(x[0] >= 0.0 && x[0] < 1.0 && x[1] >= 0.0 && x[1] < 1.0))
                 cli_data_error("%s: point %zu of set %zu: position outside [0,1)", path, i + 1, s + 1);
-            double v = o->values ? 0.0 : scene_eval(sc, x);
-            film_splat(fm, x[0] * fm->w, x[1] * fm->h, o->values ? x + 2 : &v);
         }
     }
+    return n;
+}
+
+struct points_job {
+    const struct options *o;
+    const struct ps_list *list;
+    const struct scene *sc;
+};
+
+/* One band: every point, in file order, that reaches its rows, splatted;
+ * values from the scene or carried.  (The points are anywhere: the band
+ * reads them all and skips the rest, a comparison each.) */
+static uint64_t points_band(void *ctx, struct film *fm, int s0, int s1, struct render_rows *rows)
+{
+    const struct points_job *j = ctx;
+    (void)s0, (void)s1;
+    for (size_t s = 0; s < j->list->count; s++) {
+        const struct ps_set *set = &j->list->sets[s];
+        for (size_t i = 0; i < set->n; i++) {
+            const double *x = set->x + i * set->d;
+            double y = x[1] * fm->h;
+            if (!film_reaches(fm, y))
+                continue;
+            double v = j->o->values ? 0.0 : scene_eval(j->sc, x);
+            film_splat(fm, x[0] * fm->w, y, j->o->values ? x + 2 : &v);
+        }
+    }
+    for (int y = fm->ylo; y < fm->yhi; y++)
+        render_row_done(rows);
+    return 0;
+}
+
+static void progress_cb(void *ctx, double fraction)
+{
+    cli_progress_update(ctx, fraction);
+}
+
+/* Every point of every set, splatted. */
+static uint64_t splat_points(const struct options *o, const struct ps_list *list,
+                             const struct scene *sc, struct film *fm, struct cli_progress *pr)
+{
+    uint64_t n = check_points(o, list, sc, fm->c);
+    struct points_job j = { o, list, sc };
+    if (render_bands(fm, o->jobs, 0, points_band, &j, progress_cb, pr) == UINT64_MAX)
+        cli_data_error("out of memory for the threads");
     return n;
 }
 
@@ -219,6 +265,8 @@ static uint64_t render_main(struct run *r, struct image *im, int adaptive, unsig
 {
     struct film fm;
     make_film(r, &fm);
+    struct cli_progress pr;
+    cli_progress_start(&pr, r->o.quiet, "rows");
     uint64_t n;
     if (r->o.sampler) {
         char err[512];
@@ -238,17 +286,22 @@ static uint64_t render_main(struct run *r, struct image *im, int adaptive, unsig
          * mitchell, catmull-rom and lanczos): it is kept for fewer, for
          * points input and for --fis (signed weights, one pixel each). */
         fm.robust = r->o.fis || spp < 4;
-        struct render rd = { &r->scene, &ps, fis, spp, r->o.adaptive, 0, 0, 0 };
+        struct render rd = { .scene = &r->scene, .ps = &ps, .fis = fis, .spp = spp,
+                             .tol = r->o.adaptive, .jobs = r->o.jobs, .progress = progress_cb,
+                             .progress_ctx = &pr };
         if (adaptive)
             render_adaptive(&rd, &fm);
         else
             render_uniform(&rd, &fm);
         n = rd.samples;
+        if (n == UINT64_MAX)
+            cli_data_error("out of memory for the threads");
         smp_filter_sampler_free(fis);
         pixel_sampler_free(&ps);
     } else {
-        n = splat_points(&r->o, &r->points, &r->scene, &fm);
+        n = splat_points(&r->o, &r->points, &r->scene, &fm, &pr);
     }
+    cli_progress_done(&pr);
     resolve(&fm, im);
     film_free(&fm);
     return n;
@@ -267,7 +320,14 @@ static void load_reference(struct run *r, struct image *ref)
     }
     struct film fm;
     make_film(r, &fm);
-    render_reference(&r->scene, r->o.ref_spp, r->o.seed ^ 0xa5a5a5a5u, &fm);
+    struct cli_progress pr;
+    cli_progress_start(&pr, r->o.quiet, "reference rows");
+    struct render rd = { .scene = &r->scene, .spp = r->o.ref_spp, .seed = r->o.seed ^ 0xa5a5a5a5u,
+                         .jobs = r->o.jobs, .progress = progress_cb, .progress_ctx = &pr };
+    render_reference(&rd, &fm);
+    cli_progress_done(&pr);
+    if (rd.samples == UINT64_MAX)
+        cli_data_error("out of memory for the threads");
     resolve(&fm, ref);
     film_free(&fm);
 }
@@ -318,7 +378,8 @@ static void setup(struct run *r)
  * (tests/fuzz/fuzz_opts_recon.c calls it alone). */
 static void read_options(int argc, char **argv, struct options *o)
 {
-    *o = (struct options){ .filter = "mitchell", .w = 512, .h = 512, .seed = 1 };
+    *o = (struct options){ .filter = "mitchell", .w = 512, .h = 512, .seed = 1,
+                           .jobs = cli_default_jobs() };
     parse_options(argc, argv, o);
     check_options(o);
 }

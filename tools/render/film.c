@@ -18,6 +18,8 @@ int film_init(struct film *fm, int w, int h, int c, const smp_filter *f,
     fm->r = smp_filter_radius(f);
     fm->neg = smp_filter_has_negative_lobes(f);
     fm->robust = 1;
+    fm->ylo = 0;
+    fm->yhi = h;
     fm->nmax = (int)ceil(2.0 * fm->r) + 2;
     fm->tw = (int)ceil(2.0 * fm->r);
     fm->tlo = (int)ceil(-fm->r - 0.5);
@@ -59,8 +61,25 @@ int film_init(struct film *fm, int w, int h, int c, const smp_filter *f,
     return 0;
 }
 
+int film_band(const struct film *fm, int ylo, int yhi, struct film *band)
+{
+    *band = *fm;
+    band->band = 1;
+    band->ylo = ylo;
+    band->yhi = yhi;
+    band->wx = malloc(sizeof(double) * fm->nmax);
+    band->wy = malloc(sizeof(double) * fm->nmax);
+    return band->wx && band->wy ? 0 : (film_free(band), -1);
+}
+
 void film_free(struct film *fm)
 {
+    if (fm->band) {
+        free(fm->wx);
+        free(fm->wy);
+        memset(fm, 0, sizeof *fm);
+        return;
+    }
     free(fm->acc);
     free(fm->sum);
     free(fm->wsum);
@@ -74,6 +93,8 @@ void film_free(struct film *fm)
 
 void film_add(struct film *fm, int px, int py, double w, const double *v)
 {
+    if (py < fm->ylo || py >= fm->yhi)
+        return;
     size_t p = (size_t)py * fm->w + px;
     if (fm->c == 1) {
         double *a = fm->acc + 4 * p;
@@ -110,11 +131,20 @@ static void span(double x, double r, int n, int *lo, int *hi)
     *hi = b > n - 1 ? n - 1 : b;
 }
 
+int film_reaches(const struct film *fm, double y)
+{
+    int y0, y1;
+    span(y, fm->r, fm->h, &y0, &y1);
+    return y0 < fm->yhi && y1 >= fm->ylo && y0 <= y1;
+}
+
 void film_splat(struct film *fm, double x, double y, const double *v)
 {
     int x0, x1, y0, y1;
     span(x, fm->r, fm->w, &x0, &x1);
     span(y, fm->r, fm->h, &y0, &y1);
+    y0 = y0 > fm->ylo ? y0 : fm->ylo;
+    y1 = y1 < fm->yhi - 1 ? y1 : fm->yhi - 1;
     if (x0 > x1 || y0 > y1)
         return;
     if (fm->radial) {
@@ -236,7 +266,7 @@ static void tile_flush(struct film *fm, const double *t, int px, int py)
 {
     int x0 = px + fm->tlo, y0 = py + fm->tlo, n = fm->tw + 1;
     int i0 = x0 < 0 ? -x0 : 0, i1 = x0 + n > fm->w ? fm->w - x0 : n;
-    int j0 = y0 < 0 ? -y0 : 0, j1 = y0 + n > fm->h ? fm->h - y0 : n;
+    int j0 = y0 < fm->ylo ? fm->ylo - y0 : 0, j1 = y0 + n > fm->yhi ? fm->yhi - y0 : n;
     for (int j = j0; j < j1; j++) {
         double *a = fm->acc + 4 * ((size_t)(y0 + j) * fm->w + x0);
         for (int i = i0; i < i1; i++) {

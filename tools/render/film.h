@@ -23,12 +23,22 @@ struct film {
     int nmax;
     int tw, tlo;                          /* pixel tiles: ceil(2r), ceil(-r - 1/2) */
     double *tvd;                          /* tiles: the table as (v[i], v[i+1] - v[i]) */
+    int ylo, yhi;                         /* the rows this film adds to: [ylo, yhi) */
+    int band;                             /* a band of another film: owns wx, wy only */
 };
 
 /* f and tab (NULL: none) must outlive the film. */
 int film_init(struct film *fm, int w, int h, int c, const smp_filter *f,
               const smp_filter_table *tab);
 void film_free(struct film *fm);
+/* A band of fm for one thread: the same sums and pixel coordinates, but
+ * every addition outside rows [ylo, yhi) dropped, and its own scratch.
+ * Bands with disjoint rows can take samples side by side; each pixel of a
+ * band gets what the whole film would, in the order the band is given
+ * the samples.  film_free() releases a band's scratch only. */
+int film_band(const struct film *fm, int ylo, int yhi, struct film *band);
+/* Does a sample at row position y (pixels) reach a row of fm's band? */
+int film_reaches(const struct film *fm, double y);
 /* A sample at (x, y) in pixels (0..w, 0..h) with c values.  With
  * fm->robust cleared (c = 1 only), splats keep no |w| sums and the
  * fallback below never applies: for callers whose every pixel receives its

@@ -59,32 +59,56 @@ static void uniform_pixel(struct render *r, struct film *fm, int px, int py, con
     }
 }
 
-void render_uniform(struct render *r, struct film *fm)
+/* Rows [s0, s1) of pixels, their samples into the band fm; only those of
+ * the band's own rows counted and reported. */
+static uint64_t uniform_band(void *ctx, struct film *fm, int s0, int s1, struct render_rows *rows)
 {
+    struct render r = *(const struct render *)ctx;
     double shift[16], u[16];
-    r->inv_w = 1.0 / fm->w;
-    r->inv_h = 1.0 / fm->h;
-    for (int py = 0; py < fm->h; py++)
+    r.samples = 0;
+    for (int py = s0; py < s1; py++) {
+        uint64_t had = r.samples;
         for (int px = 0; px < fm->w; px++) {
-            pixel_sampler_shift(r->ps, (uint64_t)py * fm->w + px, shift);
-            if (!r->fis) {
-                uniform_pixel(r, fm, px, py, shift);
+            pixel_sampler_shift(r.ps, (uint64_t)py * fm->w + px, shift);
+            if (!r.fis) {
+                uniform_pixel(&r, fm, px, py, shift);
                 continue;
             }
-            for (unsigned j = 0; j < r->spp; j++) {
-                pixel_sampler_get(r->ps, shift, j, u);
-                take_sample(r, fm, px, py, u);
+            for (unsigned j = 0; j < r.spp; j++) {
+                pixel_sampler_get(r.ps, shift, j, u);
+                take_sample(&r, fm, px, py, u);
             }
         }
+        if (py < fm->ylo || py >= fm->yhi)
+            r.samples = had;   /* a halo row: another band's to count */
+        else
+            render_row_done(rows);
+    }
+    return r.samples;
 }
 
-void render_adaptive(struct render *r, struct film *fm)
+/* Filter importance sampling credits each sample to its own pixel: no halo. */
+static int sample_halo(const struct render *r, const struct film *fm)
+{
+    return r->fis ? 0 : render_halo(fm);
+}
+
+void render_uniform(struct render *r, struct film *fm)
 {
     r->inv_w = 1.0 / fm->w;
     r->inv_h = 1.0 / fm->h;
+    r->samples = render_bands(fm, r->jobs, sample_halo(r, fm), uniform_band, r, r->progress,
+                              r->progress_ctx);
+}
+
+static uint64_t adaptive_band(void *ctx, struct film *fm, int s0, int s1, struct render_rows *rows)
+{
+    struct render rr = *(const struct render *)ctx, *r = &rr;
     double shift[16], u[16];
     unsigned first = r->spp < 4 ? r->spp : 4;
-    for (int py = 0; py < fm->h; py++)
+    r->samples = 0;
+    for (int py = s0; py < s1; py++) {
+        uint64_t had = r->samples;
         for (int px = 0; px < fm->w; px++) {
             pixel_sampler_shift(r->ps, (uint64_t)py * fm->w + px, shift);
             double mean = 0, m2 = 0, lo = INFINITY, hi = -INFINITY;
@@ -110,18 +134,40 @@ void render_adaptive(struct render *r, struct film *fm)
                 target = 2 * n < r->spp ? 2 * n : r->spp;
             }
         }
+        if (py < fm->ylo || py >= fm->yhi)
+            r->samples = had;
+        else
+            render_row_done(rows);
+    }
+    return r->samples;
 }
 
-void render_reference(const struct scene *s, unsigned k, uint64_t seed, struct film *fm)
+void render_adaptive(struct render *r, struct film *fm)
 {
-    unsigned m = (unsigned)ceil(sqrt((double)k)), dims = s->kind->dims;
-    double u[16];
+    r->inv_w = 1.0 / fm->w;
+    r->inv_h = 1.0 / fm->h;
+    r->samples = render_bands(fm, r->jobs, sample_halo(r, fm), adaptive_band, r, r->progress,
+                              r->progress_ctx);
+}
+
+static int unit_box(const struct film *fm)
+{
     const struct smp_filter_params *fp = smp_filter_get_params(fm->f);
-    int unit_box = fp->kind == SMP_FILTER_BOX && fp->radius == 0.5 && fp->shape == SMP_FILTER_SEPARABLE;
-    for (int py = 0; py < fm->h; py++)
+    return fp->kind == SMP_FILTER_BOX && fp->radius == 0.5 && fp->shape == SMP_FILTER_SEPARABLE;
+}
+
+static uint64_t reference_band(void *ctx, struct film *fm, int s0, int s1, struct render_rows *rows)
+{
+    const struct render *r = ctx;
+    const struct scene *s = r->scene;
+    unsigned k = r->spp, m = (unsigned)ceil(sqrt((double)k)), dims = s->kind->dims;
+    uint64_t seed = r->seed;
+    double u[16];
+    int exact = s->kind->box && unit_box(fm);
+    for (int py = s0; py < s1; py++) {
         for (int px = 0; px < fm->w; px++) {
             uint64_t pix = (uint64_t)py * fm->w + px;
-            if (s->kind->box && unit_box) {
+            if (exact) {
                 double v = s->kind->box(s, px, py);
                 film_add(fm, px, py, 1.0, &v);
                 continue;
@@ -138,4 +184,14 @@ void render_reference(const struct scene *s, unsigned k, uint64_t seed, struct f
                 film_splat(fm, u[0] * fm->w, u[1] * fm->h, &v);
             }
         }
+        if (py >= fm->ylo && py < fm->yhi)
+            render_row_done(rows);
+    }
+    return 0;
+}
+
+void render_reference(struct render *r, struct film *fm)
+{
+    int halo = r->scene->kind->box && unit_box(fm) ? 0 : render_halo(fm);
+    r->samples = render_bands(fm, r->jobs, halo, reference_band, r, r->progress, r->progress_ctx);
 }
