@@ -12,6 +12,7 @@
 
 #include "sampling.h"
 #include "common/cli.h"
+#include "common/progress.h"
 #include "common/format_double.h"
 #include "common/star_cost.h"
 #include "pointio/pointio.h"
@@ -90,38 +91,37 @@ static void pool_run(void *ctx, size_t count, void (*task)(void *, size_t), void
             started++;
         else
             break;
-    double t0 = now(), shown = t0;
+    struct cli_progress pr;
+    cli_progress_start(&pr, !pl->progress, pl->what);
     for (;;) {
         size_t k = atomic_fetch_add(&r.next, 1);
         if (k >= count)
             break;
         task(arg, k);
         atomic_fetch_add(&r.done, 1);
-        if (pl->progress && now() - shown > 1.0) {
-            shown = now();
-            fprintf(stderr, "\r%s: %s %3.0f%%", cli_progname(), pl->what,
-                    100.0 * (double)atomic_load(&r.done) / (double)count);
-        }
+        cli_progress_update(&pr, (double)atomic_load(&r.done) / (double)count);
     }
     for (unsigned t = 0; t < started; t++)
         pthread_join(th[t], NULL);
-    if (pl->progress && shown > t0)
-        fprintf(stderr, "\r%*s\r", 40, "");
+    cli_progress_done(&pr);
     free(th);
 }
 
 /* ---- Star: exact within the time budget, else bounds --------------------- */
-struct star_watch { double start, limit, shown; int progress; };
+struct star_watch { double start, limit; struct cli_progress pr; };
+
+static void watch_start(struct star_watch *w, double limit, int progress)
+{
+    w->start = now();
+    w->limit = limit;
+    cli_progress_start(&w->pr, !progress, "star");
+}
 
 static int star_report(void *ctx, double fraction)
 {
     struct star_watch *w = ctx;
-    double t = now();
-    if (w->progress && t - w->shown > 1.0) {
-        w->shown = t;
-        fprintf(stderr, "\r%s: star %3.0f%%", cli_progname(), 100.0 * fraction);
-    }
-    return t - w->start > w->limit;
+    cli_progress_update(&w->pr, fraction);
+    return now() - w->start > w->limit;
 }
 
 static void print_value(const char *name, double v)
@@ -135,10 +135,9 @@ static void print_value(const char *name, double v)
  * most this long, and stopped there. */
 #define STAR_DEFAULT_LIMIT 60.0
 
-static void clear_progress(const struct star_watch *w)
+static void clear_progress(struct star_watch *w)
 {
-    if (w->progress && w->shown > w->start)
-        fprintf(stderr, "\r%*s\r", 40, "");
+    cli_progress_done(&w->pr);
 }
 
 /* Rigorous bounds within about `budget` seconds: threshold accepting for a
@@ -156,7 +155,9 @@ static void star_bounds(const struct ps_set *s, double budget, double known, int
     if (rc != SMP_OK)
         cli_data_error("star-bounds: %s", smp_strerror(rc));
     lo = fmax(lo, known);
-    struct star_watch w = {t0, budget, t0, progress};
+    struct star_watch w;
+    watch_start(&w, budget, progress);
+    w.start = t0;
     struct smp_progress pr = {star_report, &w};
     for (double delta = 0.5; delta > 1e-6 && !big; delta /= 2) {
         double up;
@@ -183,7 +184,8 @@ static void star_measure(const struct ps_set *s, const struct options *o, int pr
 {
     double limit = o->time_limit > 0 ? o->time_limit : STAR_DEFAULT_LIMIT, v = 0;
     if (star_cost_seconds(s->n, s->d) <= limit) {
-        struct star_watch w = {now(), limit, now(), progress};
+        struct star_watch w;
+        watch_start(&w, limit, progress);
         struct smp_progress pr = {star_report, &w};
         int rc = smp_star_discrepancy(s->x, s->n, s->d, &pr, &v);
         clear_progress(&w);

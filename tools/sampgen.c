@@ -9,13 +9,14 @@
 
 #include "sampling.h"
 #include "common/cli.h"
+#include "common/progress.h"
 #include "pointio/pointio.h"
 
 static const char usage_text[] =
 "usage: sampgen [-s SAMPLER] [-n N] [-d D] [-m SETS] [--seed S]\n"
 "               [--scramble none|shift|xor|owen|fastowen] [--start I] [-o FILE]\n"
 "               [--jitter A] [-r RADIUS] [--torus] [--max-attempts K] [-k K]\n"
-"               [-j THREADS] [--list] [-h|--help] [--version]\n"
+"               [-j THREADS] [-q] [--list] [-h|--help] [--version]\n"
 "Writes N points of D dimensions, SETS times, as text on stdout or to FILE\n"
 "(.txt/.dat text, .f64 raw doubles, .bin UTK binary, .exr OpenEXR).\n"
 "Defaults: -s sobol -n 1024 -d 2 -m 1 --seed 1 --scramble none.  See sampgen(1).\n";
@@ -124,12 +125,14 @@ int main(int argc, char **argv)
         {"list", no_argument, 0, OPT_LIST}, {"help", no_argument, 0, 'h'},
         {"version", no_argument, 0, OPT_VERSION}, {"jitter", required_argument, 0, OPT_JITTER},
         {"radius", required_argument, 0, 'r'}, {"torus", no_argument, 0, OPT_TORUS},
-        {"max-attempts", required_argument, 0, OPT_MAXATT}, {0, 0, 0, 0}};
+        {"max-attempts", required_argument, 0, OPT_MAXATT}, {"jobs", required_argument, 0, 'j'},
+        {"quiet", no_argument, 0, 'q'}, {0, 0, 0, 0}};
     opterr = 0;
     int c;
-    long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
-    unsigned nthreads = ncpu < 1 ? 1 : ncpu > 64 ? 64 : (unsigned)ncpu;
-    while ((c = getopt_long(argc, argv, ":s:n:d:m:o:r:k:j:h", longopts, NULL)) != -1) {
+    unsigned nthreads = cli_default_jobs();
+    nthreads = nthreads > 64 ? 64 : nthreads;
+    int quiet = 0;
+    while ((c = getopt_long(argc, argv, ":s:n:d:m:o:r:k:j:qh", longopts, NULL)) != -1) {
         switch (c) {
         case 's': name = optarg; break;
         case 'n': p.n = cli_opt_u64("-n", optarg); break;
@@ -143,6 +146,7 @@ int main(int argc, char **argv)
             if (nthreads < 1 || nthreads > 64)
                 cli_usage_error("-j: THREADS must be in 1..64");
             break;
+        case 'q': quiet = 1; break;
         case OPT_SEED: p.seed = cli_opt_u64("--seed", optarg); break;
         case OPT_START: start = cli_opt_u64("--start", optarg); break;
         case OPT_JITTER: p.jitter = cli_opt_double("--jitter", optarg); break;
@@ -213,9 +217,18 @@ int main(int argc, char **argv)
     buf = malloc(chunk * p.dims * sizeof *buf);
     if (!buf)
         cli_data_error("out of memory");
+    /* Progress: the points filled, and the seconds a whole set takes to
+     * make (the library reports nothing meanwhile); not over points
+     * written to the same terminal. */
+    static struct cli_progress pr;
+    cli_progress_start(&pr, quiet || ((!out || !strcmp(out, "-")) && isatty(1)), info->name);
+    double total = (double)p.n * (double)sets;
     for (uint64_t m = 0; m < sets; m++) {
         sp.seed = p.seed + m;
+        if (info->kind == SMP_KIND_WHOLE_SET)
+            cli_progress_tick_start(&pr);
         int rc = smp_sampler_create(info->name, &sp, &s);
+        cli_progress_tick_stop(&pr);
         if (rc == SMP_EFULL)
             full_error(info->name, &sp);
         if (rc == SMP_ENOMEM)
@@ -229,11 +242,13 @@ int main(int argc, char **argv)
                 cli_data_error("%s: %s", info->name, smp_strerror(rc));
             if (ps_writer_points(w, buf, cnt))
                 cli_data_error("%s: write error: %s", oname, strerror(errno));
+            cli_progress_update(&pr, ((double)m * (double)p.n + (double)(i + cnt)) / total);
         }
         smp_sampler_free(s);
         if (m + 1 < sets && ps_writer_end_set(w))
             cli_data_error("%s: write error: %s", oname, strerror(errno));
     }
+    cli_progress_done(&pr);
     free(buf);
     if (ps_writer_close(w, err, sizeof err))
         cli_data_error("%s: %s", oname, err);

@@ -4,6 +4,7 @@
 #include <getopt.h>
 #include <math.h>
 #include <pthread.h>
+#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,6 +12,7 @@
 
 #include "sampling.h"
 #include "common/cli.h"
+#include "common/progress.h"
 #include "common/format_double.h"
 #include "common/filter_spec.h"
 #include "imageio/imageio.h"
@@ -81,6 +83,7 @@ static void parse_args(int argc, char **argv, struct opts *o)
         {"anisotropy", no_argument, 0, OPT_ANISO}, {"image", required_argument, 0, OPT_IMAGE},
         {"filter", required_argument, 0, OPT_FILTER}, {"normalize", no_argument, 0, OPT_NORMALIZE},
         {"tol", required_argument, 0, OPT_TOL}, {"threads", required_argument, 0, 'j'},
+        {"jobs", required_argument, 0, 'j'},
         {"quiet", no_argument, 0, 'q'}, {"help", no_argument, 0, 'h'},
         {"version", no_argument, 0, OPT_VERSION}, {0, 0, 0, 0}};
     opterr = 0;
@@ -207,59 +210,68 @@ static double picture_bytes(const struct opts *o, double cells)
     return o->out ? 9 * cells : 0;
 }
 
-/* One thread's share: band t of every set, in set order. */
-struct job {
+/* The work cut into blocks of frequencies (the library's bands: every
+ * value the same whatever the partition), taken by the threads in turn;
+ * a block runs every set in set order, so each frequency sums the sets in
+ * the same order whatever the thread count: the same bytes. */
+struct blocks {
     const struct ps_list *list;
     const struct opts *o;
     const struct spectrum *sp;
-    unsigned band, nbands;
-    int rc;
+    unsigned nblocks;
+    atomic_uint next;
+    atomic_ulong done;            /* (block, set) pairs finished */
+    atomic_int rc;
+    struct cli_progress *pr;
 };
 
-static void *run_band(void *arg)
+static void *run_blocks(void *arg)
 {
-    struct job *j = arg;
-    struct smp_spectrum_window w = {j->sp->res, j->sp->step};
-    int progress = j->band == 0 && !j->o->quiet && j->list->count > 1 && isatty(2);
-    for (size_t s = 0; s < j->list->count && j->rc == SMP_OK; s++) {
-        const struct ps_set *set = &j->list->sets[s];
-        if (progress)
-            fprintf(stderr, "\rspectrum: set %zu of %zu", s + 1, j->list->count);
-        if (j->sp->dim == 2)
-            j->rc = smp_periodogram2(set->x, set->n, set->d, j->o->dims[0], j->o->dims[1], &w,
-                                     j->band, j->nbands, j->sp->power);
-        else
-            j->rc = smp_periodogram3(set->x, set->n, set->d, j->o->dims, &w, j->band,
-                                     j->nbands, j->sp->power);
+    struct blocks *b = arg;
+    struct smp_spectrum_window w = {b->sp->res, b->sp->step};
+    double total = (double)b->nblocks * (double)b->list->count;
+    for (;;) {
+        unsigned k = atomic_fetch_add(&b->next, 1);
+        if (k >= b->nblocks)
+            return NULL;
+        for (size_t s = 0; s < b->list->count && atomic_load(&b->rc) == SMP_OK; s++) {
+            const struct ps_set *set = &b->list->sets[s];
+            int rc;
+            if (b->sp->dim == 2)
+                rc = smp_periodogram2(set->x, set->n, set->d, b->o->dims[0], b->o->dims[1], &w,
+                                      k, b->nblocks, b->sp->power);
+            else
+                rc = smp_periodogram3(set->x, set->n, set->d, b->o->dims, &w, k, b->nblocks,
+                                      b->sp->power);
+            if (rc != SMP_OK)
+                atomic_store(&b->rc, rc);
+            cli_progress_update(b->pr, (double)(atomic_fetch_add(&b->done, 1) + 1) / total);
+        }
     }
-    if (progress)
-        fputs("\r\033[K", stderr);
-    return NULL;
 }
 
 static int run_threads(const struct ps_list *list, const struct opts *o, struct spectrum *sp)
 {
-    unsigned nt = o->threads;
-    if (!nt) {
-        long cpus = sysconf(_SC_NPROCESSORS_ONLN);
-        nt = cpus > 0 && cpus < 64 ? (unsigned)cpus : 1;
-    }
-    struct job jobs[256];
+    unsigned nt = o->threads ? o->threads : cli_default_jobs();
+    struct cli_progress pr;
+    cli_progress_start(&pr, o->quiet, "frequencies");
+    /* Blocks: four a thread and at least 16 (for the progress line), each
+     * costing the per-point set-up of one band (a column of phasors per
+     * point) again, small beside its share of the products. */
+    unsigned nb = 4 * nt > 16 ? 4 * nt : 16;
+    struct blocks b = { .list = list, .o = o, .sp = sp, .nblocks = nb, .pr = &pr };
+    atomic_init(&b.next, 0);
+    atomic_init(&b.done, 0);
+    atomic_init(&b.rc, SMP_OK);
     pthread_t tid[256];
-    int rc = SMP_OK;
-    for (unsigned t = 0; t < nt; t++) {
-        jobs[t] = (struct job){list, o, sp, t, nt, SMP_OK};
-        if (t > 0 && pthread_create(&tid[t], NULL, run_band, &jobs[t]))
-            cli_data_error("cannot start a thread");
-    }
-    run_band(&jobs[0]);
-    for (unsigned t = 0; t < nt; t++) {
-        if (t > 0)
-            pthread_join(tid[t], NULL);
-        if (jobs[t].rc != SMP_OK)
-            rc = jobs[t].rc;
-    }
-    return rc;
+    unsigned started = 0;
+    while (started + 1 < nt && pthread_create(&tid[started], NULL, run_blocks, &b) == 0)
+        started++;
+    run_blocks(&b);
+    for (unsigned t = 0; t < started; t++)
+        pthread_join(tid[t], NULL);
+    cli_progress_done(&pr);
+    return atomic_load(&b.rc);
 }
 
 static void point_spectrum(struct opts *o, int nfiles, char **files, struct spectrum *sp)
@@ -284,16 +296,23 @@ static void point_spectrum(struct opts *o, int nfiles, char **files, struct spec
     sp->sets = list.count;
     struct smp_spectrum_window w = {sp->res, sp->step};
     int rc = SMP_OK;
-    if (nufft) {
-        if (!o->tol && !o->quiet)
+    if (nufft || sp->dim == 1) {
+        /* One call a set, on this thread: the progress is per set. */
+        if (nufft && !o->tol && !o->quiet)
             cli_note("%zu points at %u^2 frequencies: using the NUFFT at --tol 1e-9", sp->n, sp->res);
-        for (size_t s = 0; s < list.count && rc == SMP_OK; s++)
-            rc = smp_periodogram2_nufft(list.sets[s].x, list.sets[s].n, list.sets[s].d, o->dims[0],
-                                        o->dims[1], &w, o->tol ? o->tol : 1e-9, sp->power);
-    } else if (sp->dim == 1) {
-        for (size_t s = 0; s < list.count && rc == SMP_OK; s++)
-            rc = smp_periodogram1(list.sets[s].x, list.sets[s].n, list.sets[s].d, o->dims[0], &w,
-                                  sp->power);
+        struct cli_progress pr;
+        cli_progress_start(&pr, o->quiet, "sets");
+        for (size_t s = 0; s < list.count && rc == SMP_OK; s++) {
+            if (nufft)
+                rc = smp_periodogram2_nufft(list.sets[s].x, list.sets[s].n, list.sets[s].d,
+                                            o->dims[0], o->dims[1], &w, o->tol ? o->tol : 1e-9,
+                                            sp->power);
+            else
+                rc = smp_periodogram1(list.sets[s].x, list.sets[s].n, list.sets[s].d, o->dims[0],
+                                      &w, sp->power);
+            cli_progress_update(&pr, (double)(s + 1) / (double)list.count);
+        }
+        cli_progress_done(&pr);
     } else {
         rc = run_threads(&list, o, sp);
     }

@@ -1,5 +1,6 @@
 /* Messages, exit codes, strict number parsing and atomic output files. */
 #include "common/cli.h"
+#include "common/progress.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -95,6 +96,7 @@ static void vsay(const char *fmt, va_list ap)
     for (char *p = line; *p; p++)   /* one line, whatever a file name holds */
         if ((unsigned char)*p < 0x20 || *p == 0x7f)
             *p = '?';
+    cli_progress_clear_line();
     fprintf(stderr, "%s\n", line);
 }
 

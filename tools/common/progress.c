@@ -19,6 +19,17 @@ static double now(void)
  * enough to cost nothing next to the work. */
 #define PROGRESS_PERIOD 0.25
 
+/* Something is on the line: a message clears it first (cli_progress_clear_line). */
+static int on_line;
+
+void cli_progress_clear_line(void)
+{
+    if (on_line) {
+        fputs("\r\033[K", stderr);
+        on_line = 0;
+    }
+}
+
 static void draw(struct cli_progress *p, double fraction, double t)
 {
     if (fraction >= 0)
@@ -27,7 +38,7 @@ static void draw(struct cli_progress *p, double fraction, double t)
     else
         fprintf(stderr, "\r%s: %s %.0f s\033[K", cli_progname(), p->what, t - p->t0);
     fflush(stderr);
-    p->drawn = 1;
+    p->drawn = on_line = 1;
     p->shown = t;
 }
 
@@ -59,7 +70,7 @@ void cli_progress_done(struct cli_progress *p)
 {
     cli_progress_tick_stop(p);
     if (p->on && p->drawn) {
-        fputs("\r\033[K", stderr);
+        cli_progress_clear_line();
         fflush(stderr);
     }
     p->on = p->drawn = 0;
