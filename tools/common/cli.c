@@ -1,6 +1,5 @@
 /* Messages, exit codes, strict number parsing and atomic output files. */
 #include "common/cli.h"
-#include "common/progress.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -87,6 +86,15 @@ void cli_init(const char *name)
 
 const char *cli_progname(void) { return progname; }
 
+/* A line redrawn in place (common/progress) is on stderr: a message clears
+ * it first, so that it starts at the left margin. */
+static int line_open;
+
+void cli_set_line_open(int open)
+{
+    line_open = open;
+}
+
 static void vsay(const char *fmt, va_list ap)
 {
     /* Compose first so the line reaches stderr in one write. */
@@ -96,7 +104,9 @@ static void vsay(const char *fmt, va_list ap)
     for (char *p = line; *p; p++)   /* one line, whatever a file name holds */
         if ((unsigned char)*p < 0x20 || *p == 0x7f)
             *p = '?';
-    cli_progress_clear_line();
+    if (line_open)
+        fputs("\r\033[K", stderr);
+    line_open = 0;
     fprintf(stderr, "%s\n", line);
 }
 

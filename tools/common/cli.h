@@ -19,6 +19,9 @@ void cli_cleanup(void);
  * (usage) or 1 (data or I/O). */
 _Noreturn void cli_usage_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 _Noreturn void cli_data_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+/* A line redrawn in place is (1) or is no longer (0) on stderr: the
+ * messages below clear it first (common/progress tells). */
+void cli_set_line_open(int open);
 /* A warning or note on stderr, "prog: message". */
 void cli_note(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 

@@ -19,17 +19,6 @@ static double now(void)
  * enough to cost nothing next to the work. */
 #define PROGRESS_PERIOD 0.25
 
-/* Something is on the line: a message clears it first (cli_progress_clear_line). */
-static int on_line;
-
-void cli_progress_clear_line(void)
-{
-    if (on_line) {
-        fputs("\r\033[K", stderr);
-        on_line = 0;
-    }
-}
-
 static void draw(struct cli_progress *p, double fraction, double t)
 {
     if (fraction >= 0)
@@ -38,7 +27,8 @@ static void draw(struct cli_progress *p, double fraction, double t)
     else
         fprintf(stderr, "\r%s: %s %.0f s\033[K", cli_progname(), p->what, t - p->t0);
     fflush(stderr);
-    p->drawn = on_line = 1;
+    p->drawn = 1;
+    cli_set_line_open(1);
     p->shown = t;
 }
 
@@ -70,8 +60,9 @@ void cli_progress_done(struct cli_progress *p)
 {
     cli_progress_tick_stop(p);
     if (p->on && p->drawn) {
-        cli_progress_clear_line();
+        fputs("\r\033[K", stderr);
         fflush(stderr);
+        cli_set_line_open(0);
     }
     p->on = p->drawn = 0;
     pthread_mutex_destroy(&p->lock);

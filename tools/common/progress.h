@@ -34,9 +34,6 @@ void cli_progress_done(struct cli_progress *p);
  * elapsed time until cli_progress_tick_stop(). */
 void cli_progress_tick_start(struct cli_progress *p);
 void cli_progress_tick_stop(struct cli_progress *p);
-/* Clears a progress line drawn and not yet cleared: messages (cli_note,
- * the errors) call it, so that they start at the left margin. */
-void cli_progress_clear_line(void);
 
 /* The thread count: the default (the processors online, at most
  * CLI_MAX_JOBS) and -j/--jobs N parsed, 1..CLI_MAX_JOBS. */
