@@ -34,6 +34,13 @@ EOF2
     run "mitchell r=2, table 1e-6" -f mitchell --table 1e-6 -j 1
     # The same on two threads (bands of rows; the same bytes as -j 1): user
     # time is both threads', wall time is what -j buys.
+    # Measured by hand (2025-12-18, 2 cores shared with four other jobs):
+    #   bin/recon -j J --scene zoneplate -r 1920x1080 --sampler sobol --spp 16 \
+    #       --table 1e-6 -f mitchell -o /tmp/x.exr
+    # at load 4.0: -j 1 2.51 s wall (2.37 s user), -j 2 1.95 s wall (2.52 s
+    # user), once; at load 6.4 (no core free), 3 runs each: -j 1 5.8-7.7 s
+    # wall (2.5-3.0 s user), -j 2 6.9-7.1 s wall (2.6-2.7 s user).  The
+    # halo rows every band makes again cost about 3% of user time.
     run "mitchell r=2, table 1e-6, 2 threads" -f mitchell --table 1e-6 -j 2
     run "box r=0.5, table" -f box --table 1e-6 -j 1
     if [ "${FULL:-0}" = 1 ]; then   # the whole sweep only: a minute more
