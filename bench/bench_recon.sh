@@ -40,7 +40,7 @@ EOF2
     # at load 4.0: -j 1 2.51 s wall (2.37 s user), -j 2 1.95 s wall (2.52 s
     # user), once; at load 6.4 (no core free), 3 runs each: -j 1 5.8-7.7 s
     # wall (2.5-3.0 s user), -j 2 6.9-7.1 s wall (2.6-2.7 s user).  The
-    # halo rows every band makes again cost about 3% of user time.
+    # halo rows every band makes again, and the threads, cost 4-6% more user time.
     run "mitchell r=2, table 1e-6, 2 threads" -f mitchell --table 1e-6 -j 2
     run "box r=0.5, table" -f box --table 1e-6 -j 1
     if [ "${FULL:-0}" = 1 ]; then   # the whole sweep only: a minute more
