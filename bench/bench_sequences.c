@@ -1,7 +1,9 @@
 /* Library batch generation speed of the sequences, in ns per coordinate:
  * smp_sampler_fill over consecutive indices (the fast path) and
  * smp_sampler_value (random access).  The median of 7 runs and their spread
- * (bench/timing.h); not a test.
+ * (bench/timing.h), and the least CPU time of the 7 (the process's, not the
+ * wall clock: on a shared machine, the fairest figure for a comparison);
+ * not a test.
  *
  *   bench_sequences [sampler scramble dims n [value]] ...
  * With no arguments it runs the standard table printed by bench_sequences.sh,
@@ -18,10 +20,11 @@
 
 static volatile double sink;
 
-/* ns per coordinate over RUNS passes over n points: median and spread;
- * runs = 0 if the sampler refused. */
+/* ns per coordinate over RUNS passes over n points: median and spread of
+ * the wall clock, *cpu_min the least CPU time; runs = 0 if the sampler
+ * refused. */
 static struct bench_timing time_one(const char *name, const char *scramble, unsigned dims, uint64_t n,
-                       int random_access)
+                       int random_access, double *cpu_min)
 {
     struct smp_params p;
     smp_params_default(&p);
@@ -33,10 +36,10 @@ static struct bench_timing time_one(const char *name, const char *scramble, unsi
     struct bench_timing none = { 0, 0, 0, 0 };
     if (smp_sampler_create(name, &p, &s) != SMP_OK)
         return none;
-    double *buf = malloc((size_t)n * dims * sizeof *buf), t[RUNS];
+    double *buf = malloc((size_t)n * dims * sizeof *buf), t[RUNS], c[RUNS];
     /* Run -1 warms up (first touch of buf, caches) and is not counted. */
     for (int run = -1; run < RUNS; run++) {
-        double t0 = bench_wall();
+        double t0 = bench_wall(), c0 = bench_cpu();
         if (random_access) {
             double acc = 0;
             for (uint64_t i = 0; i < n; i++)
@@ -47,20 +50,25 @@ static struct bench_timing time_one(const char *name, const char *scramble, unsi
             smp_sampler_fill(s, 0, n, buf);
             sink = buf[n * dims - 1];
         }
-        if (run >= 0)
+        if (run >= 0) {
             t[run] = (bench_wall() - t0) * 1e9 / ((double)n * dims);
+            c[run] = (bench_cpu() - c0) * 1e9 / ((double)n * dims);
+        }
     }
     free(buf);
     smp_sampler_free(s);
+    *cpu_min = bench_timing_of(c, RUNS).min;
     return bench_timing_of(t, RUNS);
 }
 
 static void row(const char *name, const char *scramble, unsigned dims, uint64_t n, int ra)
 {
-    struct bench_timing ns = time_one(name, scramble, dims, n, ra);
+    double cpu_min = -1.0;
+    struct bench_timing ns = time_one(name, scramble, dims, n, ra, &cpu_min);
     char sp[16];
-    printf("%-12s %-9s %5u %9llu %-6s %9.2f %7s\n", name, scramble, dims, (unsigned long long)n,
-           ra ? "value" : "fill", ns.runs ? ns.median : -1.0, bench_spread_text(ns, sp, sizeof sp));
+    printf("%-12s %-9s %5u %9llu %-6s %9.2f %7s %8.2f\n", name, scramble, dims, (unsigned long long)n,
+           ra ? "value" : "fill", ns.runs ? ns.median : -1.0, bench_spread_text(ns, sp, sizeof sp),
+           ns.runs ? cpu_min : -1.0);
 }
 
 /* The peer: pbrt-v4's RadicalInverse (sampling/lowdiscrepancy.h) in
@@ -132,7 +140,8 @@ int main(int argc, char **argv)
         radical_table();
         return 0;
     }
-    printf("%-12s %-9s %5s %9s %-6s %9s %7s\n", "sampler", "scramble", "dims", "n", "path", "ns/coord", "spread");
+    printf("%-12s %-9s %5s %9s %-6s %9s %7s %8s\n", "sampler", "scramble", "dims", "n", "path", "ns/coord",
+           "spread", "cpu min");
     if (argc > 1) {
         for (int a = 1; a + 3 < argc; a += 4) {
             int ra = a + 4 < argc && strcmp(argv[a + 4], "value") == 0;

@@ -78,4 +78,13 @@ static inline uint64_t smpi_fastowen64(uint64_t v, uint64_t seed, uint64_t mul)
     return smpi_reverse64(smpi_fastowen_reversed64(smpi_reverse64(v), seed, mul));
 }
 
+/* The Sobol' sampler's fill (seq_sobol.c) with its instruction set chosen:
+ * SMPI_SOBOL_ISA_BEST, the AVX2 paths where the CPU has them (what
+ * smp_sampler_fill does), or SMPI_SOBOL_ISA_BASE, the SSE2 and scalar ones
+ * on any CPU; the same bits either way.  s is a "sobol" sampler. */
+enum { SMPI_SOBOL_ISA_BEST = 0, SMPI_SOBOL_ISA_BASE = 1 };
+struct smp_sampler;
+void smpi_sobol_fill_isa(const struct smp_sampler *s, uint64_t start, uint64_t count, double *out,
+                         int isa);
+
 #endif

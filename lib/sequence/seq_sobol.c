@@ -272,15 +272,29 @@ static void units_from_bits_avx2(const uint64_t *y, uint64_t count, bool mirror,
 }
 #endif
 
-/* y[0 .. count-1] (mirrored first if asked) to units at o, o + stride, ... */
-static void units_from_bits(const uint64_t *y, uint64_t count, bool mirror, double *o,
-                            unsigned stride)
+/* Whether the AVX2 paths may run: the CPU's answer, unless a caller
+ * (smpi_sobol_fill_isa, for the tests) asks for the SSE2 / scalar ones. */
+static bool use_avx2(int isa)
 {
 #if defined(SOBOL_AVX2_PATH)
-    if (__builtin_cpu_supports("avx2")) {
+    return isa == SMPI_SOBOL_ISA_BEST && __builtin_cpu_supports("avx2");
+#else
+    (void)isa;
+    return false;
+#endif
+}
+
+/* y[0 .. count-1] (mirrored first if asked) to units at o, o + stride, ... */
+static void units_from_bits(const uint64_t *y, uint64_t count, bool mirror, double *o,
+                            unsigned stride, bool avx2)
+{
+#if defined(SOBOL_AVX2_PATH)
+    if (avx2) {
         units_from_bits_avx2(y, count, mirror, o, stride);
         return;
     }
+#else
+    (void)avx2;
 #endif
     uint64_t n = 0;
 #if defined(__SSE2__)
@@ -298,7 +312,7 @@ static void units_from_bits(const uint64_t *y, uint64_t count, bool mirror, doub
 /* fastowen hashes the bit-reversed value: keep the reversed value instead;
  * the hashes go to a buffer, mirrored back and converted two at a time. */
 static void fill_dim_fastowen(const struct sobol_state *st, const struct sobol_dim *sd,
-                              uint64_t i, uint64_t count, double *o)
+                              uint64_t i, uint64_t count, double *o, bool avx2)
 {
     uint64_t y[FILL_CHUNK];
     uint64_t xr = smp_reverse_bits64(smp_sobol_bits(sd->col, i));
@@ -307,7 +321,7 @@ static void fill_dim_fastowen(const struct sobol_state *st, const struct sobol_d
         if (++i)
             xr ^= sd->rstep[smpi_low_bit64(i)];
     }
-    units_from_bits(y, count, true, o, st->dims);
+    units_from_bits(y, count, true, o, st->dims, avx2);
 }
 
 /*
@@ -318,37 +332,111 @@ static void fill_dim_fastowen(const struct sobol_state *st, const struct sobol_d
  * hashes, are the same for every point, and only the top L bits differ.
  * The cached entry covers the runs down to the first set bit of rest; each
  * later run is the node (top L bits, rest's bits above it), hashed for all
- * points of the block in one branch-free loop.  The same bits as
- * owen_cached.  x[k] are the values, slot[k] their cache slots.
+ * points of the block by the same branch-free loop.  The same bits as
+ * owen_cached.
  */
-static void owen_block(const struct sobol_dim *sd, unsigned levels, uint64_t rest /* != 0 */,
-                       uint64_t *x, const uint32_t *slot, size_t m)
+struct owen_block_runs {
+    unsigned levels, runs, shift[64];  /* at most 64 - L runs below the cache */
+    uint64_t keep, tail[64], mask[64];
+};
+
+static void owen_block_runs_of(const struct sobol_dim *sd, unsigned levels, uint64_t rest /* != 0 */,
+                               struct owen_block_runs *br)
 {
-    /* the runs below the cache: at most 64 - L of them */
-    unsigned shift[64], runs = 0, b = smpi_top_bit64(rest);
-    uint64_t tail[64], mask[64], keep = ~((UINT64_C(1) << b) - 1);
-    for (unsigned len = 64 - b; len < 64; runs++) {
+    unsigned b = smpi_top_bit64(rest);
+    br->levels = levels;
+    br->runs = 0;
+    br->keep = ~((UINT64_C(1) << b) - 1);
+    for (unsigned len = 64 - b; len < 64; br->runs++) {
         /* the node's prefix: the top L bits, then rest's bits above the run, marked */
         uint64_t q;
-        shift[runs] = len - levels;
-        len = smpi_owen_run(rest, len, &q, &mask[runs]);
-        tail[runs] = q ^ sd->key;
+        br->shift[br->runs] = len - levels;
+        len = smpi_owen_run(rest, len, &q, &br->mask[br->runs]);
+        br->tail[br->runs] = q ^ sd->key;
     }
+}
+
+/* x[k] are the values, slot[k] their cache slots; x[k] becomes scrambled. */
+static void owen_block(const struct sobol_dim *sd, const struct owen_block_runs *br, uint64_t *x,
+                       const uint32_t *slot, size_t m)
+{
+    unsigned levels = br->levels;
     for (size_t k = 0; k < m; k++) {
         uint64_t t = x[k] >> (64 - levels);
-        uint64_t flips = (sd->owen_top[slot[k]] ^ (t << (64 - levels))) & keep;
-        for (unsigned r = 0; r < runs; r++)
-            flips |= smpi_mix64((t << shift[r]) ^ tail[r]) & mask[r];
+        uint64_t flips = (sd->owen_top[slot[k]] ^ (t << (64 - levels))) & br->keep;
+        for (unsigned r = 0; r < br->runs; r++)
+            flips |= smpi_mix64((t << br->shift[r]) ^ br->tail[r]) & br->mask[r];
         x[k] ^= flips;
     }
 }
+
+#if defined(SOBOL_AVX2_PATH)
+/* The low 64 bits of a * c in four lanes: AVX2 multiplies 32 x 32 -> 64
+ * bits, so a * c = lo(a) lo(c) + 2^32 (hi(a) lo(c) + lo(a) hi(c)) mod 2^64. */
+__attribute__((target("avx2")))
+static inline __m256i mul64_by(__m256i a, uint64_t c)
+{
+    const __m256i clo = _mm256_set1_epi64x((long long)(c & 0xffffffffu));
+    const __m256i chi = _mm256_set1_epi64x((long long)(c >> 32));
+    __m256i cross = _mm256_add_epi64(_mm256_mul_epu32(_mm256_srli_epi64(a, 32), clo),
+                                     _mm256_mul_epu32(a, chi));
+    return _mm256_add_epi64(_mm256_mul_epu32(a, clo), _mm256_slli_epi64(cross, 32));
+}
+
+/* smpi_mix64 in four lanes: the same bits. */
+__attribute__((target("avx2")))
+static inline __m256i mix64x4(__m256i x)
+{
+    x = _mm256_xor_si256(x, _mm256_srli_epi64(x, 30));
+    x = mul64_by(x, 0xbf58476d1ce4e5b9u);
+    x = _mm256_xor_si256(x, _mm256_srli_epi64(x, 27));
+    x = mul64_by(x, 0x94d049bb133111ebu);
+    return _mm256_xor_si256(x, _mm256_srli_epi64(x, 31));
+}
+
+/* owen_block four points at a time, eight in flight (two independent
+ * hash chains fill the multiplier's pipeline); the tail by owen_block. */
+__attribute__((target("avx2")))
+static void owen_block_avx2(const struct sobol_dim *sd, const struct owen_block_runs *br,
+                            uint64_t *x, const uint32_t *slot, size_t m)
+{
+    const uint64_t *top = sd->owen_top;
+    const __m128i down = _mm_cvtsi32_si128((int)(64 - br->levels));
+    const __m256i keep = _mm256_set1_epi64x((long long)br->keep);
+    size_t k = 0;
+    for (; k + 8 <= m; k += 8) {
+        __m256i v0 = _mm256_loadu_si256((const __m256i *)(const void *)(x + k));
+        __m256i v1 = _mm256_loadu_si256((const __m256i *)(const void *)(x + k + 4));
+        __m256i t0 = _mm256_srl_epi64(v0, down), t1 = _mm256_srl_epi64(v1, down);
+        __m256i c0 = _mm256_set_epi64x((long long)top[slot[k + 3]], (long long)top[slot[k + 2]],
+                                       (long long)top[slot[k + 1]], (long long)top[slot[k]]);
+        __m256i c1 = _mm256_set_epi64x((long long)top[slot[k + 7]], (long long)top[slot[k + 6]],
+                                       (long long)top[slot[k + 5]], (long long)top[slot[k + 4]]);
+        /* the cached flips: the entry is the scrambled value, v's top bits xored in */
+        __m256i f0 = _mm256_and_si256(_mm256_xor_si256(c0, _mm256_sll_epi64(t0, down)), keep);
+        __m256i f1 = _mm256_and_si256(_mm256_xor_si256(c1, _mm256_sll_epi64(t1, down)), keep);
+        for (unsigned r = 0; r < br->runs; r++) {
+            const __m128i sh = _mm_cvtsi32_si128((int)br->shift[r]);
+            const __m256i tail = _mm256_set1_epi64x((long long)br->tail[r]);
+            const __m256i mask = _mm256_set1_epi64x((long long)br->mask[r]);
+            __m256i h0 = mix64x4(_mm256_xor_si256(_mm256_sll_epi64(t0, sh), tail));
+            __m256i h1 = mix64x4(_mm256_xor_si256(_mm256_sll_epi64(t1, sh), tail));
+            f0 = _mm256_or_si256(f0, _mm256_and_si256(h0, mask));
+            f1 = _mm256_or_si256(f1, _mm256_and_si256(h1, mask));
+        }
+        _mm256_storeu_si256((__m256i *)(void *)(x + k), _mm256_xor_si256(v0, f0));
+        _mm256_storeu_si256((__m256i *)(void *)(x + k + 4), _mm256_xor_si256(v1, f1));
+    }
+    owen_block(sd, br, x + k, slot + k, m - k);
+}
+#endif
 
 /* Owen with the cache, block by block (a chunk of at most FILL_CHUNK
  * points spans few blocks).  Where rest is zero (every block below 2^L) a
  * point is its cached scrambled value: the walk keeps only the mirror vr,
  * whose low L bits are the slot.  Elsewhere it keeps the value v as well. */
 static void fill_dim_owen(const struct sobol_state *st, const struct sobol_dim *sd,
-                          uint64_t i, uint64_t count, double *o)
+                          uint64_t i, uint64_t count, double *o, bool avx2)
 {
     uint64_t x[FILL_CHUNK];
     uint32_t slot[FILL_CHUNK];
@@ -375,16 +463,29 @@ static void fill_dim_owen(const struct sobol_state *st, const struct sobol_dim *
                     vr ^= sd->rstep[c];
                 }
             }
-            owen_block(sd, levels, rest, x, slot, (size_t)m);
-            units_from_bits(x, m, false, out, st->dims);
+            struct owen_block_runs br;
+            owen_block_runs_of(sd, levels, rest, &br);
+#if defined(SOBOL_AVX2_PATH)
+            if (avx2)
+                owen_block_avx2(sd, &br, x, slot, (size_t)m);
+            else
+#endif
+                owen_block(sd, &br, x, slot, (size_t)m);
+            units_from_bits(x, m, false, out, st->dims, avx2);
         }
         n += m;
     }
 }
 
+struct fill_ctx {
+    const struct sobol_state *st;
+    bool avx2;
+};
+
 static void fill_chunk(const void *ctx, uint64_t start, uint64_t count, double *out)
 {
-    const struct sobol_state *st = ctx;
+    const struct fill_ctx *fc = ctx;
+    const struct sobol_state *st = fc->st;
     for (unsigned j = 0; j < st->dims; j++) {
         const struct sobol_dim *sd = &st->d[j];
         switch (st->scramble) {
@@ -392,20 +493,26 @@ static void fill_chunk(const void *ctx, uint64_t start, uint64_t count, double *
         case SMP_SCRAMBLE_XOR: fill_dim(st, sd, SMP_SCRAMBLE_XOR, start, count, out + j); break;
         case SMP_SCRAMBLE_OWEN:
             if (st->owen_levels > 0)
-                fill_dim_owen(st, sd, start, count, out + j);
+                fill_dim_owen(st, sd, start, count, out + j, fc->avx2);
             else
                 fill_dim(st, sd, SMP_SCRAMBLE_OWEN, start, count, out + j);
             break;
-        case SMP_SCRAMBLE_FASTOWEN: fill_dim_fastowen(st, sd, start, count, out + j); break;
+        case SMP_SCRAMBLE_FASTOWEN: fill_dim_fastowen(st, sd, start, count, out + j, fc->avx2); break;
         default: fill_dim(st, sd, SMP_SCRAMBLE_NONE, start, count, out + j); break;
         }
     }
 }
 
-static void sobol_fill(const smp_sampler *s, uint64_t start, uint64_t count, double *out)
+void smpi_sobol_fill_isa(const smp_sampler *s, uint64_t start, uint64_t count, double *out, int isa)
 {
     const struct sobol_state *st = s->state;
-    smpi_fill_in_chunks(st, st->dims, FILL_CHUNK, start, count, out, fill_chunk);
+    struct fill_ctx fc = { st, use_avx2(isa) };
+    smpi_fill_in_chunks(&fc, st->dims, FILL_CHUNK, start, count, out, fill_chunk);
+}
+
+static void sobol_fill(const smp_sampler *s, uint64_t start, uint64_t count, double *out)
+{
+    smpi_sobol_fill_isa(s, start, count, out, SMPI_SOBOL_ISA_BEST);
 }
 
 static void sobol_fini(smp_sampler *s)
