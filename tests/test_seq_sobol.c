@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "sampling.h"
+#include "sequence/owen.h"   /* smpi_sobol_fill_isa, smpi_sobol_owen_cache_isa */
 
 
 /*
@@ -380,6 +381,56 @@ static void fill_matches_value_at_odd_starts(void **state)
     free(buf);
 }
 
+/* The sampler's seed of output dimension j, hashed as the library states it
+ * (seq_sobol.c: SplitMix64 of the seed, dimension and "sobol" in turn). */
+static uint64_t sobol_dim_seed(uint64_t seed, unsigned j)
+{
+    return splitmix_final(splitmix_final(splitmix_final(seed + 0x9e3779b97f4a7c15u) ^ j) +
+                          0x736f626f6cu);
+}
+
+/* At large N the fill reads the cache (17 to 21 levels) and hashes the runs
+ * below it, eight points at a time with AVX2 or one at a time otherwise, and
+ * the cache itself is made four entries at a time or one at a time: every
+ * combination, forced, against Owen's scramble by its definition
+ * (owen_reference, one coin a bit) of the Sobol' bits, at starts near 2^20,
+ * 2^22, 2^24 and 2^32 (aligned or not to 8, across blocks of 2^L), and
+ * against smp_sampler_value. */
+static void large_n_fill_is_owen_by_definition(void **state)
+{
+    (void)state;
+    static const uint64_t hints[] = { UINT64_C(1) << 20, UINT64_C(1) << 22, UINT64_C(1) << 24 };
+    static const uint64_t starts[] = { (UINT64_C(1) << 20) - 700, (UINT64_C(1) << 22) + 3,
+                                       (UINT64_C(1) << 24) - 701, (UINT64_C(3) << 22) + (UINT64_C(5) << 18) - 9,
+                                       (UINT64_C(1) << 32) - 333, (UINT64_C(1) << 32) + (UINT64_C(1) << 20) + 16 };
+    enum { N = 1403, D = 2, SEED = 77 };
+    double *buf = malloc(N * D * sizeof *buf);
+    assert_non_null(buf);
+    uint64_t col[D][SMP_SOBOL_COLUMNS];
+    for (unsigned j = 0; j < D; j++)
+        assert_int_equal(smp_sobol_matrix(j, col[j]), SMP_OK);
+    for (size_t h = 0; h < sizeof hints / sizeof hints[0]; h++) {
+        smp_sampler *s = make_sampler("sobol", D, hints[h], SMP_SCRAMBLE_OWEN, SEED);
+        for (int cache_isa = SMPI_SOBOL_ISA_BEST; cache_isa <= SMPI_SOBOL_ISA_BASE; cache_isa++) {
+            assert_int_equal(smpi_sobol_owen_cache_isa(s, cache_isa), SMP_OK);
+            for (int isa = SMPI_SOBOL_ISA_BEST; isa <= SMPI_SOBOL_ISA_BASE; isa++)
+                for (size_t t = 0; t < sizeof starts / sizeof starts[0]; t++) {
+                    smpi_sobol_fill_isa(s, starts[t], N, buf, isa);
+                    for (uint64_t k = 0; k < (uint64_t)N * D; k++) {
+                        uint64_t i = starts[t] + k / D;
+                        unsigned j = (unsigned)(k % D);
+                        uint64_t want = owen_reference(smp_sobol_bits(col[j], i), sobol_dim_seed(SEED, j));
+                        assert_double_eq(buf[k], smp_bits_to_unit(want));
+                        if (k % 7 == 0)
+                            assert_double_eq(buf[k], smp_sampler_value(s, i, j));
+                    }
+                }
+        }
+        smp_sampler_free(s);
+    }
+    free(buf);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -394,6 +445,7 @@ int main(void)
         cmocka_unit_test(owen_cache_is_transparent),
         cmocka_unit_test(extremes_fill_and_seeds),
         cmocka_unit_test(fill_matches_value_at_odd_starts),
+        cmocka_unit_test(large_n_fill_is_owen_by_definition),
         cmocka_unit_test(zerotwo_pairs_are_nets),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

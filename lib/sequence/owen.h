@@ -86,5 +86,8 @@ enum { SMPI_SOBOL_ISA_BEST = 0, SMPI_SOBOL_ISA_BASE = 1 };
 struct smp_sampler;
 void smpi_sobol_fill_isa(const struct smp_sampler *s, uint64_t start, uint64_t count, double *out,
                          int isa);
+/* The Owen cache of a "sobol" sampler made again by the isa's path (the
+ * same bits), for the tests: SMP_OK, or SMP_ENOMEM. */
+int smpi_sobol_owen_cache_isa(struct smp_sampler *s, int isa);
 
 #endif

@@ -24,6 +24,7 @@ struct sobol_dim {
     uint64_t col[SMP_SOBOL_COLUMNS];
     uint64_t step[SMP_SOBOL_COLUMNS]; /* col[0] ^ .. ^ col[k]: from i to i+1 */
     uint64_t rstep[SMP_SOBOL_COLUMNS];/* the same bit-reversed, for fastowen */
+    uint64_t low[8], rlow[8];         /* the values of indices 0 .. 7, and mirrored */
     uint64_t key;                     /* shift, xor mask, or scramble seed */
     uint64_t mul;                     /* fastowen's odd multiplier */
     uint64_t *owen_top;               /* scrambled values of the top L bits, by slot */
@@ -68,23 +69,56 @@ static inline size_t owen_slot(uint64_t x, unsigned levels)
     return (size_t)(smpi_reverse64(x) & ((UINT64_C(1) << levels) - 1));
 }
 
+/* Whether the AVX2 paths may run: the CPU's answer, unless a caller
+ * (smpi_sobol_fill_isa, for the tests) asks for the SSE2 / scalar ones. */
+static bool use_avx2(int isa)
+{
+#if defined(SOBOL_AVX2_PATH)
+    return isa == SMPI_SOBOL_ISA_BEST && __builtin_cpu_supports("avx2");
+#else
+    (void)isa;
+    return false;
+#endif
+}
+
 /* Entry s is the scrambled value v ^ flips(v) of v = the slot mirrored, so
  * that a point below 2^L is one look-up.  Slot s > 0 is the slot of its
- * highest set bit cleared, that is, v without its last set bit b, with one
- * more run after b: one hash an entry (smpi_owen_flips64 takes popcount + 1). */
-static int build_owen_top(struct sobol_dim *sd, unsigned levels)
+ * highest set bit hb cleared, that is, v without its last set bit b = 63 - hb,
+ * with one more run after b: one hash an entry (smpi_owen_flips64 takes
+ * popcount + 1).  The parent's flips down to b, with bit b itself set in v
+ * now, and the new run's hash below b; v's other bits cancel:
+ *   top[s] = (top[s - 2^hb] & ~below) ^ 2^b | (hash(q) & below).
+ * The entries of one hb depend on the levels before only: with AVX2 they
+ * are made four at a time (build_level_avx2). */
+static void build_level_avx2(uint64_t *top, uint64_t key, unsigned hb);
+
+static void build_level(uint64_t *top, uint64_t key, unsigned hb)
+{
+    unsigned b = 63 - hb, len = hb + 1;
+    uint64_t below = (UINT64_C(1) << b) - 1, bit = UINT64_C(1) << b;
+    for (size_t s = (size_t)1 << hb; s < (size_t)2 << hb; s++) {
+        uint64_t q = (smpi_reverse64(s) >> (64 - len)) | (UINT64_C(1) << len);
+        top[s] = (((top[s - ((size_t)1 << hb)] & ~below) ^ bit) | (smpi_mix64(q ^ key) & below));
+    }
+}
+
+static int build_owen_top(struct sobol_dim *sd, unsigned levels, bool avx2)
 {
     size_t n = (size_t)1 << levels;
-    uint64_t *top = sd->owen_top = malloc(n * sizeof *sd->owen_top);
-    if (!top)
+    uint64_t *top = sd->owen_top;
+    if (!top && !(top = sd->owen_top = malloc(n * sizeof *sd->owen_top)))
         return SMP_ENOMEM;
     top[0] = smpi_owen_flips64(0, sd->key, 0);
-    for (size_t s = 1; s < n; s++) {
-        unsigned hb = smpi_top_bit64(s), b = 63 - hb, len = hb + 1;
-        uint64_t v = smpi_reverse64(s), below = (UINT64_C(1) << b) - 1;
-        uint64_t q = (v >> (64 - len)) | (UINT64_C(1) << len);
-        uint64_t parent = top[s ^ ((size_t)1 << hb)] ^ (v ^ (UINT64_C(1) << b));
-        top[s] = ((parent & ~below) | (smpi_mix64(q ^ sd->key) & below)) ^ v;
+    for (unsigned hb = 0; hb < levels; hb++) {
+#if defined(SOBOL_AVX2_PATH)
+        if (avx2 && hb >= 2) {
+            build_level_avx2(top, sd->key, hb);
+            continue;
+        }
+#else
+        (void)avx2;
+#endif
+        build_level(top, sd->key, hb);
     }
     return SMP_OK;
 }
@@ -98,12 +132,17 @@ static int build_dim(struct sobol_state *st, unsigned j, unsigned sobol_dim, uin
         sd->step[k] = acc ^= sd->col[k];
         sd->rstep[k] = smp_reverse_bits64(acc);
     }
+    for (unsigned k = 0; k < 8; k++) {
+        sd->low[k] = smp_sobol_bits(sd->col, k);
+        sd->rlow[k] = smpi_reverse64(sd->low[k]);
+    }
     sd->key = smpi_hash3(seed, j, 0x736f626f6cu);
     sd->mul = smpi_mix64(sd->key) | 1u;
     if (st->scramble != SMP_SCRAMBLE_OWEN)
         return SMP_OK;
     sd->key = smpi_owen_key64(sd->key);   /* as smp_owen_scramble64(x, key) */
-    return st->owen_levels > 0 ? build_owen_top(sd, st->owen_levels) : SMP_OK;
+    return st->owen_levels > 0 ? build_owen_top(sd, st->owen_levels, use_avx2(SMPI_SOBOL_ISA_BEST))
+                               : SMP_OK;
 }
 
 static void sobol_free_state(struct sobol_state *st)
@@ -230,11 +269,10 @@ static inline __m128d units2(__m128i v)
 
 #if defined(SOBOL_AVX2_PATH)
 
-/* Four lanes with AVX2, chosen at run time: bits mirrored within each byte
- * by two nibble look-ups, bytes by one shuffle; then units2's conversion. */
+/* Four 64-bit lanes mirrored: bits within each byte by two nibble
+ * look-ups, bytes by one shuffle. */
 __attribute__((target("avx2")))
-static void units_from_bits_avx2(const uint64_t *y, uint64_t count, bool mirror, double *o,
-                                 unsigned stride)
+static inline __m256i mirror4(__m256i v)
 {
     const __m256i nib = _mm256_set1_epi8(0x0f);
     const __m256i rev_lo = _mm256_setr_epi8(0x0, 0x8, 0x4, 0xc, 0x2, 0xa, 0x6, 0xe,
@@ -244,45 +282,94 @@ static void units_from_bits_avx2(const uint64_t *y, uint64_t count, bool mirror,
     const __m256i rev_hi = _mm256_slli_epi16(rev_lo, 4);
     const __m256i bytes = _mm256_setr_epi8(7, 6, 5, 4, 3, 2, 1, 0, 15, 14, 13, 12, 11, 10, 9, 8,
                                            7, 6, 5, 4, 3, 2, 1, 0, 15, 14, 13, 12, 11, 10, 9, 8);
+    __m256i lo = _mm256_shuffle_epi8(rev_hi, _mm256_and_si256(v, nib));
+    __m256i hi = _mm256_shuffle_epi8(rev_lo, _mm256_and_si256(_mm256_srli_epi16(v, 4), nib));
+    return _mm256_shuffle_epi8(_mm256_or_si256(lo, hi), bytes);
+}
+
+/* The low 64 bits of a * c in four lanes: AVX2 multiplies 32 x 32 -> 64
+ * bits, so a * c = lo(a) lo(c) + 2^32 (hi(a) lo(c) + lo(a) hi(c)) mod 2^64. */
+__attribute__((target("avx2")))
+static inline __m256i mul64_by(__m256i a, uint64_t c)
+{
+    const __m256i clo = _mm256_set1_epi64x((long long)(c & 0xffffffffu));
+    const __m256i chi = _mm256_set1_epi64x((long long)(c >> 32));
+    __m256i cross = _mm256_add_epi64(_mm256_mul_epu32(_mm256_srli_epi64(a, 32), clo),
+                                     _mm256_mul_epu32(a, chi));
+    return _mm256_add_epi64(_mm256_mul_epu32(a, clo), _mm256_slli_epi64(cross, 32));
+}
+
+/* smpi_mix64 in four lanes: the same bits. */
+__attribute__((target("avx2")))
+static inline __m256i mix64x4(__m256i x)
+{
+    x = _mm256_xor_si256(x, _mm256_srli_epi64(x, 30));
+    x = mul64_by(x, 0xbf58476d1ce4e5b9u);
+    x = _mm256_xor_si256(x, _mm256_srli_epi64(x, 27));
+    x = mul64_by(x, 0x94d049bb133111ebu);
+    return _mm256_xor_si256(x, _mm256_srli_epi64(x, 31));
+}
+
+/* build_level four entries at a time (hb >= 2: whole vectors). */
+__attribute__((target("avx2")))
+static void build_level_avx2(uint64_t *top, uint64_t key, unsigned hb)
+{
+    unsigned b = 63 - hb, len = hb + 1;
+    const __m256i below = _mm256_set1_epi64x((long long)((UINT64_C(1) << b) - 1));
+    const __m256i bit = _mm256_set1_epi64x((long long)(UINT64_C(1) << b));
+    const __m256i mark = _mm256_set1_epi64x((long long)((UINT64_C(1) << len) ^ key));
+    const __m128i down = _mm_cvtsi32_si128((int)(64 - len));
+    const __m256i four = _mm256_set1_epi64x(4);
+    size_t half = (size_t)1 << hb;
+    __m256i s = _mm256_setr_epi64x((long long)half, (long long)half + 1, (long long)half + 2,
+                                   (long long)half + 3);
+    for (size_t k = half; k < 2 * half; k += 4, s = _mm256_add_epi64(s, four)) {
+        /* q ^ key: the mirrored slot's len bits, marked, and the key */
+        __m256i qk = _mm256_xor_si256(_mm256_srl_epi64(mirror4(s), down), mark);
+        __m256i parent = _mm256_loadu_si256((const __m256i *)(const void *)(top + k - half));
+        __m256i e = _mm256_or_si256(_mm256_xor_si256(_mm256_andnot_si256(below, parent), bit),
+                                    _mm256_and_si256(mix64x4(qk), below));
+        _mm256_storeu_si256((__m256i *)(void *)(top + k), e);
+    }
+}
+
+/* units2's conversion on four lanes, stored at o, o + stride, ... */
+__attribute__((target("avx2")))
+static inline void units4_store(__m256i v, double *o, unsigned stride)
+{
     const __m256i exp52 = _mm256_set1_epi64x(0x4330000000000000);
     const __m256d two52 = _mm256_set1_pd(0x1p52);
+    __m256i q = _mm256_srli_epi64(v, 11);
+    __m256i hi = _mm256_or_si256(_mm256_srli_epi64(q, 32), exp52);
+    __m256i lo = _mm256_or_si256(_mm256_srli_epi64(_mm256_slli_epi64(q, 32), 32), exp52);
+    __m256d d = _mm256_add_pd(_mm256_mul_pd(_mm256_sub_pd(_mm256_castsi256_pd(hi), two52),
+                                            _mm256_set1_pd(0x1p-21)),
+                              _mm256_mul_pd(_mm256_sub_pd(_mm256_castsi256_pd(lo), two52),
+                                            _mm256_set1_pd(0x1p-53)));
+    __m128d d01 = _mm256_castpd256_pd128(d), d23 = _mm256_extractf128_pd(d, 1);
+    _mm_storel_pd(o, d01);
+    _mm_storeh_pd(o + stride, d01);
+    _mm_storel_pd(o + 2 * (size_t)stride, d23);
+    _mm_storeh_pd(o + 3 * (size_t)stride, d23);
+}
+
+/* Four lanes with AVX2, chosen at run time: bits mirrored within each byte
+ * by two nibble look-ups, bytes by one shuffle; then units2's conversion. */
+__attribute__((target("avx2")))
+static void units_from_bits_avx2(const uint64_t *y, uint64_t count, bool mirror, double *o,
+                                 unsigned stride)
+{
     uint64_t n = 0;
     for (; n + 4 <= count; n += 4, o += 4 * (size_t)stride) {
         __m256i v = _mm256_loadu_si256((const __m256i *)(const void *)(y + n));
-        if (mirror) {
-            __m256i lo = _mm256_shuffle_epi8(rev_hi, _mm256_and_si256(v, nib));
-            __m256i hi = _mm256_shuffle_epi8(rev_lo, _mm256_and_si256(_mm256_srli_epi16(v, 4), nib));
-            v = _mm256_shuffle_epi8(_mm256_or_si256(lo, hi), bytes);
-        }
-        __m256i q = _mm256_srli_epi64(v, 11);
-        __m256i hi = _mm256_or_si256(_mm256_srli_epi64(q, 32), exp52);
-        __m256i lo = _mm256_or_si256(_mm256_srli_epi64(_mm256_slli_epi64(q, 32), 32), exp52);
-        __m256d d = _mm256_add_pd(_mm256_mul_pd(_mm256_sub_pd(_mm256_castsi256_pd(hi), two52),
-                                                _mm256_set1_pd(0x1p-21)),
-                                  _mm256_mul_pd(_mm256_sub_pd(_mm256_castsi256_pd(lo), two52),
-                                                _mm256_set1_pd(0x1p-53)));
-        __m128d d01 = _mm256_castpd256_pd128(d), d23 = _mm256_extractf128_pd(d, 1);
-        _mm_storel_pd(o, d01);
-        _mm_storeh_pd(o + stride, d01);
-        _mm_storel_pd(o + 2 * (size_t)stride, d23);
-        _mm_storeh_pd(o + 3 * (size_t)stride, d23);
+        if (mirror)
+            v = mirror4(v);
+        units4_store(v, o, stride);
     }
     for (; n < count; n++, o += stride)
         *o = smpi_unit_from_bits(mirror ? smpi_reverse64(y[n]) : y[n]);
 }
 #endif
-
-/* Whether the AVX2 paths may run: the CPU's answer, unless a caller
- * (smpi_sobol_fill_isa, for the tests) asks for the SSE2 / scalar ones. */
-static bool use_avx2(int isa)
-{
-#if defined(SOBOL_AVX2_PATH)
-    return isa == SMPI_SOBOL_ISA_BEST && __builtin_cpu_supports("avx2");
-#else
-    (void)isa;
-    return false;
-#endif
-}
 
 /* y[0 .. count-1] (mirrored first if asked) to units at o, o + stride, ... */
 static void units_from_bits(const uint64_t *y, uint64_t count, bool mirror, double *o,
@@ -371,47 +458,34 @@ static void owen_block(const struct sobol_dim *sd, const struct owen_block_runs 
 }
 
 #if defined(SOBOL_AVX2_PATH)
-/* The low 64 bits of a * c in four lanes: AVX2 multiplies 32 x 32 -> 64
- * bits, so a * c = lo(a) lo(c) + 2^32 (hi(a) lo(c) + lo(a) hi(c)) mod 2^64. */
+/*
+ * m points of one block from index i (both multiples of 8), walked, hashed
+ * and converted eight at a time.  Sobol' bits are linear in the index, so
+ * for i a multiple of 8 the values of i .. i+7 are x(i) ^ x(0 .. 7) (low,
+ * and mirrored rlow for the slots): no carry walk within the eight; the
+ * next eight start at x(i+8) = x(i+7) ^ step[ctz(i+8)].  The hashes run four
+ * lanes at a time, two vectors in flight (two independent multiply chains).
+ * v, vr: the value of i and its mirror.  The same bits as owen_block.
+ */
 __attribute__((target("avx2")))
-static inline __m256i mul64_by(__m256i a, uint64_t c)
+static void owen_walk_avx2(const struct sobol_dim *sd, const struct owen_block_runs *br,
+                           uint64_t i, uint64_t v, uint64_t vr, uint64_t m, double *o,
+                           unsigned stride)
 {
-    const __m256i clo = _mm256_set1_epi64x((long long)(c & 0xffffffffu));
-    const __m256i chi = _mm256_set1_epi64x((long long)(c >> 32));
-    __m256i cross = _mm256_add_epi64(_mm256_mul_epu32(_mm256_srli_epi64(a, 32), clo),
-                                     _mm256_mul_epu32(a, chi));
-    return _mm256_add_epi64(_mm256_mul_epu32(a, clo), _mm256_slli_epi64(cross, 32));
-}
-
-/* smpi_mix64 in four lanes: the same bits. */
-__attribute__((target("avx2")))
-static inline __m256i mix64x4(__m256i x)
-{
-    x = _mm256_xor_si256(x, _mm256_srli_epi64(x, 30));
-    x = mul64_by(x, 0xbf58476d1ce4e5b9u);
-    x = _mm256_xor_si256(x, _mm256_srli_epi64(x, 27));
-    x = mul64_by(x, 0x94d049bb133111ebu);
-    return _mm256_xor_si256(x, _mm256_srli_epi64(x, 31));
-}
-
-/* owen_block four points at a time, eight in flight (two independent
- * hash chains fill the multiplier's pipeline); the tail by owen_block. */
-__attribute__((target("avx2")))
-static void owen_block_avx2(const struct sobol_dim *sd, const struct owen_block_runs *br,
-                            uint64_t *x, const uint32_t *slot, size_t m)
-{
-    const uint64_t *top = sd->owen_top;
+    const uint64_t *top = sd->owen_top, *rl = sd->rlow;
+    const uint64_t smask = (UINT64_C(1) << br->levels) - 1;
     const __m128i down = _mm_cvtsi32_si128((int)(64 - br->levels));
     const __m256i keep = _mm256_set1_epi64x((long long)br->keep);
-    size_t k = 0;
-    for (; k + 8 <= m; k += 8) {
-        __m256i v0 = _mm256_loadu_si256((const __m256i *)(const void *)(x + k));
-        __m256i v1 = _mm256_loadu_si256((const __m256i *)(const void *)(x + k + 4));
+    const __m256i low03 = _mm256_loadu_si256((const __m256i *)(const void *)sd->low);
+    const __m256i low47 = _mm256_loadu_si256((const __m256i *)(const void *)(sd->low + 4));
+    for (uint64_t k = 0; k < m; k += 8, o += 8 * (size_t)stride) {
+        __m256i base = _mm256_set1_epi64x((long long)v);
+        __m256i v0 = _mm256_xor_si256(base, low03), v1 = _mm256_xor_si256(base, low47);
         __m256i t0 = _mm256_srl_epi64(v0, down), t1 = _mm256_srl_epi64(v1, down);
-        __m256i c0 = _mm256_set_epi64x((long long)top[slot[k + 3]], (long long)top[slot[k + 2]],
-                                       (long long)top[slot[k + 1]], (long long)top[slot[k]]);
-        __m256i c1 = _mm256_set_epi64x((long long)top[slot[k + 7]], (long long)top[slot[k + 6]],
-                                       (long long)top[slot[k + 5]], (long long)top[slot[k + 4]]);
+        __m256i c0 = _mm256_set_epi64x((long long)top[(vr ^ rl[3]) & smask], (long long)top[(vr ^ rl[2]) & smask],
+                                       (long long)top[(vr ^ rl[1]) & smask], (long long)top[vr & smask]);
+        __m256i c1 = _mm256_set_epi64x((long long)top[(vr ^ rl[7]) & smask], (long long)top[(vr ^ rl[6]) & smask],
+                                       (long long)top[(vr ^ rl[5]) & smask], (long long)top[(vr ^ rl[4]) & smask]);
         /* the cached flips: the entry is the scrambled value, v's top bits xored in */
         __m256i f0 = _mm256_and_si256(_mm256_xor_si256(c0, _mm256_sll_epi64(t0, down)), keep);
         __m256i f1 = _mm256_and_si256(_mm256_xor_si256(c1, _mm256_sll_epi64(t1, down)), keep);
@@ -424,56 +498,116 @@ static void owen_block_avx2(const struct sobol_dim *sd, const struct owen_block_
             f0 = _mm256_or_si256(f0, _mm256_and_si256(h0, mask));
             f1 = _mm256_or_si256(f1, _mm256_and_si256(h1, mask));
         }
-        _mm256_storeu_si256((__m256i *)(void *)(x + k), _mm256_xor_si256(v0, f0));
-        _mm256_storeu_si256((__m256i *)(void *)(x + k + 4), _mm256_xor_si256(v1, f1));
+        units4_store(_mm256_xor_si256(v0, f0), o, stride);
+        units4_store(_mm256_xor_si256(v1, f1), o + 4 * (size_t)stride, stride);
+        if ((i += 8) != 0) {
+            unsigned c = smpi_low_bit64(i);
+            v ^= sd->low[7] ^ sd->step[c];
+            vr ^= sd->rlow[7] ^ sd->rstep[c];
+        }
     }
-    owen_block(sd, br, x + k, slot + k, m - k);
 }
 #endif
+
+/*
+ * Past 2^L points the cache stops fitting the nearer caches and, but for
+ * dimension 0, its slots are read out of order: the next chunk's entries
+ * are fetched ahead.  Index bit k moves the slot's bits 0 .. k only (the
+ * matrices are upper triangular), so the FILL_CHUNK = 2^9 indices of an
+ * aligned chunk read one aligned run of 2^9 slots: 4 KiB, 64 lines.
+ */
+static void prefetch_slots(const struct sobol_dim *sd, unsigned levels, uint64_t next)
+{
+#if defined(__GNUC__)
+    if (levels < 9 || (next & (FILL_CHUNK - 1)))
+        return;
+    uint64_t smask = (UINT64_C(1) << levels) - 1;
+    const uint64_t *run = sd->owen_top + (smpi_reverse64(smp_sobol_bits(sd->col, next)) & smask &
+                                          ~(uint64_t)(FILL_CHUNK - 1));
+    for (unsigned k = 0; k < FILL_CHUNK; k += 8)
+        __builtin_prefetch(run + k, 0, 3);
+#else
+    (void)sd, (void)levels, (void)next;
+#endif
+}
+
+/* count points of one block from index i, value v, mirror vr: the carry
+ * walk, then owen_block, then the conversion. */
+static void owen_points(const struct sobol_dim *sd, const struct owen_block_runs *br, uint64_t i,
+                        uint64_t v, uint64_t vr, uint64_t count, double *o, unsigned stride, bool avx2)
+{
+    uint64_t x[FILL_CHUNK];
+    uint32_t slot[FILL_CHUNK];
+    uint64_t smask = (UINT64_C(1) << br->levels) - 1;
+    for (uint64_t k = 0; k < count; k++) {
+        x[k] = v;
+        slot[k] = (uint32_t)(vr & smask);
+        if (++i) {
+            unsigned c = smpi_low_bit64(i);
+            v ^= sd->step[c];
+            vr ^= sd->rstep[c];
+        }
+    }
+    owen_block(sd, br, x, slot, (size_t)count);
+    units_from_bits(x, count, false, o, stride, avx2);
+}
 
 /* Owen with the cache, block by block (a chunk of at most FILL_CHUNK
  * points spans few blocks).  Where rest is zero (every block below 2^L) a
  * point is its cached scrambled value: the walk keeps only the mirror vr,
- * whose low L bits are the slot.  Elsewhere it keeps the value v as well. */
+ * whose low L bits are the slot.  Elsewhere the runs below the cache are
+ * hashed: with AVX2, eight points at a time from a multiple of 8 (the few
+ * before and after by owen_points). */
 static void fill_dim_owen(const struct sobol_state *st, const struct sobol_dim *sd,
                           uint64_t i, uint64_t count, double *o, bool avx2)
 {
-    uint64_t x[FILL_CHUNK];
-    uint32_t slot[FILL_CHUNK];
-    unsigned levels = st->owen_levels;
+    unsigned levels = st->owen_levels, stride = st->dims;
     uint64_t low = ~UINT64_C(0) >> levels, smask = (UINT64_C(1) << levels) - 1;
+    prefetch_slots(sd, levels, i + count);
     for (uint64_t n = 0; n < count;) {
         uint64_t left = (UINT64_C(1) << levels) - (i & smask);
         uint64_t m = count - n < left ? count - n : left;
         uint64_t v = smp_sobol_bits(sd->col, i), vr = smpi_reverse64(v), rest = v & low;
-        double *out = o + n * st->dims;
+        double *out = o + n * stride;
+        n += m;
         if (!rest) {
-            for (uint64_t k = 0; k < m; k++, out += st->dims) {
+            for (uint64_t k = 0; k < m; k++, out += stride) {
                 *out = smpi_unit_from_bits(sd->owen_top[vr & smask]);
                 if (++i)
                     vr ^= sd->rstep[smpi_low_bit64(i)];
             }
-        } else {
-            for (uint64_t k = 0; k < m; k++) {
-                x[k] = v;
-                slot[k] = (uint32_t)(vr & smask);
-                if (++i) {
-                    unsigned c = smpi_low_bit64(i);
-                    v ^= sd->step[c];
-                    vr ^= sd->rstep[c];
-                }
-            }
-            struct owen_block_runs br;
-            owen_block_runs_of(sd, levels, rest, &br);
-#if defined(SOBOL_AVX2_PATH)
-            if (avx2)
-                owen_block_avx2(sd, &br, x, slot, (size_t)m);
-            else
-#endif
-                owen_block(sd, &br, x, slot, (size_t)m);
-            units_from_bits(x, m, false, out, st->dims, avx2);
+            continue;
         }
-        n += m;
+        struct owen_block_runs br;
+        owen_block_runs_of(sd, levels, rest, &br);
+#if defined(SOBOL_AVX2_PATH)
+        if (avx2 && levels >= 3) {
+            /* a block of 2^L >= 8 points: its multiples of 8 stay within it */
+            uint64_t head = (8 - (i & 7)) & 7;
+            head = head < m ? head : m;
+            uint64_t body = (m - head) & ~UINT64_C(7);
+            if (head) {
+                owen_points(sd, &br, i, v, vr, head, out, stride, avx2);
+                i += head;
+                out += head * stride;
+                m -= head;
+                v = smp_sobol_bits(sd->col, i);
+                vr = smpi_reverse64(v);
+            }
+            if (body) {
+                owen_walk_avx2(sd, &br, i, v, vr, body, out, stride);
+                i += body;
+                out += body * stride;
+                m -= body;
+                v = smp_sobol_bits(sd->col, i);
+                vr = smpi_reverse64(v);
+            }
+        }
+#endif
+        if (m) {
+            owen_points(sd, &br, i, v, vr, m, out, stride, avx2);
+            i += m;
+        }
     }
 }
 
@@ -501,6 +635,19 @@ static void fill_chunk(const void *ctx, uint64_t start, uint64_t count, double *
         default: fill_dim(st, sd, SMP_SCRAMBLE_NONE, start, count, out + j); break;
         }
     }
+}
+
+int smpi_sobol_owen_cache_isa(smp_sampler *s, int isa)
+{
+    struct sobol_state *st = s->state;
+    if (st->scramble != SMP_SCRAMBLE_OWEN || st->owen_levels == 0)
+        return SMP_OK;
+    for (unsigned j = 0; j < st->dims; j++) {
+        int rc = build_owen_top(&st->d[j], st->owen_levels, use_avx2(isa));
+        if (rc != SMP_OK)
+            return rc;
+    }
+    return SMP_OK;
 }
 
 void smpi_sobol_fill_isa(const smp_sampler *s, uint64_t start, uint64_t count, double *out, int isa)
