@@ -24,7 +24,7 @@ struct sobol_dim {
     uint64_t col[SMP_SOBOL_COLUMNS];
     uint64_t step[SMP_SOBOL_COLUMNS]; /* col[0] ^ .. ^ col[k]: from i to i+1 */
     uint64_t rstep[SMP_SOBOL_COLUMNS];/* the same bit-reversed, for fastowen */
-    uint64_t low[8], rlow[8];         /* the values of indices 0 .. 7, and mirrored */
+    uint64_t low[16], rlow[16];       /* the values of indices 0 .. 15, and mirrored */
     uint64_t key;                     /* shift, xor mask, or scramble seed */
     uint64_t mul;                     /* fastowen's odd multiplier */
     uint64_t *owen_top;               /* scrambled values of the top L bits, by slot */
@@ -132,7 +132,7 @@ static int build_dim(struct sobol_state *st, unsigned j, unsigned sobol_dim, uin
         sd->step[k] = acc ^= sd->col[k];
         sd->rstep[k] = smp_reverse_bits64(acc);
     }
-    for (unsigned k = 0; k < 8; k++) {
+    for (unsigned k = 0; k < 16; k++) {
         sd->low[k] = smp_sobol_bits(sd->col, k);
         sd->rlow[k] = smpi_reverse64(sd->low[k]);
     }
@@ -333,19 +333,22 @@ static void build_level_avx2(uint64_t *top, uint64_t key, unsigned hb)
     }
 }
 
-/* units2's conversion on four lanes, stored at o, o + stride, ... */
+/* smpi_unit_from_bits on four lanes, stored at o, o + stride, ...: the
+ * value v & ~(2^11 - 1) (53 bits from bit 11 up, exact in a double) as
+ * hi 2^32 + lo, hi = v >> 32 under the exponent of 2^84 and lo = the low
+ * word's bits 11 .. 31 under that of 2^52 (the uint64 conversion trick:
+ * both subtractions and the sum exact), then times 2^-64, exact: the same
+ * double as (v >> 11) 2^-53. */
 __attribute__((target("avx2")))
 static inline void units4_store(__m256i v, double *o, unsigned stride)
 {
+    const __m256i exp84 = _mm256_set1_epi64x(0x4530000000000000);
     const __m256i exp52 = _mm256_set1_epi64x(0x4330000000000000);
-    const __m256d two52 = _mm256_set1_pd(0x1p52);
-    __m256i q = _mm256_srli_epi64(v, 11);
-    __m256i hi = _mm256_or_si256(_mm256_srli_epi64(q, 32), exp52);
-    __m256i lo = _mm256_or_si256(_mm256_srli_epi64(_mm256_slli_epi64(q, 32), 32), exp52);
-    __m256d d = _mm256_add_pd(_mm256_mul_pd(_mm256_sub_pd(_mm256_castsi256_pd(hi), two52),
-                                            _mm256_set1_pd(0x1p-21)),
-                              _mm256_mul_pd(_mm256_sub_pd(_mm256_castsi256_pd(lo), two52),
-                                            _mm256_set1_pd(0x1p-53)));
+    const __m256i low21 = _mm256_set1_epi64x(0xfffff800);
+    const __m256d two84_52 = _mm256_set1_pd(0x1p84 + 0x1p52);
+    __m256d hi = _mm256_castsi256_pd(_mm256_or_si256(_mm256_srli_epi64(v, 32), exp84));
+    __m256d lo = _mm256_castsi256_pd(_mm256_or_si256(_mm256_and_si256(v, low21), exp52));
+    __m256d d = _mm256_mul_pd(_mm256_add_pd(_mm256_sub_pd(hi, two84_52), lo), _mm256_set1_pd(0x1p-64));
     __m128d d01 = _mm256_castpd256_pd128(d), d23 = _mm256_extractf128_pd(d, 1);
     _mm_storel_pd(o, d01);
     _mm_storeh_pd(o + stride, d01);
@@ -459,13 +462,15 @@ static void owen_block(const struct sobol_dim *sd, const struct owen_block_runs 
 
 #if defined(SOBOL_AVX2_PATH)
 /*
- * m points of one block from index i (both multiples of 8), walked, hashed
- * and converted eight at a time.  Sobol' bits are linear in the index, so
- * for i a multiple of 8 the values of i .. i+7 are x(i) ^ x(0 .. 7) (low,
- * and mirrored rlow for the slots): no carry walk within the eight; the
- * next eight start at x(i+8) = x(i+7) ^ step[ctz(i+8)].  The hashes run four
- * lanes at a time, two vectors in flight (two independent multiply chains).
- * v, vr: the value of i and its mirror.  The same bits as owen_block.
+ * m points of one block from index i (both multiples of 16), walked, hashed
+ * and converted sixteen at a time.  Sobol' bits are linear in the index, so
+ * for i a multiple of 16 the values of i .. i+15 are x(i) ^ x(0 .. 15) (low,
+ * and mirrored rlow for the slots): no carry walk within the sixteen; the
+ * next sixteen start at x(i+16) = x(i+15) ^ step[ctz(i+16)].  The hashes
+ * run four lanes at a time, four vectors in flight (independent multiply
+ * chains; eight in two vectors were 5% slower, twelve in three with four
+ * more on the scalar multiplier beside them 15% slower).  v, vr: the value
+ * of i and its mirror.  The same bits as owen_block.
  */
 __attribute__((target("avx2")))
 static void owen_walk_avx2(const struct sobol_dim *sd, const struct owen_block_runs *br,
@@ -476,36 +481,50 @@ static void owen_walk_avx2(const struct sobol_dim *sd, const struct owen_block_r
     const uint64_t smask = (UINT64_C(1) << br->levels) - 1;
     const __m128i down = _mm_cvtsi32_si128((int)(64 - br->levels));
     const __m256i keep = _mm256_set1_epi64x((long long)br->keep);
-    const __m256i low03 = _mm256_loadu_si256((const __m256i *)(const void *)sd->low);
-    const __m256i low47 = _mm256_loadu_si256((const __m256i *)(const void *)(sd->low + 4));
-    for (uint64_t k = 0; k < m; k += 8, o += 8 * (size_t)stride) {
+    const __m256i low0 = _mm256_loadu_si256((const __m256i *)(const void *)sd->low);
+    const __m256i low1 = _mm256_loadu_si256((const __m256i *)(const void *)(sd->low + 4));
+    const __m256i low2 = _mm256_loadu_si256((const __m256i *)(const void *)(sd->low + 8));
+    const __m256i low3 = _mm256_loadu_si256((const __m256i *)(const void *)(sd->low + 12));
+#define OWEN_TOP4(k) _mm256_set_epi64x((long long)top[(vr ^ rl[(k) + 3]) & smask], \
+                                       (long long)top[(vr ^ rl[(k) + 2]) & smask], \
+                                       (long long)top[(vr ^ rl[(k) + 1]) & smask], \
+                                       (long long)top[(vr ^ rl[k]) & smask])
+    for (uint64_t k = 0; k < m; k += 16, o += 16 * (size_t)stride) {
         __m256i base = _mm256_set1_epi64x((long long)v);
-        __m256i v0 = _mm256_xor_si256(base, low03), v1 = _mm256_xor_si256(base, low47);
+        __m256i v0 = _mm256_xor_si256(base, low0), v1 = _mm256_xor_si256(base, low1);
+        __m256i v2 = _mm256_xor_si256(base, low2);
         __m256i t0 = _mm256_srl_epi64(v0, down), t1 = _mm256_srl_epi64(v1, down);
-        __m256i c0 = _mm256_set_epi64x((long long)top[(vr ^ rl[3]) & smask], (long long)top[(vr ^ rl[2]) & smask],
-                                       (long long)top[(vr ^ rl[1]) & smask], (long long)top[vr & smask]);
-        __m256i c1 = _mm256_set_epi64x((long long)top[(vr ^ rl[7]) & smask], (long long)top[(vr ^ rl[6]) & smask],
-                                       (long long)top[(vr ^ rl[5]) & smask], (long long)top[(vr ^ rl[4]) & smask]);
+        __m256i v3 = _mm256_xor_si256(base, low3);
+        __m256i t2 = _mm256_srl_epi64(v2, down), t3 = _mm256_srl_epi64(v3, down);
         /* the cached flips: the entry is the scrambled value, v's top bits xored in */
-        __m256i f0 = _mm256_and_si256(_mm256_xor_si256(c0, _mm256_sll_epi64(t0, down)), keep);
-        __m256i f1 = _mm256_and_si256(_mm256_xor_si256(c1, _mm256_sll_epi64(t1, down)), keep);
+        __m256i f0 = _mm256_and_si256(_mm256_xor_si256(OWEN_TOP4(0), _mm256_sll_epi64(t0, down)), keep);
+        __m256i f1 = _mm256_and_si256(_mm256_xor_si256(OWEN_TOP4(4), _mm256_sll_epi64(t1, down)), keep);
+        __m256i f2 = _mm256_and_si256(_mm256_xor_si256(OWEN_TOP4(8), _mm256_sll_epi64(t2, down)), keep);
+        __m256i f3 = _mm256_and_si256(_mm256_xor_si256(OWEN_TOP4(12), _mm256_sll_epi64(t3, down)), keep);
         for (unsigned r = 0; r < br->runs; r++) {
             const __m128i sh = _mm_cvtsi32_si128((int)br->shift[r]);
             const __m256i tail = _mm256_set1_epi64x((long long)br->tail[r]);
             const __m256i mask = _mm256_set1_epi64x((long long)br->mask[r]);
             __m256i h0 = mix64x4(_mm256_xor_si256(_mm256_sll_epi64(t0, sh), tail));
             __m256i h1 = mix64x4(_mm256_xor_si256(_mm256_sll_epi64(t1, sh), tail));
+            __m256i h2 = mix64x4(_mm256_xor_si256(_mm256_sll_epi64(t2, sh), tail));
+            __m256i h3 = mix64x4(_mm256_xor_si256(_mm256_sll_epi64(t3, sh), tail));
             f0 = _mm256_or_si256(f0, _mm256_and_si256(h0, mask));
             f1 = _mm256_or_si256(f1, _mm256_and_si256(h1, mask));
+            f2 = _mm256_or_si256(f2, _mm256_and_si256(h2, mask));
+            f3 = _mm256_or_si256(f3, _mm256_and_si256(h3, mask));
         }
         units4_store(_mm256_xor_si256(v0, f0), o, stride);
         units4_store(_mm256_xor_si256(v1, f1), o + 4 * (size_t)stride, stride);
-        if ((i += 8) != 0) {
+        units4_store(_mm256_xor_si256(v2, f2), o + 8 * (size_t)stride, stride);
+        units4_store(_mm256_xor_si256(v3, f3), o + 12 * (size_t)stride, stride);
+        if ((i += 16) != 0) {
             unsigned c = smpi_low_bit64(i);
-            v ^= sd->low[7] ^ sd->step[c];
-            vr ^= sd->rlow[7] ^ sd->rstep[c];
+            v ^= sd->low[15] ^ sd->step[c];
+            vr ^= sd->rlow[15] ^ sd->rstep[c];
         }
     }
+#undef OWEN_TOP4
 }
 #endif
 
@@ -556,7 +575,7 @@ static void owen_points(const struct sobol_dim *sd, const struct owen_block_runs
  * points spans few blocks).  Where rest is zero (every block below 2^L) a
  * point is its cached scrambled value: the walk keeps only the mirror vr,
  * whose low L bits are the slot.  Elsewhere the runs below the cache are
- * hashed: with AVX2, eight points at a time from a multiple of 8 (the few
+ * hashed: with AVX2, sixteen points at a time from a multiple of 16 (the few
  * before and after by owen_points). */
 static void fill_dim_owen(const struct sobol_state *st, const struct sobol_dim *sd,
                           uint64_t i, uint64_t count, double *o, bool avx2)
@@ -581,11 +600,11 @@ static void fill_dim_owen(const struct sobol_state *st, const struct sobol_dim *
         struct owen_block_runs br;
         owen_block_runs_of(sd, levels, rest, &br);
 #if defined(SOBOL_AVX2_PATH)
-        if (avx2 && levels >= 3) {
-            /* a block of 2^L >= 8 points: its multiples of 8 stay within it */
-            uint64_t head = (8 - (i & 7)) & 7;
+        if (avx2 && levels >= 4) {
+            /* a block of 2^L >= 16 points: its multiples of 16 stay within it */
+            uint64_t head = (16 - (i & 15)) & 15;
             head = head < m ? head : m;
-            uint64_t body = (m - head) & ~UINT64_C(7);
+            uint64_t body = (m - head) & ~UINT64_C(15);
             if (head) {
                 owen_points(sd, &br, i, v, vr, head, out, stride, avx2);
                 i += head;
