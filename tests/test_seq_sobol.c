@@ -390,17 +390,18 @@ static uint64_t sobol_dim_seed(uint64_t seed, unsigned j)
 }
 
 /* At large N the fill reads the cache (17 to 21 levels) and hashes the runs
- * below it, eight points at a time with AVX2 or one at a time otherwise, and
+ * below it, sixteen points at a time with AVX2 or one at a time otherwise, and
  * the cache itself is made four entries at a time or one at a time: every
  * combination, forced, against Owen's scramble by its definition
- * (owen_reference, one coin a bit) of the Sobol' bits, at starts near 2^20,
- * 2^22, 2^24 and 2^32 (aligned or not to 8, across blocks of 2^L), and
- * against smp_sampler_value. */
+ * (owen_reference, one coin a bit) of the Sobol' bits, at starts below 2^16
+ * and near 2^20, 2^22, 2^24 and 2^32 (aligned or not to 16, across blocks of
+ * 2^L), and against smp_sampler_value. */
 static void large_n_fill_is_owen_by_definition(void **state)
 {
     (void)state;
     static const uint64_t hints[] = { UINT64_C(1) << 20, UINT64_C(1) << 22, UINT64_C(1) << 24 };
-    static const uint64_t starts[] = { (UINT64_C(1) << 20) - 700, (UINT64_C(1) << 22) + 3,
+    static const uint64_t starts[] = { 5, (UINT64_C(1) << 16) + 11,   /* below the cache's 2^L */
+                                       (UINT64_C(1) << 20) - 700, (UINT64_C(1) << 22) + 3,
                                        (UINT64_C(1) << 24) - 701, (UINT64_C(3) << 22) + (UINT64_C(5) << 18) - 9,
                                        (UINT64_C(1) << 32) - 333, (UINT64_C(1) << 32) + (UINT64_C(1) << 20) + 16 };
     enum { N = 1403, D = 2, SEED = 77 };

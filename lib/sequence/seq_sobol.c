@@ -526,6 +526,26 @@ static void owen_walk_avx2(const struct sobol_dim *sd, const struct owen_block_r
     }
 #undef OWEN_TOP4
 }
+
+/* The points of a block below 2^L (rest zero), sixteen at a time from a
+ * multiple of 16 as in owen_walk_avx2: each is its cached value. */
+__attribute__((target("avx2")))
+static void top_walk_avx2(const struct sobol_dim *sd, unsigned levels, uint64_t i, uint64_t vr,
+                          uint64_t m, double *o, unsigned stride)
+{
+    const uint64_t *top = sd->owen_top, *rl = sd->rlow;
+    const uint64_t smask = (UINT64_C(1) << levels) - 1;
+    for (uint64_t k = 0; k < m; k += 16, o += 16 * (size_t)stride) {
+        for (unsigned q = 0; q < 16; q += 4)
+            units4_store(_mm256_set_epi64x((long long)top[(vr ^ rl[q + 3]) & smask],
+                                           (long long)top[(vr ^ rl[q + 2]) & smask],
+                                           (long long)top[(vr ^ rl[q + 1]) & smask],
+                                           (long long)top[(vr ^ rl[q]) & smask]),
+                         o + q * (size_t)stride, stride);
+        if ((i += 16) != 0)
+            vr ^= sd->rlow[15] ^ sd->rstep[smpi_low_bit64(i)];
+    }
+}
 #endif
 
 /*
@@ -538,8 +558,8 @@ static void owen_walk_avx2(const struct sobol_dim *sd, const struct owen_block_r
 static void prefetch_slots(const struct sobol_dim *sd, unsigned levels, uint64_t next)
 {
 #if defined(__GNUC__)
-    if (levels < 9 || (next & (FILL_CHUNK - 1)))
-        return;
+    if (levels < 9 || (next & (FILL_CHUNK - 1)) || next >> levels == 0)
+        return;   /* below 2^L: the look-ups are the whole work, left to the hardware */
     uint64_t smask = (UINT64_C(1) << levels) - 1;
     const uint64_t *run = sd->owen_top + (smpi_reverse64(smp_sobol_bits(sd->col, next)) & smask &
                                           ~(uint64_t)(FILL_CHUNK - 1));
@@ -590,11 +610,24 @@ static void fill_dim_owen(const struct sobol_state *st, const struct sobol_dim *
         double *out = o + n * stride;
         n += m;
         if (!rest) {
+            uint64_t body = 0;
             for (uint64_t k = 0; k < m; k++, out += stride) {
+#if defined(SOBOL_AVX2_PATH)
+                if (avx2 && levels >= 4 && !(i & 15) && (body = (m - k) & ~UINT64_C(15))) {
+                    top_walk_avx2(sd, levels, i, vr, body, out, stride);
+                    i += body;
+                    out += body * stride;
+                    k += body;
+                    vr = smpi_reverse64(smp_sobol_bits(sd->col, i));
+                    if (k == m)
+                        break;
+                }
+#endif
                 *out = smpi_unit_from_bits(sd->owen_top[vr & smask]);
                 if (++i)
                     vr ^= sd->rstep[smpi_low_bit64(i)];
             }
+            (void)body;
             continue;
         }
         struct owen_block_runs br;
