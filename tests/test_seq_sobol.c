@@ -389,13 +389,13 @@ static uint64_t sobol_dim_seed(uint64_t seed, unsigned j)
                           0x736f626f6cu);
 }
 
-/* At large N the fill reads the cache (17 to 21 levels) and hashes the runs
- * below it, sixteen points at a time with AVX2 or one at a time otherwise, and
- * the cache itself is made four entries at a time or one at a time: every
- * combination, forced, against Owen's scramble by its definition
- * (owen_reference, one coin a bit) of the Sobol' bits, at starts below 2^16
- * and near 2^20, 2^22, 2^24 and 2^32 (aligned or not to 16, across blocks of
- * 2^L), and against smp_sampler_value. */
+/* At large N the fill reads the cache (17, 18 and 20 levels here) and
+ * hashes the runs below it, sixteen points at a time with AVX2 or one at a
+ * time otherwise, and the cache itself is made four entries at a time or one
+ * at a time: every combination, forced, against Owen's scramble by its
+ * definition (owen_reference, one coin a bit) of the Sobol' bits, at starts
+ * below 2^16 and near 2^20, 2^22, 2^24 and 2^32 (aligned or not to 16,
+ * across blocks of 2^L), and against smp_sampler_value. */
 static void large_n_fill_is_owen_by_definition(void **state)
 {
     (void)state;

@@ -90,7 +90,9 @@ static bool use_avx2(int isa)
  *   top[s] = (top[s - 2^hb] & ~below) ^ 2^b | (hash(q) & below).
  * The entries of one hb depend on the levels before only: with AVX2 they
  * are made four at a time (build_level_avx2). */
+#if defined(SOBOL_AVX2_PATH)
 static void build_level_avx2(uint64_t *top, uint64_t key, unsigned hb);
+#endif
 
 static void build_level(uint64_t *top, uint64_t key, unsigned hb)
 {
