@@ -358,8 +358,7 @@ static inline void units4_store(__m256i v, double *o, unsigned stride)
     _mm_storeh_pd(o + 3 * (size_t)stride, d23);
 }
 
-/* Four lanes with AVX2, chosen at run time: bits mirrored within each byte
- * by two nibble look-ups, bytes by one shuffle; then units2's conversion. */
+/* Four lanes with AVX2, chosen at run time: mirror4, then units4_store. */
 __attribute__((target("avx2")))
 static void units_from_bits_avx2(const uint64_t *y, uint64_t count, bool mirror, double *o,
                                  unsigned stride)
