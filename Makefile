@@ -379,3 +379,12 @@ fuzz: fuzz-bin
 .PHONY: check-layout
 check-layout: lib tools
 	$(Q)sh tests/layout-check.sh $(BUILD)
+
+# The clang build: the library and the tools with clang, every warning an
+# error, in build/clang (gcc and clang warn about different things; both
+# must be clean).  Skipped, saying so, when clang is not installed.
+.PHONY: check-clang
+check-clang:
+	$(Q)if command -v clang >/dev/null 2>&1; then \
+	  $(MAKE) --no-print-directory BUILD=build/clang CC=clang CFLAGS="-O2 -g -Werror" lib tools; \
+	else echo "check-clang: clang not installed, skipped"; fi

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "sampling.h"
+#include "spectrum/spectrum_impl.h"   /* the two copies of the panel product */
 
 static const double PI = 3.14159265358979323846;
 
@@ -501,6 +502,50 @@ static void bad_arguments_are_refused(void **state)
     assert_int_equal(smp_image_spectrum(x, 0, 2, 0, p), SMP_EINVAL);
 }
 
+/* Both copies of the periodograms' panel product (the portable one and,
+ * where the CPU has AVX2, the AVX2 one) give the bits of the plain loop:
+ * per element the sum over k in order from zero, then added to g.  The
+ * periodograms are sums of these products, so they have the same bits
+ * whichever copy runs. */
+static void panel_product_copies_give_the_plain_sums(void **state)
+{
+    (void)state;
+    enum { KC = 200 };
+    static double xp[KC * SPX_MR], yp[KC * SPX_NR];
+    double g0[SPX_MR * 10], want[SPX_MR * 10], got[SPX_MR * 10];
+    size_t ld = 10;
+    for (int trial = 0; trial < 20; trial++) {
+        size_t kc = trial == 0 ? 1 : (size_t)(urand() * KC) + 1;
+        for (size_t i = 0; i < kc * SPX_MR; i++)
+            xp[i] = 2 * urand() - 1;
+        for (size_t i = 0; i < kc * SPX_NR; i++)
+            yp[i] = 2 * urand() - 1;
+        for (size_t i = 0; i < SPX_MR * ld; i++)
+            g0[i] = want[i] = 100 * (urand() - 0.5);
+        for (int r = 0; r < SPX_MR; r++)
+            for (int j = 0; j < SPX_NR; j++) {
+                double acc = 0;
+                for (size_t k = 0; k < kc; k++)
+                    acc += xp[k * SPX_MR + r] * yp[k * SPX_NR + j];
+                want[r * ld + j] += acc;
+            }
+        void (*copy[3])(size_t, const double *, const double *, double *, size_t) = {
+            smpi_panel_product, smpi_panel_product_portable, NULL};
+#ifdef SMPI_X86_DISPATCH
+        if (__builtin_cpu_supports("avx2"))
+            copy[2] = smpi_panel_product_avx2;
+        else if (trial == 0)
+            print_message("no AVX2 on this CPU: its copy is not run\n");
+#endif
+        for (int c = 0; c < 3 && copy[c]; c++) {
+            memcpy(got, g0, sizeof got);
+            copy[c](kc, xp, yp, got, ld);
+            for (size_t i = 0; i < SPX_MR * ld; i++)
+                assert_double_eq(got[i], want[i]);
+        }
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -517,6 +562,7 @@ int main(void)
         cmocka_unit_test(image_spectrum_parseval_and_cosine),
         cmocka_unit_test(nufft_within_tolerance),
         cmocka_unit_test(bad_arguments_are_refused),
+        cmocka_unit_test(panel_product_copies_give_the_plain_sums),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

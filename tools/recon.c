@@ -176,15 +176,19 @@ static int value_channels(const struct options *o, const struct ps_list *list)
     return c;
 }
 
+/* The squares summed with Neumaier's compensation (Neumaier 1974, the
+ * improved Kahan-Babuska sum): an error of a few ulps whatever the count,
+ * with no extended type (whose width is 64, 80 or 128 bits by platform). */
 static double rmse(const struct image *a, const struct image *b)
 {
-    long double s = 0;
+    double s = 0, comp = 0;
     size_t n = (size_t)a->w * a->h * a->c;
     for (size_t i = 0; i < n; i++) {
-        long double d = (long double)a->px[i] - b->px[i];
-        s += d * d;
+        double d = (double)a->px[i] - b->px[i], q = d * d, t = s + q;
+        comp += fabs(s) >= q ? (s - t) + q : (q - t) + s;
+        s = t;
     }
-    return (double)sqrtl(s / n);
+    return n ? sqrt((s + comp) / (double)n) : 0.0;
 }
 
 static void print_error(const char *label, double e)

@@ -8,6 +8,7 @@
 
 #include <stddef.h>
 
+#include "core/compiler.h"
 #include "core/dd.h"
 #include "sampling.h"
 
@@ -67,7 +68,7 @@ struct pair_data {
     smpi_dd diaph_c;       /* 1/(2 pi^2) - 1/12, for diaphony */
 };
 
-#if (defined(__GNUC__) || defined(__clang__)) && defined(__x86_64__)
+#ifdef SMPI_X86_DISPATCH   /* core/compiler.h: x86-64, GCC or clang, no -DSMP_NO_AVX2 */
 #define SMP_HAVE_AVX2_PAIRS 1
 /* Rows [r0, r1) of the pair sum with AVX2 + FMA (the CPU must have both). */
 void smpi_l2_row_block_avx2(const struct pair_data *c, size_t r0, size_t r1, smpi_dd *out,

@@ -23,7 +23,7 @@
 
 /* The one-coordinate factor of each kernel for lanes j, j+1, ... against the
  * point at offset i (offsets are k * stride + index). */
-static inline __attribute__((always_inline)) void PK(factor)(const struct pair_data *c,
+static SMPI_ALWAYS_INLINE void PK(factor)(const struct pair_data *c,
                                                              enum smp_l2_kind kind, size_t i,
                                                              size_t j, V *h, V *l)
 {
@@ -94,7 +94,7 @@ static inline __attribute__((always_inline)) void PK(factor)(const struct pair_d
  * own rounding (1 - x, 2 - x, 1 + |x - 1/2|) would repeat in every pair of
  * that point, so its relative low part comes back in *rho, to first order
  * (the error left is 2^-106).  Not for diaphony (its factor changes sign). */
-static inline __attribute__((always_inline)) V PK(factor_plain)(const struct pair_data *c,
+static SMPI_ALWAYS_INLINE V PK(factor_plain)(const struct pair_data *c,
                                                                 enum smp_l2_kind kind, int lows,
                                                                 size_t i, size_t j, V *rho)
 {
@@ -136,7 +136,7 @@ static inline __attribute__((always_inline)) V PK(factor_plain)(const struct pai
 /* Adds prod_k k1(x_i, x_j) for j in [j0, j1) to the column accumulators at
  * j - base, PK_U vectors at a time (independent product chains fill the
  * pipelines); lanes at or past j1 read the zero padding and are masked. */
-static inline __attribute__((always_inline)) void PK(row_tile)(const struct pair_data *c,
+static SMPI_ALWAYS_INLINE void PK(row_tile)(const struct pair_data *c,
                                                                enum smp_l2_kind kind, int C,
                                                                unsigned D, size_t i, size_t j0,
                                                                size_t j1,
@@ -194,7 +194,7 @@ static inline __attribute__((always_inline)) void PK(row_tile)(const struct pair
 /* Rows [r0, r1) against every later point, a tile of columns at a time (the
  * tile's coordinates stay in cache across the rows); each column's
  * accumulator is added into the block's double-double in column order. */
-static inline __attribute__((always_inline)) void PK(row_block)(const struct pair_data *c,
+static SMPI_ALWAYS_INLINE void PK(row_block)(const struct pair_data *c,
                                                                 enum smp_l2_kind kind, int C,
                                                                 unsigned D, size_t r0, size_t r1,
                                                                 smpi_dd *out, double *sq)
@@ -218,7 +218,7 @@ static inline __attribute__((always_inline)) void PK(row_block)(const struct pai
 }
 
 /* A copy per dimension up to 8 (the product over k unrolls into registers). */
-static inline __attribute__((always_inline)) void PK(row_block_d)(const struct pair_data *c,
+static SMPI_ALWAYS_INLINE void PK(row_block_d)(const struct pair_data *c,
                                                                   enum smp_l2_kind kind, int C,
                                                                   size_t r0, size_t r1, smpi_dd *out,
                                                                   double *sq)
@@ -243,7 +243,7 @@ static inline __attribute__((always_inline)) void PK(row_block_d)(const struct p
 }
 
 /* A copy per kernel (the switch in the factor folds away). */
-static inline __attribute__((always_inline)) void PK(row_block_c)(const struct pair_data *c,
+static SMPI_ALWAYS_INLINE void PK(row_block_c)(const struct pair_data *c,
                                                                   int C, size_t r0, size_t r1,
                                                                   smpi_dd *out, double *sq)
 {

@@ -19,7 +19,7 @@ typedef __m256d M;
 #define PK(name) avx2_##name
 #define PK_W 4
 #define PK_U 2
-#define VI static inline __attribute__((always_inline))
+#define VI static SMPI_ALWAYS_INLINE
 VI V v_set(double a) { return _mm256_set1_pd(a); }
 VI V v_ld(const double *p) { return _mm256_loadu_pd(p); }
 VI void v_st(double *p, V a) { _mm256_storeu_pd(p, a); }

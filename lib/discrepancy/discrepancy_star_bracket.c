@@ -20,11 +20,14 @@
  * its sub-boxes: the result is still >= D* and <= D* + delta.  The counts
  * come down the recursion with the points that can still change them, as
  * Thiemard's range counting does (here: lists filtered per box).  Volumes
- * are rounded outwards: the bound is rigorous. */
+ * are rounded outwards: the bound is rigorous.  theta's root is
+ * core/det_math.h's, not libm's pow: the same cover, hence the same bound,
+ * on every platform. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/det_math.h"
 #include "sampling.h"
 
 struct bracket {
@@ -68,7 +71,7 @@ static void corner_box(const double *a, const double *b, unsigned d, double targ
                 nfree++;
             }
         }
-        double theta = nfree ? pow(target / (fixed * free_vol), 1.0 / nfree) : 1.0;
+        double theta = nfree ? smpi_det_rootn(target / (fixed * free_vol), nfree) : 1.0;
         int changed = 0;
         for (unsigned k = 0; k < d; k++) {
             c[k] = clamped[k] ? a[k] : theta * b[k];

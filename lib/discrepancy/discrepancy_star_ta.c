@@ -25,11 +25,14 @@
  *    stage s of sqrt(I) uses the s-th, the last stage 0; a neighbour y
  *    replaces x when f(y) >= f(x) - T_s.
  * Every value is an exact local discrepancy up to the rounding of the
- * volume, which is rounded so as to keep the bound a lower one. */
+ * volume, which is rounded so as to keep the bound a lower one.  The powers
+ * and roots are core/det_math.h's, not libm's pow: the same search, hence
+ * the same bound, on every platform. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/det_math.h"
 #include "core/hash.h"
 #include "sampling.h"
 #include "discrepancy/star_grid.h"
@@ -39,7 +42,7 @@ struct ta {
     size_t n;
     unsigned d;
     int open;
-    double inv_d, down, up;    /* 1/d, outward rounding factors of a volume */
+    double down, up;           /* outward rounding factors of a volume */
     double **grid;             /* per axis, sorted distinct coordinates and 1 */
     double *vals;              /* the storage behind grid */
     size_t *count;
@@ -153,7 +156,7 @@ static double objective(struct ta *t)
 static void random_point(struct ta *t, double *x)
 {
     for (unsigned k = 0; k < t->d; k++)
-        x[k] = to_grid(t, k, pow(unit(t), t->inv_d));
+        x[k] = to_grid(t, k, smpi_det_rootn(unit(t), t->d));
 }
 
 /* The index of the grid value v of axis k. */
@@ -189,9 +192,9 @@ static void neighbour(struct ta *t, const double *x, size_t reach)
         /* the interval whose rounding gives grid values first_i..last_i */
         double lo = t->open ? (first_i > 0 ? g[first_i - 1] : 0.0) : g[first_i];
         double hi = t->open ? g[last_i] : (last_i < top ? g[last_i + 1] : 1.0);
-        lo = pow(lo, (double)t->d);
-        hi = pow(hi, (double)t->d);
-        t->y[k] = to_grid(t, k, pow(lo + (hi - lo) * unit(t), t->inv_d));
+        lo = smpi_det_pown(lo, t->d);
+        hi = smpi_det_pown(hi, t->d);
+        t->y[k] = to_grid(t, k, smpi_det_rootn(lo + (hi - lo) * unit(t), t->d));
     }
 }
 
@@ -240,7 +243,7 @@ static double search(struct ta *t, uint64_t iters, double *x, double *th)
 
 static int ta_init(struct ta *t, const double *x, size_t n, unsigned d)
 {
-    *t = (struct ta){.x = x, .n = n, .d = d, .inv_d = 1.0 / d,
+    *t = (struct ta){.x = x, .n = n, .d = d,
                      .down = 1 - 4.0 * d * 0x1p-53, .up = 1 + 4.0 * d * 0x1p-53};
     t->grid = malloc(d * sizeof *t->grid);
     t->count = malloc(d * sizeof *t->count);

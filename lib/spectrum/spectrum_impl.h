@@ -5,6 +5,7 @@
 
 #include <stddef.h>
 
+#include "core/compiler.h"
 #include "sampling.h"
 
 /* Points per chunk of the matrix product, rows (MR) and columns (NR) of its
@@ -28,6 +29,15 @@ void smpi_sincos_turns(double f, double x, double *c, double *s);
  * MR x NR block; per element the sum runs in k order from zero and is then
  * added to g, whatever the vector width. */
 void smpi_panel_product(size_t kc, const double *xp, const double *yp, double *g, size_t ld);
+/* Its two copies, the same bits (the tests compare them): the portable one
+ * and, on x86-64 (SMPI_X86_DISPATCH), the AVX2 one, which only a CPU with
+ * AVX2 may run. */
+void smpi_panel_product_portable(size_t kc, const double *xp, const double *yp, double *g,
+                                 size_t ld);
+#ifdef SMPI_X86_DISPATCH
+void smpi_panel_product_avx2(size_t kc, const double *xp, const double *yp, double *g,
+                             size_t ld);
+#endif
 
 int smpi_window_ok(const struct smp_spectrum_window *w);
 

@@ -8,6 +8,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "core/compiler.h"
 #include "spectrum/spectrum_impl.h"
 
 enum { SEED_PERIOD = 16 };
@@ -51,21 +52,17 @@ void smpi_phasor_run(double x, double step, unsigned u0, unsigned u1, double *c,
     }
 }
 
-#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__)) && !defined(__clang__)
-#define PANEL_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define PANEL_CLONES
-#endif
-
-#if defined(__GNUC__)
+#if defined(__GNUC__) || defined(__clang__)
 /* Four doubles; element-wise arithmetic, no lane ever mixes with another, so
  * results equal the scalar loop's.  No FMA contraction (ISO C mode). */
 typedef double v4d __attribute__((vector_size(32), aligned(8)));
 
 /* Twelve named accumulators, so that the compiler keeps all of them in
- * registers (an array of them ends up on the stack). */
-PANEL_CLONES
-void smpi_panel_product(size_t kc, const double *xp, const double *yp, double *g, size_t ld)
+ * registers (an array of them ends up on the stack).  Inlined into the
+ * portable and the AVX2 copy below: the same operations in the same order,
+ * hence the same bits, whichever the CPU runs. */
+static SMPI_ALWAYS_INLINE void panel_v4d(size_t kc, const double *xp, const double *yp,
+                                         double *g, size_t ld)
 {
     v4d a0 = {0, 0, 0, 0}, b0 = a0, a1 = a0, b1 = a0, a2 = a0, b2 = a0;
     v4d a3 = a0, b3 = a0, a4 = a0, b4 = a0, a5 = a0, b5 = a0;
@@ -93,8 +90,24 @@ void smpi_panel_product(size_t kc, const double *xp, const double *yp, double *g
             g[r * ld + 4 + j] += (*acc[r][1])[j];
         }
 }
+
+void smpi_panel_product_portable(size_t kc, const double *xp, const double *yp, double *g,
+                                 size_t ld)
+{
+    panel_v4d(kc, xp, yp, g, ld);
+}
+
+#ifdef SMPI_X86_DISPATCH
+SMPI_TARGET_AVX2
+void smpi_panel_product_avx2(size_t kc, const double *xp, const double *yp, double *g,
+                             size_t ld)
+{
+    panel_v4d(kc, xp, yp, g, ld);
+}
+#endif
 #else
-void smpi_panel_product(size_t kc, const double *xp, const double *yp, double *g, size_t ld)
+void smpi_panel_product_portable(size_t kc, const double *xp, const double *yp, double *g,
+                                 size_t ld)
 {
     double acc[SPX_MR][SPX_NR] = {{0}};
     for (size_t k = 0; k < kc; k++)
@@ -106,3 +119,16 @@ void smpi_panel_product(size_t kc, const double *xp, const double *yp, double *g
             g[r * ld + j] += acc[r][j];
 }
 #endif
+
+/* The AVX2 copy where the CPU has it (a run-time test, not GCC target clones:
+ * that needs ifunc, which musl and MinGW lack). */
+void smpi_panel_product(size_t kc, const double *xp, const double *yp, double *g, size_t ld)
+{
+#ifdef SMPI_X86_DISPATCH
+    if (__builtin_cpu_supports("avx2")) {
+        smpi_panel_product_avx2(kc, xp, yp, g, ld);
+        return;
+    }
+#endif
+    smpi_panel_product_portable(kc, xp, yp, g, ld);
+}

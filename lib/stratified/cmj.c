@@ -14,6 +14,7 @@
  * smp_cmj (below) is the same pattern as a pure function, no tables. */
 #include <stdlib.h>
 
+#include "core/compiler.h"
 #include "core/sampler_impl.h"
 #include "stratified/strata.h"
 
@@ -125,11 +126,7 @@ static inline uint64_t cmj_div(const struct cmj_state *c, uint64_t s, uint64_t *
     return q;
 }
 
-#if defined(__GNUC__)
-#define CMJ_INLINE inline __attribute__((always_inline))
-#else
-#define CMJ_INLINE inline
-#endif
+#define CMJ_INLINE SMPI_ALWAYS_INLINE
 
 /* The sample order pi(i), as its cell (col, row): with n >= 8 rows and
  * the tables built, two Feistel half-rounds on the mixed-radix digits

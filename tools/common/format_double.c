@@ -22,7 +22,28 @@
 
 #include "common/pow10_table.h"   /* pow10_table, pow10_u64 */
 
-__extension__ typedef unsigned __int128 u128;
+/* a b = hi 2^64 + lo, from four 32-bit products: no 128-bit integer type,
+ * which 32-bit targets and MSVC lack. */
+static uint64_t mul_64x64(uint64_t a, uint64_t b, uint64_t *lo)
+{
+    uint64_t a0 = a & 0xffffffffu, a1 = a >> 32, b0 = b & 0xffffffffu, b1 = b >> 32;
+    uint64_t p00 = a0 * b0, p01 = a0 * b1, p10 = a1 * b0, p11 = a1 * b1;
+    uint64_t mid = (p00 >> 32) + (p01 & 0xffffffffu) + (p10 & 0xffffffffu);
+    *lo = (mid << 32) | (p00 & 0xffffffffu);
+    return p11 + (p01 >> 32) + (p10 >> 32) + (mid >> 32);
+}
+
+/* The number of bits of f > 0 (a binary search: no __builtin_clzll). */
+static int bit_length(uint64_t f)
+{
+    int n = 1;
+    for (int step = 32; step > 0; step /= 2)
+        if (f >> step) {
+            f >>= step;
+            n += step;
+        }
+    return n;
+}
 
 /* floor(q log10 2), floor(log10(3/4 2^q)), floor(p log2 10): exact over the
  * ranges used here (|q| <= 1100, |p| <= 330; checked by brute force when the
@@ -34,9 +55,12 @@ static int floor_log2_pow10(int p) { return (p * 1741647) >> 19; }
 /* floor(g cp / 2^128), its lowest bit set when the rest is not (nearly) zero. */
 static uint64_t round_to_odd(const uint64_t g[2], uint64_t cp)
 {
-    u128 x = (u128)g[1] * cp;
-    u128 y = (u128)g[0] * cp + (uint64_t)(x >> 64);
-    return (uint64_t)(y >> 64) | ((uint64_t)y > 1);
+    uint64_t xlo, xhi = mul_64x64(g[1], cp, &xlo);
+    uint64_t ylo, yhi = mul_64x64(g[0], cp, &ylo);
+    (void)xlo;
+    ylo += xhi;   /* y = g[0] cp + floor(g[1] cp / 2^64) < 2^128 */
+    yhi += ylo < xhi;
+    return yhi | (ylo > 1);
 }
 
 struct decimal {
@@ -104,7 +128,7 @@ static const char two_digits[201] =
  * digits or t + 1, since 10^(t-1) < 2^(bits-1) <= f < 2^bits < 10^(t+1). */
 static int digit_count(uint64_t f)
 {
-    int bits = 64 - __builtin_clzll(f);
+    int bits = bit_length(f);
     int n = (bits * 1233) >> 12;
     return n + (f >= pow10_u64[n]);
 }

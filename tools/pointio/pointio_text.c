@@ -44,32 +44,46 @@ static const char *token_problem(const char *t, size_t n)
     return "is not a number";
 }
 
-__extension__ typedef unsigned __int128 u128;
-
-static int bit_length(u128 v)
+/* The number of bits of v (0 for 0; a binary search, no __builtin_clzll). */
+static int bit_length(uint64_t v)
 {
-    uint64_t hi = (uint64_t)(v >> 64);
-    return hi ? 128 - __builtin_clzll(hi) : v ? 64 - __builtin_clzll((uint64_t)v) : 0;
+    int n = v != 0;
+    for (int step = 32; step > 0; step /= 2)
+        if (v >> step) {
+            v >>= step;
+            n += step;
+        }
+    return n;
 }
 
 /* m / 10^k, correctly rounded (to nearest, ties to even), for 1 <= m < 2^64
- * and 1 <= k <= 21, in exact integer arithmetic: Q = floor(m 2^s / 10^k) is
- * made 55 to 61 bits long (m 2^s < 2^127 since 10^21 < 2^70), and its extra
- * low bits with the remainder decide the rounding. */
+ * and 1 <= k <= 21, in exact 64-bit integer arithmetic (no 128-bit type):
+ * m / 10^k = (m / 5^k) 2^-k with 5^k <= 5^21 < 2^49.  Q = floor(m 2^s / 5^k)
+ * is made 55 to 62 bits long by long division, m first, then the s zero
+ * bits at most 15 at a time (the remainder stays below 2^49, so shifting it
+ * by 15 fits); its extra low bits with the remainder decide the rounding. */
 static double divide_pow10(uint64_t m, int k)
 {
-    u128 p = (u128)pow10_u64[k > 19 ? 19 : k] * (k > 19 ? pow10_u64[k - 19] : 1);
+    uint64_t p = 1;
+    for (int i = 0; i < k; i++)
+        p *= 5;
     int s = 56 + bit_length(p) - bit_length(m);
     if (s < 0)
-        s = 0;   /* m alone is long enough: Q = m / 10^k has 55..61 bits */
-    u128 num = (u128)m << s;
-    u128 q = num / p;
-    int sticky = num % p != 0, r = bit_length(q) - 53;
-    uint64_t mant = (uint64_t)(q >> r), dropped = (uint64_t)q & ((UINT64_C(1) << r) - 1);
+        s = 0;   /* m alone is long enough: Q = m / 5^k has 55..62 bits */
+    uint64_t q = m / p, rem = m % p;
+    for (int left = s; left > 0;) {
+        int c = left < 15 ? left : 15;
+        rem <<= c;
+        q = (q << c) + rem / p;
+        rem %= p;
+        left -= c;
+    }
+    int sticky = rem != 0, r = bit_length(q) - 53;
+    uint64_t mant = q >> r, dropped = q & ((UINT64_C(1) << r) - 1);
     uint64_t half = UINT64_C(1) << (r - 1);
     if (dropped > half || (dropped == half && (sticky || (mant & 1))))
         mant++;
-    return ldexp((double)mant, r - s);
+    return ldexp((double)mant, r - s - k);
 }
 
 /* The decimal exponent after 'e' (a sign, 1 to 4 digits); 0 when malformed. */

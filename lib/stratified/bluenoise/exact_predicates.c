@@ -41,7 +41,7 @@ static const int filter_on = FLT_EVAL_METHOD == 0;
 
 /* A signed 256-bit integer, two's complement, in eight 32-bit limbs (least
  * significant first) so that a limb product plus two limbs fits uint64_t:
- * no __int128, any C11 compiler. */
+ * no 128-bit integers, any C11 compiler. */
 struct i256 { uint32_t limb[8]; };
 
 static struct i256 i256_from(int64_t v)
