@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/det_math.h"
 #include "spectrum/spectrum_impl.h"
 
 enum { MAX_DIRECT_RADIX = 31, MAX_FACTORS = 64 };
@@ -30,8 +31,9 @@ static void unit_root(uint64_t num, uint64_t den, double *re, double *im)
     double t = (double)(num % den) / (double)den;
     if (t > 0.5)
         t -= 1.0;
-    *re = cos(SPX_TWO_PI * t);
-    *im = -sin(SPX_TWO_PI * t);
+    double s;
+    smpi_det_sincos_turn(t, &s, re);   /* not libm's: the same bits everywhere */
+    *im = -s;
 }
 
 /* Radices of n: fours first, then a two, then odd primes; 0 when a prime
