@@ -16,10 +16,14 @@
 #include "render/render.h"
 #include "scene/scene.h"
 
+/* recon's default filter table: linear interpolation within 1e-6 of the
+ * kernel (smp_filter_table_create(3) measures it), below the 16 spp noise. */
+#define DEFAULT_TABLE_TOL 1e-6
+
 static const char usage_text[] =
 "usage: recon [--scene NAME[:k=v,...]] [-r WxH] [-f FILTER[:k=v,...]]\n"
 "             [--sampler S --spp K [--seed S] [--adaptive TOL]] [--values]\n"
-"             [--fis] [--table TOL] [-o OUT.exr|OUT.png] [--ref FILE | --ref-spp K]\n"
+"             [--fis] [--table TOL | --exact] [-o OUT.exr|OUT.png] [--ref FILE | --ref-spp K]\n"
 "             [--stats] [-q] [-h|--help] [--version] [FILE]\n"
 "Reconstructs a WxH image from sample points (FILE, '-' or stdin: the first\n"
 "two coordinates in [0,1) on the image plane) or from samples made with\n"
@@ -36,10 +40,11 @@ struct options {
     unsigned spp, ref_spp;
     uint64_t seed;
     double adaptive, table;
+    int exact;            /* --exact: the kernels evaluated directly, no table */
 };
 
 enum { OPT_SCENE = 256, OPT_SAMPLER, OPT_SPP, OPT_SEED, OPT_ADAPTIVE, OPT_VALUES, OPT_REF,
-       OPT_REFSPP, OPT_STATS, OPT_FIS, OPT_TABLE, OPT_VERSION };
+       OPT_REFSPP, OPT_STATS, OPT_FIS, OPT_TABLE, OPT_EXACT, OPT_VERSION };
 
 static void parse_resolution(const char *s, struct options *o)
 {
@@ -64,7 +69,7 @@ static void parse_options(int argc, char **argv, struct options *o)
         {"adaptive", required_argument, 0, OPT_ADAPTIVE}, {"values", no_argument, 0, OPT_VALUES},
         {"ref", required_argument, 0, OPT_REF}, {"ref-spp", required_argument, 0, OPT_REFSPP},
         {"stats", no_argument, 0, OPT_STATS}, {"fis", no_argument, 0, OPT_FIS},
-        {"table", required_argument, 0, OPT_TABLE}, {"filter", required_argument, 0, 'f'},
+        {"table", required_argument, 0, OPT_TABLE}, {"exact", no_argument, 0, OPT_EXACT}, {"filter", required_argument, 0, 'f'},
         {"help", no_argument, 0, 'h'}, {"version", no_argument, 0, OPT_VERSION}, {0, 0, 0, 0}};
     opterr = 0;
     int c;
@@ -87,6 +92,7 @@ static void parse_options(int argc, char **argv, struct options *o)
         case OPT_STATS: o->stats = 1; break;
         case OPT_FIS: o->fis = 1; break;
         case OPT_TABLE: o->table = cli_opt_double("--table", optarg); break;
+        case OPT_EXACT: o->exact = 1; break;
         case ':': cli_usage_error("option %s needs a value", argv[optind - 1]);
         default: cli_usage_error("unknown option %s", argv[optind - 1]);
         }
@@ -115,6 +121,8 @@ static void check_options(const struct options *o)
         cli_usage_error("--ref-spp %u: at most 65536", o->ref_spp);
     if (o->table < 0.0 || !isfinite(o->table))
         cli_usage_error("--table %g: expected a positive tolerance", o->table);
+    if (o->exact && o->table > 0.0)
+        cli_usage_error("--table and --exact exclude each other");
     if (o->out) {
         char ext[16];
         cli_extension(o->out, ext, sizeof ext);
@@ -288,7 +296,12 @@ static void setup(struct run *r)
     char err[512];
     if (filter_from_spec(r->o.filter, &r->filter, err, sizeof err))
         cli_usage_error("%s", err);
-    if (r->o.table > 0) {
+    /* The default is the table of DEFAULT_TABLE_TOL (recon(1)); cosc has
+     * none (SMP_ENOTSUP) and is evaluated exactly then, as with --exact. */
+    if (r->o.table == 0.0 && !r->o.exact) {
+        if (smp_filter_table_create(r->filter, DEFAULT_TABLE_TOL, &r->table) != SMP_OK)
+            r->table = NULL;
+    } else if (r->o.table > 0) {
         int rc = smp_filter_table_create(r->filter, r->o.table, &r->table);
         if (rc == SMP_ERANGE)   /* smp_filter(3): more than 2^24 entries */
             cli_usage_error("--table %g: too small a tolerance (the table would pass 2^24 entries)",

@@ -5,7 +5,7 @@
 
 static double bh_eval(const struct smp_filter *f, double a)
 {
-    return (double)smpi_blackman_harris_window(f->p.radius, a);
+    return smpi_blackman_harris_window(f->p.radius, a);
 }
 
 /* int_{-r}^{r} = 2 r a0: the cosine terms integrate to zero over whole
@@ -18,10 +18,10 @@ static double bh_response(const struct smp_filter *f, double nu)
 {
     static const double a[4] = { 0.35875, 0.48829, 0.14128, 0.01168 };
     double r = f->p.radius, z = 2.0 * r * nu;
-    smpi_ld sum = 0.0L;
+    double sum = 0.0;
     for (int k = 3; k >= 0; k--)
         sum += a[k] * (smpi_sinc(z - k) + smpi_sinc(z + k));
-    return (double)(r * sum);
+    return r * sum;
 }
 
 const struct smpi_filter_family smpi_filter_blackman_harris = {

@@ -4,37 +4,53 @@
  * so below pi|x| = 2 it is the series
  *   cosc(x) = pi sum_{k>=1} (-1)^k 2k z^(2k-1) / (2k+1)!,  z = pi x,
  * (from the series of z cos z - sin z, term by term), and above it the
- * direct form with the exactly reduced sinpi/cospi. */
+ * direct form with the exactly reduced sinpi/cospi and z cos(pi x) in
+ * double-double, so that only the cancellation of the two terms is lost. */
 #include "filter/filter_impl.h"
 
-static smpi_ld cosc_series(smpi_ld z)
+/* pi sum_k (-1)^k 2k z^(2k-1)/(2k+1)! = -pi^2 a (1/3 - sum_{k>=2} ...):
+ * written in a, z = pi a, the first term pi^2 a / 3 in double-double. */
+static double cosc_series(double a)
 {
-    /* term_k = (-1)^k 2k z^(2k-1)/(2k+1)!, summed smallest first. */
-    smpi_ld terms[24], z2 = z * z, p = z / 6.0L;   /* z^(2k-1)/(2k+1)! at k = 1 */
+    double zl, z = smpi_pi_times(a, &zl), z2 = z * z;
+    /* terms k >= 2, smallest first: (-1)^k 2k z^(2k-2)/(2k+1)! (over pi z) */
+    double terms[24], p = z2 / 120.0;   /* z^(2k-2)/(2k+1)! at k = 2 */
     int n = 0;
-    for (int k = 1; k < 24; k++) {
-        terms[n++] = (k & 1 ? -2.0L : 2.0L) * k * p;
-        if (p <= 0x1p-70L * z)
+    for (int k = 2; k < 24; k++) {
+        terms[n++] = (k & 1 ? -2.0 : 2.0) * k * p;
+        if (p <= 0x1p-60)
             break;
-        p *= z2 / ((2.0L * k + 2.0L) * (2.0L * k + 3.0L));
+        p *= z2 / ((2.0 * k + 2.0) * (2.0 * k + 3.0));
     }
-    smpi_ld s = 0.0L;
+    double s = 0.0;
     while (n > 0)
         s += terms[--n];
-    return SMP_PI_L * s;
+    /* pi z (-1/3 + s): -pi z / 3 with pi z exact to double-double */
+    double e1, pz = smpi_mul_exact(3.141592653589793, z, &e1);
+    e1 += 3.141592653589793 * zl + 1.2246467991473532e-16 * z;
+    double lead = -pz / 3.0, le, lp = smpi_mul_exact(lead, 3.0, &le);
+    double lead_lo = ((-pz - lp) - le - e1) / 3.0;
+    return lead + (lead_lo + pz * s);
 }
 
-static smpi_ld cosc_value(double a)
+static double cosc_value(double a)
 {
-    smpi_ld z = SMP_PI_L * a;
-    if (z < 2.0L)
-        return cosc_series(z);
-    return (z * smpi_cospi(a) - smpi_sinpi(a)) / (z * a);
+    if (SMP_PI * a < 2.0)
+        return cosc_series(a);
+    double zl, z = smpi_pi_times(a, &zl), c = smpi_cospi(a);
+    double e, p = smpi_mul_exact(z, c, &e);
+    e += zl * c;
+    double t, n = smpi_add_exact(p, -smpi_sinpi(a), &t);
+    n += t + e;
+    double de, d = smpi_mul_exact(z, a, &de);
+    de += zl * a;
+    double v = n / d;
+    return v - v * (de / d);
 }
 
 static double cosc_eval(const struct smp_filter *f, double a)
 {
-    return (double)(cosc_value(a) * smpi_window_eval(f, a));
+    return cosc_value(a) * smpi_window_eval(f, a);
 }
 
 const struct smpi_filter_family smpi_filter_cosc = {

@@ -11,23 +11,42 @@ static int gaussian_prepare(struct smp_filter *f)
     return smpi_filter_scale_ok(f->p.sigma) ? SMP_OK : SMP_EINVAL;
 }
 
+/* q / (2 s^2) for q = qh + ql, as hi + *lo (2 s^2 formed exactly). */
+static double over_2s2(double qh, double ql, double s, double *lo)
+{
+    double de, d = smpi_mul_exact(s, s, &de);
+    d *= 2.0;
+    de *= 2.0;
+    double h = qh / d, pe, p = smpi_mul_exact(h, d, &pe);
+    *lo = ((((qh - p) - pe) + ql) - h * de) / d;
+    return h;
+}
+
 static double gaussian_eval(const struct smp_filter *f, double a)
 {
-    smpi_ld r = f->p.radius, s2 = 2.0L * f->p.sigma * f->p.sigma;
+    double r = f->p.radius, s = f->p.sigma;
     /* exp(-a^2/2s^2) - exp(-r^2/2s^2) as -exp(-a^2/2s^2) expm1(-(r - a)(r + a)
      * / 2s^2): no cancellation near the radius, and, the larger exponential
      * factored out, neither overflow nor 0 * inf once r^2/2s^2 exceeds the
      * exponent range (r = 100, s = 0.5).  (Found by both
-     * tests/fuzz/fuzz_filter_spec.c and tests/test_stress_filters.c.) */
-    return (double)(-expl(-(smpi_ld)a * a / s2) * expm1l(-(r - a) * (r + a) / s2));
+     * tests/fuzz/fuzz_filter_spec.c and tests/test_stress_filters.c.)  Both
+     * arguments in double-double: an exponent of 4 rounded once would be
+     * 4 ulp of the result already. */
+    double ae, a2 = smpi_mul_exact(a, a, &ae), al, ah = over_2s2(a2, ae, s, &al);
+    double e1, d1 = smpi_add_exact(r, -a, &e1), e2, d2 = smpi_add_exact(r, a, &e2);
+    double pe, p = smpi_mul_exact(d1, d2, &pe);
+    pe += d1 * e2 + e1 * d2;
+    double bl, bh = over_2s2(p, pe, s, &bl);
+    return -smpi_exp_dd(-ah, -al) * smpi_expm1_dd(-bh, -bl);
 }
 
-/* int_{-r}^{r} = s sqrt(2 pi) erf(r / (s sqrt 2)) - 2 r E. */
+/* int_{-r}^{r} = s sqrt(2 pi) erf(r / (s sqrt 2)) - 2 r E (erf within 3 ulp,
+ * lib/core/elementary.h). */
 static double gaussian_integral(const struct smp_filter *f)
 {
-    smpi_ld s = f->p.sigma, r = f->p.radius;
-    return (double)(s * sqrtl(2.0L * SMP_PI_L) * erfl(r / (s * 1.414213562373095048801688724209698L)) -
-                    2.0L * r * expl(-r * r / (2.0L * s * s)));
+    double s = f->p.sigma, r = f->p.radius;
+    double e, r2 = smpi_mul_exact(r, r, &e), lo, hi = over_2s2(r2, e, s, &lo);
+    return s * 2.5066282746310007 * smpi_erf(r / s * 0.7071067811865476) - 2.0 * r * smpi_exp_dd(-hi, -lo);
 }
 
 const struct smpi_filter_family smpi_filter_gaussian = {

@@ -7,6 +7,8 @@
 
 #include <math.h>
 
+#include "core/elementary.h"
+
 #define SMP_PI 3.14159265358979323846264338327950288
 
 /* A filter: its parameters, validated, its family and the constants
@@ -15,7 +17,7 @@
 struct smp_filter {
     struct smp_filter_params p;
     const struct smpi_filter_family *fam;
-    double aux[2];        /* mitchell: the outer cubic's root, hi + lo */
+    double aux[14];       /* mitchell: the outer cubic's root (hi, lo), its coefficients */
 };
 
 struct smpi_filter_family {
@@ -51,66 +53,62 @@ static inline int smpi_filter_scale_ok(double v)
     return v > 0.0 && v < 1e6;
 }
 
-/* The kernels are evaluated in long double and rounded once at the end:
- * on x86-64 (64-bit significand) that leaves each well-conditioned formula
- * within a fraction of an ulp of double; where long double is double the
- * same code is still correct, to a few ulps.  The formulas below are written
- * in the variables that are well conditioned (r - |x| near the radius,
- * x - round(x) near the integers), so the extra bits are not lost to
- * cancellation. */
-typedef long double smpi_ld;
-#define SMP_PI_L 3.141592653589793238462643383279502884L
+/* The kernels are evaluated in double, from the deterministic elementary
+ * functions of lib/core/elementary.h (no libm transcendental: the same
+ * bits on every platform), double-double where a step would lose more than
+ * an ulp.  The formulas below are written in the variables that are well
+ * conditioned (r - |x| near the radius, x - round(x) near the integers). */
 
-/* sin(pi x) and cos(pi x) with the argument reduced exactly first: x -
- * round(x) is exact for every double, so the zeros keep relative accuracy. */
-static inline smpi_ld smpi_sinpi(double x)
+/* sin(pi x / d) for d > 0: m = x - n d (n the nearest integer to x/d)
+ * exactly (Dekker's product, then a subtraction that cancels exactly), and
+ * m / d as a double-double, so the zeros x = n d keep their relative
+ * accuracy. */
+static inline double smpi_sinpi_ratio(double x, double d)
 {
-    double n = nearbyint(x);
-    smpi_ld s = sinl(SMP_PI_L * (smpi_ld)(x - n));
+    double n = nearbyint(x / d), e, p = smpi_mul_exact(n, d, &e);
+    double m = (x - p) - e, ql;
+    /* m in [-d/2, d/2] up to rounding of x / d: the quotient and its
+     * remainder (exact) over d. */
+    double qh = m / d, pe, pq = smpi_mul_exact(qh, d, &pe);
+    ql = (((x - p) - pq) - (e + pe)) / d;
+    double s;
+    if (fabs(qh) <= 0.25)
+        s = smpi_sinpi_dd(qh, ql);
+    else
+        s = smpi_sinpi(qh + ql);
     return fmod(n, 2.0) == 0.0 ? s : -s;
 }
 
-static inline smpi_ld smpi_cospi(double x)
+/* pi x as hi + *lo (pi in double-double, the product exact). */
+static inline double smpi_pi_times(double x, double *lo)
 {
-    double n = nearbyint(x), r = fabs(x - n);
-    /* cos(pi r), r in [0, 1/2], vanishes at 1/2: there sin(pi (1/2 - r)),
-     * 1/2 - r exact. */
-    smpi_ld c = r > 0.25 ? sinl(SMP_PI_L * (smpi_ld)(0.5 - r)) : cosl(SMP_PI_L * r);
-    return fmod(n, 2.0) == 0.0 ? c : -c;
-}
-
-/* sin(pi x / d) for d > 0: x - n d (n the nearest integer to x/d) formed by
- * one fma, so it keeps its relative accuracy near every zero x = n d. */
-static inline smpi_ld smpi_sinpi_ratio(double x, double d)
-{
-    double n = nearbyint(x / d);
-    smpi_ld m = (smpi_ld)x - (smpi_ld)n * d;
-    smpi_ld s = sinl(SMP_PI_L * m / d);
-    return fmod(n, 2.0) == 0.0 ? s : -s;
+    double e, h = smpi_mul_exact(3.141592653589793, x, &e);
+    *lo = e + 1.2246467991473532e-16 * x;
+    return h;
 }
 
 /* sin(pi x) / (pi x); the series 1 - (pi x)^2/6 below 2^-20 avoids 0/0.
- * From 2^53 on every double is an integer, a zero of sin(pi x); infinity
- * (2 r nu overflowing in a frequency response) is the limit 0, not
- * sin(inf) = NaN. */
-static inline smpi_ld smpi_sinc(double x)
+ * From 2^52 on every double is an integer, a zero of sin(pi x); infinity
+ * (2 r nu overflowing in a frequency response) is the limit 0, not NaN. */
+static inline double smpi_sinc(double x)
 {
     double ax = fabs(x);
     if (ax < 0x1p-20) {
-        smpi_ld z = SMP_PI_L * ax;
-        return 1.0L - z * z / 6.0L;
+        double z = SMP_PI * ax;
+        return 1.0 - z * z / 6.0;
     }
-    if (!(ax < 0x1p53))
-        return 0.0L;
-    return smpi_sinpi(ax) / (SMP_PI_L * ax);
+    if (!(ax < 0x1p52))
+        return 0.0;
+    double lo, hi = smpi_pi_times(ax, &lo);
+    /* s / (hi + lo): the quotient, corrected by its exact remainder */
+    double s = smpi_sinpi(ax), q = s / hi, e, p = smpi_mul_exact(q, hi, &e);
+    return q + (((s - p) - e) - q * lo) / hi;
 }
 
 /* The window w(a / r), 0 <= a <= r, for smp_window w. */
-smpi_ld smpi_window_eval(const struct smp_filter *f, double a);
-/* I0, the modified Bessel function of order 0 (power series). */
-smpi_ld smpi_bessel_i0(smpi_ld x);
+double smpi_window_eval(const struct smp_filter *f, double a);
 /* The 4-term Blackman-Harris window at a, 0 <= a <= r. */
-smpi_ld smpi_blackman_harris_window(double r, double a);
+double smpi_blackman_harris_window(double r, double a);
 
 /* Quadrature over [0, radius] (lib/filter/filter_quadrature.c): panels end
  * at the family's breakpoints and are at most a quarter of a unit wide. */

@@ -6,7 +6,6 @@
  * a quarter of a unit (a quarter lobe of sinc) wide.  The kernel is reached
  * through the filter's own family pointer: this file depends on no other of
  * the filter's. */
-#define _XOPEN_SOURCE 700   /* j0(), the Bessel function, is XSI */
 #include "filter/filter_impl.h"
 
 static const double gl16[8][2] = {
@@ -49,9 +48,11 @@ static double quad_integrand(const void *ctx, double a)
     const struct quad_ctx *q = ctx;
     double k = q->f->fam->eval(q->f, a);
     switch (q->what) {
-    case SMPI_QUAD_COS: return k * cos(2.0 * SMP_PI * q->nu * a);
-    case SMPI_QUAD_SIN: return k * sin(2.0 * SMP_PI * q->nu * a);
-    case SMPI_QUAD_HANKEL: return 2.0 * SMP_PI * a * k * j0(2.0 * SMP_PI * q->nu * a);
+    /* cos(2 pi nu a) as cospi(2 nu a): the same bits everywhere (and J0
+     * the library's own, lib/core/elementary.c). */
+    case SMPI_QUAD_COS: return k * smpi_cospi(2.0 * q->nu * a);
+    case SMPI_QUAD_SIN: return k * smpi_sinpi(2.0 * q->nu * a);
+    case SMPI_QUAD_HANKEL: return 2.0 * SMP_PI * a * k * smpi_j0(2.0 * SMP_PI * q->nu * a);
     default: return k;
     }
 }

@@ -6,7 +6,7 @@
 
 static double sinc_eval(const struct smp_filter *f, double a)
 {
-    return (double)(smpi_sinc(a) * smpi_window_eval(f, a));
+    return smpi_sinc(a) * smpi_window_eval(f, a);
 }
 
 static int lanczos_prepare(struct smp_filter *f)
@@ -16,14 +16,26 @@ static int lanczos_prepare(struct smp_filter *f)
 
 static double lanczos_eval(const struct smp_filter *f, double a)
 {
-    /* a/tau in long double: as a double it overflows for a subnormal tau,
-     * and 2^-20 tau underflows.  Past a/tau = 2^62 (tau below 2e-13) the
-     * window sinc is below 2^-63 in magnitude: 0. */
-    smpi_ld q = (smpi_ld)a / f->p.tau, z = SMP_PI_L * q;
-    if (!(q < 0x1p62L))
+    /* sinc(a) sinc(a/tau) = sin(pi a) sin(pi a/tau) tau / (pi a)^2: one
+     * division by (pi a)^2, formed in double-double.  a/tau overflows for a
+     * subnormal tau: past a/tau = 2^62 (tau below 2e-13) the window sinc is
+     * below 2^-63 in magnitude, 0; below a/tau = 2^-20 the window is its
+     * series. */
+    double tau = f->p.tau, q = a / tau;
+    if (!(q < 0x1p62))
         return 0.0;
-    smpi_ld win = q < 0x1p-20L ? 1.0L - z * z / 6.0L : smpi_sinpi_ratio(a, f->p.tau) / z;
-    return (double)(smpi_sinc(a) * win);
+    if (q < 0x1p-20) {
+        double z = SMP_PI * q;
+        return smpi_sinc(a) * (1.0 - z * z / 6.0);
+    }
+    if (a < 0x1p-20)   /* tau < 1: sinc(a) is its series, the window not */
+        return smpi_sinc(a) * (smpi_sinpi_ratio(a, tau) / (SMP_PI * q));
+    double zl, zh = smpi_pi_times(a, &zl);
+    double e, d = smpi_mul_exact(zh, zh, &e);
+    e += 2.0 * zh * zl;
+    double num = smpi_sinpi(a) * smpi_sinpi_ratio(a, tau) * tau;
+    double v = num / d;
+    return v - v * (e / d);
 }
 
 const struct smpi_filter_family smpi_filter_sinc = {

@@ -1,0 +1,70 @@
+/* Deterministic elementary functions: sin(pi x), cos(pi x), exp, expm1, erf
+ * and the Bessel function J0, in double (double-double where a step needs
+ * it), from +, -, *, / and sqrt, floor, nearbyint, fabs only.  Those are
+ * exact or correctly rounded in IEEE 754, and the library is compiled with
+ * -ffp-contract=off, so every platform computes the same bits, which libm's
+ * sin, exp or j0 (their last bits differ between libms) would not give.
+ * The products that must be exact use Dekker's splitting (Dekker 1971, "A
+ * floating-point technique for extending the available precision"), not
+ * fma(), a library call on x86-64 without -mfma.  Accuracy of each below
+ * (measured by tests/test_elementary.c against mpmath values). */
+#ifndef SMP_ELEMENTARY_H
+#define SMP_ELEMENTARY_H
+
+/* a * b = p + *e exactly (Dekker's product: Veltkamp's split in two halves
+ * of 26 bits, whose products are exact).  |a|, |b| below 2^995. */
+static inline double smpi_mul_exact(double a, double b, double *e)
+{
+    double p = a * b;
+    double ca = 134217729.0 * a, ah = ca - (ca - a), al = a - ah;
+    double cb = 134217729.0 * b, bh = cb - (cb - b), bl = b - bh;
+    *e = ((ah * bh - p) + ah * bl + al * bh) + al * bl;
+    return p;
+}
+
+/* a + b = s + *e exactly (Knuth's TwoSum). */
+static inline double smpi_add_exact(double a, double b, double *e)
+{
+    double s = a + b, bb = s - a;
+    *e = (a - (s - bb)) + (b - bb);
+    return s;
+}
+
+/* sin(pi x), cos(pi x): the argument reduced exactly (x - nearbyint(x)),
+ * then Taylor polynomials on [-1/4, 1/4] with the leading product in
+ * double-double: within 1 ulp (measured: 0.52 / 0.53 ulp), every zero and
+ * one exact.  From 2^52 on every double is an integer (or half). */
+double smpi_sinpi(double x);
+double smpi_cospi(double x);
+/* sin(pi (xh + xl)) for |xh| <= 1/4 and |xl| <= 2^-50 |xh|: the reduced
+ * argument of a double-double (the low part through its derivative). */
+double smpi_sinpi_dd(double xh, double xl);
+
+/* sin(pi (xh + xl)) for 0 <= xh <= 1/2, |xl| <= 2^-50 xh (a window's
+ * argument, formed in double-double); *lo is 0 (reserved for a low part). */
+double smpi_sinpi_half(double xh, double xl, double *lo);
+
+/* exp(xh + xl) and expm1(xh + xl), |xl| <= 2^-50 |xh| (xl = 0 for a double):
+ * Cody-Waite reduction by ln 2 (Cody and Waite 1980, "Software manual for
+ * the elementary functions"), a degree-14 Taylor polynomial on |r| <= 0.35,
+ * the sums in double-double; within 1 ulp (measured 0.51 ulp), correctly
+ * over- and underflowing (subnormal results rounded once). */
+double smpi_exp_dd(double xh, double xl);
+double smpi_expm1_dd(double xh, double xl);
+static inline double smpi_exp(double x) { return smpi_exp_dd(x, 0.0); }
+static inline double smpi_expm1(double x) { return smpi_expm1_dd(x, 0.0); }
+
+/* erf(x): erf(x) = 2/sqrt(pi) e^(-x^2) sum_n 2^n x^(2n+1) / (1 3 ... (2n+1))
+ * (Abramowitz & Stegun 7.1.6), positive terms, nothing cancels; 1 from
+ * x = 6 on (erfc(6) = 2e-17), below 1 the series, above it 1 - erfc by
+ * its continued fraction (A&S 7.1.14).  Within 3 ulp (measured 2.4).  For
+ * integrals, not inner loops: up to ~110 terms. */
+double smpi_erf(double x);
+
+/* J0, the Bessel function of the first kind of order 0: the power series
+ * in double-double below x = 20 (A&S 9.1.10), above it Hankel's asymptotic
+ * expansion (A&S 9.2.5, 9.2.9-10) with the phase x - pi/4 reduced in
+ * double-double.  Absolute error below 1e-15 (measured 3e-16). */
+double smpi_j0(double x);
+
+#endif
