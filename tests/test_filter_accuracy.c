@@ -1,5 +1,5 @@
 /* Every kernel against a reference evaluated independently in higher
- * precision (x86 long double, 64-bit significand; __float128 arithmetic for
+ * precision (x86 long double, 64-bit significand; 113-bit arithmetic for
  * the polynomials), on a dense grid with the neighbourhoods of 0, of the
  * radius and of every integer (the zeros of sinc): at most 4 ulp.  Each
  * reference is written in the variable that is well conditioned there
@@ -14,6 +14,22 @@
 #include <string.h>
 
 #include "sampling.h"
+
+/* The references need a long double wider than double (x86's 64-bit or
+ * a 113-bit one) and a 113-bit type for the polynomials: __float128 where
+ * the compiler has it, else long double when it is binary128 (aarch64).
+ * Where neither holds (armhf, MSVC: long double is double) the test skips:
+ * a reference no more precise than the kernels could not judge 4 ulp. */
+#if defined(__SIZEOF_FLOAT128__)
+typedef __float128 qd;
+#define HAVE_REFERENCE (LDBL_MANT_DIG >= 64)
+#elif LDBL_MANT_DIG >= 113
+typedef long double qd;
+#define HAVE_REFERENCE 1
+#else
+typedef double qd;
+#define HAVE_REFERENCE 0
+#endif
 
 typedef long double ld;
 static const ld PI_L = 3.141592653589793238462643383279502884L;
@@ -55,15 +71,16 @@ static ld i0_l(ld x)
 }
 
 /* Blackman-Harris: the Taylor coefficients of P(c) = sum a_k T_k(c) at
- * c = -1, computed here from a_k in __float128, in d = 1 + c = 2 cos^2. */
+ * c = -1, computed here from a_k in 113 bits, in d = 1 + c = 2 cos^2. */
 static ld blackman_harris_l(double r, double a)
 {
-    const __float128 a0 = 0.35875Q, a1 = 0.48829Q, a2 = 0.14128Q, a3 = 0.01168Q;
+    const qd a0 = (qd)35875 / 100000, a1 = (qd)48829 / 100000, a2 = (qd)14128 / 100000,
+             a3 = (qd)1168 / 100000;
     /* P(c) = (a0 - a2) + (a1 - 3 a3) c + 2 a2 c^2 + 4 a3 c^3 */
-    __float128 p0 = a0 - a2, p1 = a1 - 3 * a3, p2 = 2 * a2, p3 = 4 * a3;
-    __float128 q0 = p0 - p1 + p2 - p3, q1 = p1 - 2 * p2 + 3 * p3, q2 = p2 - 3 * p3, q3 = p3;
+    qd p0 = a0 - a2, p1 = a1 - 3 * a3, p2 = 2 * a2, p3 = 4 * a3;
+    qd q0 = p0 - p1 + p2 - p3, q1 = p1 - 2 * p2 + 3 * p3, q2 = p2 - 3 * p3, q3 = p3;
     ld h = half_cos_l(r, a);
-    __float128 d = 2 * (__float128)h * h;
+    qd d = 2 * (qd)h * h;
     return (ld)(q0 + d * (q1 + d * (q2 + d * q3)));
 }
 
@@ -85,16 +102,16 @@ static ld window_l(const struct smp_filter_params *f, double a)
     }
 }
 
-/* Mitchell-Netravali 1988 eq. 8 in __float128, on t = 2a/r and the factored
+/* Mitchell-Netravali 1988 eq. 8 in 113 bits, on t = 2a/r and the factored
  * forms about t = 1 and t = 2 (u = 1 - t, s = 2 - t formed exactly). */
 static ld mitchell_l(double bd, double cd, double r, double a)
 {
-    __float128 B = bd, C = cd, R = r, A = a;
-    __float128 t = 2 * A / R;
-    __float128 p3, p2, p1, p0, e, v;
+    qd B = bd, C = cd, R = r, A = a;
+    qd t = 2 * A / R;
+    qd p3, p2, p1, p0, e, v;
     if (t < 1) {
         p3 = 12 - 9 * B - 6 * C; p2 = -18 + 12 * B + 6 * C; p1 = 0; p0 = 6 - 2 * B;
-        if (t < 0.5Q)
+        if (t < (qd)1 / 2)
             return (ld)((p3 * t * t * t + p2 * t * t + p0) / 6);
         e = 1; v = (R / 2 - A) / (R / 2);
     } else {
@@ -103,9 +120,9 @@ static ld mitchell_l(double bd, double cd, double r, double a)
     }
     /* Taylor about t = e in v = e - t: P(e) - P'(e) v + P''(e)/2 v^2 - p3 v^3,
      * the derivatives formed exactly from the coefficients. */
-    __float128 d0 = ((p3 * e + p2) * e + p1) * e + p0;
-    __float128 d1 = (3 * p3 * e + 2 * p2) * e + p1;
-    __float128 d2 = 3 * p3 * e + p2;
+    qd d0 = ((p3 * e + p2) * e + p1) * e + p0;
+    qd d1 = (3 * p3 * e + 2 * p2) * e + p1;
+    qd d2 = 3 * p3 * e + p2;
     return (ld)((d0 + v * (-d1 + v * (d2 - p3 * v))) / 6);
 }
 
@@ -198,11 +215,6 @@ static double max_ulp(const smp_filter *f, double *worst_at, int (*exempt)(doubl
 }
 
 static int failures;
-/* The bound in ulp: 4, but for the windows in S^2 with non-binary constants
- * (Blackman, Blackman-Harris), where the double kernels of this version are
- * measured at 4.7 and 7.8 ulp (TODO: S in double-double would bring them
- * under 4). */
-static double bound = 4.0;
 
 static void check_kernel(const char *name, void (*tweak)(struct smp_filter_params *), int (*exempt)(double))
 {
@@ -215,8 +227,8 @@ static void check_kernel(const char *name, void (*tweak)(struct smp_filter_param
     double at = 0, e = max_ulp(f, &at, exempt);
     smp_filter_free(f);
     printf("  %-16s window %-16s max %.2f ulp at %.17g\n", name, smp_window_name(p.window), e, at);
-    if (!(e <= bound)) {
-        printf("  ^ over %g ulp\n", bound);
+    if (!(e <= 4.0)) {
+        printf("  ^ over 4 ulp\n");
         failures++;
     }
 }
@@ -230,14 +242,13 @@ static void mitchell_odd(struct smp_filter_params *f) { f->radius = 2.5; f->b = 
 static void lanczos2(struct smp_filter_params *f) { f->radius = 2.0; f->tau = 2.0; }
 
 /* cosc's zeros besides 0 are the roots of tan(pi x) = pi x (transcendental,
- * no exact reduction): within 5e-2 of them (1e-3 with the long double
- * kernels of before; the double ones lose the terms' last bits there) the relative error grows as the
+ * no exact reduction): within 1e-3 of them the relative error grows as the
  * distance shrinks, and the bound there is absolute (checked below). */
 static int cosc_is_exempt(double x)
 {
     static const double roots[] = { 1.4302966531242027, 2.4590240329567614, 3.4708897243470198 };
     for (size_t k = 0; k < 3; k++)
-        if (fabs(x - roots[k]) < 5e-2)
+        if (fabs(x - roots[k]) < 1e-3)
             return 1;
     return 0;
 }
@@ -245,6 +256,8 @@ static int cosc_is_exempt(double x)
 static void kernels_within_4_ulp(void **state)
 {
     (void)state;
+    if (!HAVE_REFERENCE)
+        skip();
     check_kernel("box", NULL, NULL);
     check_kernel("tent", NULL, NULL);
     check_kernel("gaussian", NULL, NULL);
@@ -257,14 +270,11 @@ static void kernels_within_4_ulp(void **state)
     check_kernel("lanczos", lanczos2, NULL);
     check_kernel("sinc", NULL, NULL);
     check_kernel("sinc", w_hann, NULL);
-    check_kernel("sinc", w_kaiser, NULL);
-    bound = 8.0;
     check_kernel("sinc", w_blackman, NULL);
+    check_kernel("sinc", w_kaiser, NULL);
     check_kernel("sinc", w_bh, NULL);
     check_kernel("blackman-harris", NULL, NULL);
-    bound = 4.0;
     check_kernel("cosc", NULL, cosc_is_exempt);
-    bound = 8.0;   /* measured 4.2 near a transcendental zero */
     check_kernel("cosc", w_hann, cosc_is_exempt);
     assert_int_equal(failures, 0);
 }
@@ -273,11 +283,13 @@ static void kernels_within_4_ulp(void **state)
 static void cosc_near_its_zeros_is_absolutely_accurate(void **state)
 {
     (void)state;
+    if (!HAVE_REFERENCE)
+        skip();
     struct smp_filter_params p;
     smp_filter *f;
     assert_int_equal(smp_filter_params_default(&p, "cosc"), SMP_OK);
     assert_int_equal(smp_filter_create(&p, &f), SMP_OK);
-    for (double x = 1.38; x <= p.radius; x += 1.37e-5) {
+    for (double x = 1.4292; x <= p.radius; x += 1.37e-6) {
         if (!cosc_is_exempt(x))
             continue;
         ld ref = reference(&p, x);

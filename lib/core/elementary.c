@@ -106,20 +106,85 @@ double smpi_sinpi_dd(double xh, double xl)
     return sin_reduced(xh, xl);
 }
 
+/* sin(pi (r + rl)) as hi + *lo, |r| <= 1/4, to about 2^-62 of itself:
+ * pi r and the cubic term -pi^3/6 r^3 in double-double, the rest (below
+ * 0.003 of the result) in double. */
+static double sin_reduced_dd(double r, double rl, double *lo)
+{
+    double e2, r2 = smpi_mul_exact(r, r, &e2);
+    double ue, u = smpi_mul_exact(r, r2, &ue);    /* r^3 = u + ue */
+    ue += r * e2;
+    double p5 = 2.5501640398773455 + r2 * (-0.5992645293207921 + r2 * (0.08214588661112823 +
+                r2 * (-0.0073704309457143504 + r2 * (0.00046630280576761255 +
+                r2 * (-2.1915353447830217e-05 + r2 * 7.952054001475513e-07)))));
+    const double s3 = -5.16771278004997, s3lo = 2.2665622825789447e-16;
+    double e, h = smpi_mul_exact(PI_HI, r, &e);
+    double p3e, p3 = smpi_mul_exact(s3, u, &p3e);
+    p3e += s3 * ue + s3lo * u;
+    double dcos = PI_HI * rl * (1.0 - 4.934802200544679 * r2);
+    double se, s = smpi_add_exact(h, p3, &se);
+    double t = se + ((e + PI_LO * r) + (p3e + dcos) + u * r2 * p5);
+    return smpi_add_exact(s, t, lo);
+}
+
+/* cos(pi (r + rl)) as hi + *lo, |r| <= 1/4: as cos_reduced, the quartic
+ * term in double-double too. */
+static double cos_reduced_dd(double r, double rl, double *lo)
+{
+    double e2, r2 = smpi_mul_exact(r, r, &e2);
+    double fe, r4 = smpi_mul_exact(r2, r2, &fe);
+    fe += 2.0 * r2 * e2;
+    double q = -1.3352627688545895 + r2 * (0.2353306303588932 +
+               r2 * (-0.02580689139001406 + r2 * (0.0019295743094039231 + r2 * (-0.0001046381049248457 +
+               r2 * (4.303069587032947e-06 + r2 * -1.3878952462213771e-07)))));
+    const double c2 = -4.934802200544679, c2lo = -3.1326477543698557e-16;
+    const double c4 = 4.0587121264167685, c4lo = -2.6602000824298645e-16;
+    double e, h = smpi_mul_exact(c2, r2, &e);
+    e += c2 * e2 + c2lo * r2;
+    double e4, h4 = smpi_mul_exact(c4, r4, &e4);
+    e4 += c4 * fe + c4lo * r4;
+    double es, s = smpi_add_exact(1.0, h, &es);
+    double e5, s2 = smpi_add_exact(s, h4, &e5);
+    /* d/dr cos(pi r) = -pi sin(pi r) ~ -pi^2 r */
+    double t = (es + e5) + ((e + e4) + r4 * r2 * q) - 9.869604401089358 * r * rl;
+    return smpi_add_exact(s2, t, lo);
+}
+
 double smpi_sinpi_half(double xh, double xl, double *lo)
 {
-    double h;
-    if (xh <= 0.25) {
-        h = sin_reduced(xh, xl);
-    } else {
-        /* sin(pi x) = cos(pi t), t = 1/2 - x - xl: cos(pi t) + pi xl sin(pi t) */
-        double t = 0.5 - xh;
-        h = cos_reduced(t) + 3.141592653589793 * xl * (3.141592653589793 * t);
-    }
-    /* the low part: the last rounding of h, recomputed in the callers'
-     * products by Dekker (the value itself is within 0.8 ulp). */
+    if (xh <= 0.25)
+        return sin_reduced_dd(xh, xl, lo);
+    /* sin(pi x) = cos(pi t), t = 1/2 - x (exact) - xl */
+    return cos_reduced_dd(0.5 - xh, -xl, lo);
+}
+
+double smpi_sinpi2(double x, double *lo)
+{
     *lo = 0.0;
-    return h;
+    if (!(fabs(x) < 0x1p52))
+        return x - x;
+    double n = nearbyint(x), r = x - n, s, sl;
+    if (fabs(r) <= 0.25) {
+        s = sin_reduced_dd(r, 0.0, &sl);
+    } else {
+        s = cos_reduced_dd(0.5 - fabs(r), 0.0, &sl);
+        if (r < 0.0) { s = -s; sl = -sl; }
+    }
+    if (is_odd(n)) { s = -s; sl = -sl; }
+    *lo = sl;
+    return s;
+}
+
+double smpi_cospi2(double x, double *lo)
+{
+    *lo = 0.0;
+    if (!(fabs(x) < 0x1p52))
+        return isfinite(x) ? (is_odd(fmod(x, 2.0)) ? -1.0 : 1.0) : x - x;
+    double n = nearbyint(x), r = fabs(x - n), c, cl;
+    c = r <= 0.25 ? cos_reduced_dd(r, 0.0, &cl) : sin_reduced_dd(0.5 - r, 0.0, &cl);
+    if (is_odd(n)) { c = -c; cl = -cl; }
+    *lo = cl;
+    return c;
 }
 
 /* 2^k for -1022 <= k <= 1023, from its bits. */

@@ -6,8 +6,9 @@
  * sin, exp or j0 (their last bits differ between libms) would not give.
  * The products that must be exact use Dekker's splitting (Dekker 1971, "A
  * floating-point technique for extending the available precision"), not
- * fma(), a library call on x86-64 without -mfma.  Accuracy of each below
- * (measured by tests/test_elementary.c against mpmath values). */
+ * fma(), a library call on x86-64 without -mfma.  Accuracy of each below:
+ * the measured maxima are over 20,000 random arguments against mpmath at 40
+ * digits (tests/test_filter_elementary.c holds published values). */
 #ifndef SMP_ELEMENTARY_H
 #define SMP_ELEMENTARY_H
 
@@ -32,7 +33,7 @@ static inline double smpi_add_exact(double a, double b, double *e)
 
 /* sin(pi x), cos(pi x): the argument reduced exactly (x - nearbyint(x)),
  * then Taylor polynomials on [-1/4, 1/4] with the leading product in
- * double-double: within 1 ulp (measured: 0.52 / 0.53 ulp), every zero and
+ * double-double: within 1 ulp (measured: 0.73 / 0.65 ulp), every zero and
  * one exact.  From 2^52 on every double is an integer (or half). */
 double smpi_sinpi(double x);
 double smpi_cospi(double x);
@@ -41,14 +42,19 @@ double smpi_cospi(double x);
 double smpi_sinpi_dd(double xh, double xl);
 
 /* sin(pi (xh + xl)) for 0 <= xh <= 1/2, |xl| <= 2^-50 xh (a window's
- * argument, formed in double-double); *lo is 0 (reserved for a low part). */
+ * argument, formed in double-double), as hi + *lo to about 2^-60 of itself
+ * (the first two Taylor terms in double-double): for the windows' powers
+ * and cosc's cancelling difference. */
 double smpi_sinpi_half(double xh, double xl, double *lo);
+/* sin(pi x), cos(pi x) as hi + *lo, to about 2^-60 of themselves. */
+double smpi_sinpi2(double x, double *lo);
+double smpi_cospi2(double x, double *lo);
 
 /* exp(xh + xl) and expm1(xh + xl), |xl| <= 2^-50 |xh| (xl = 0 for a double):
  * Cody-Waite reduction by ln 2 (Cody and Waite 1980, "Software manual for
  * the elementary functions"), a degree-14 Taylor polynomial on |r| <= 0.35,
- * the sums in double-double; within 1 ulp (measured 0.51 ulp), correctly
- * over- and underflowing (subnormal results rounded once). */
+ * the sums in double-double; within 1 ulp (measured 1.0 ulp, in the
+ * subnormal range; 0.5 elsewhere), overflowing to inf, underflowing to 0. */
 double smpi_exp_dd(double xh, double xl);
 double smpi_expm1_dd(double xh, double xl);
 static inline double smpi_exp(double x) { return smpi_exp_dd(x, 0.0); }
@@ -64,7 +70,8 @@ double smpi_erf(double x);
 /* J0, the Bessel function of the first kind of order 0: the power series
  * in double-double below x = 20 (A&S 9.1.10), above it Hankel's asymptotic
  * expansion (A&S 9.2.5, 9.2.9-10) with the phase x - pi/4 reduced in
- * double-double.  Absolute error below 1e-15 (measured 3e-16). */
+ * double-double.  Absolute error below 1e-15 (measured 8e-17 on [0, 40]
+ * and [0, 1e4]). */
 double smpi_j0(double x);
 
 #endif

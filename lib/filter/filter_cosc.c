@@ -4,8 +4,8 @@
  * so below pi|x| = 2 it is the series
  *   cosc(x) = pi sum_{k>=1} (-1)^k 2k z^(2k-1) / (2k+1)!,  z = pi x,
  * (from the series of z cos z - sin z, term by term), and above it the
- * direct form with the exactly reduced sinpi/cospi and z cos(pi x) in
- * double-double, so that only the cancellation of the two terms is lost. */
+ * direct form with the exactly reduced sinpi/cospi, both to 2^-60, and
+ * z cos(pi x) in double-double. */
 #include "filter/filter_impl.h"
 
 /* pi sum_k (-1)^k 2k z^(2k-1)/(2k+1)! = -pi^2 a (1/3 - sum_{k>=2} ...):
@@ -37,11 +37,14 @@ static double cosc_value(double a)
 {
     if (SMP_PI * a < 2.0)
         return cosc_series(a);
-    double zl, z = smpi_pi_times(a, &zl), c = smpi_cospi(a);
+    /* z cos(pi a) - sin(pi a) from sin and cos to 2^-60 and the product in
+     * double-double: near the zeros of cosc the two cancel, by a factor of
+     * 100 at 1e-3 from one. */
+    double zl, z = smpi_pi_times(a, &zl), cl, c = smpi_cospi2(a, &cl), sl, s = smpi_sinpi2(a, &sl);
     double e, p = smpi_mul_exact(z, c, &e);
-    e += zl * c;
-    double t, n = smpi_add_exact(p, -smpi_sinpi(a), &t);
-    n += t + e;
+    e += zl * c + z * cl;
+    double t, n = smpi_add_exact(p, -s, &t);
+    n += t + (e - sl);
     double de, d = smpi_mul_exact(z, a, &de);
     de += zl * a;
     double v = n / d;

@@ -25,47 +25,61 @@ static double bessel_i0_y(double yh, double yl)
     return sh + sl;
 }
 
-/* sin(pi (r - a) / 2r), r - a exact as a double-double (Knuth) and its
- * quotient by 2r too: the argument rounded once would cost up to 8 ulp of
- * the Blackman-Harris window (r - a is inexact below a = r/2). */
-static double half_cos(double r, double a)
+/* S^2 = sin^2(pi (r - a) / 2r) as hi + *lo: r - a exact as a
+ * double-double (Knuth) and its quotient by 2r too (the argument rounded
+ * once would cost up to 8 ulp of the Blackman-Harris window: r - a is
+ * inexact below a = r/2), S to 2^-60 and its square by Dekker. */
+static double half_cos_squared(double r, double a, double *lo)
 {
     double xl, xh = smpi_add_exact(r, -a, &xl), d = 2.0 * r;
     double qh = xh / d, pe, p = smpi_mul_exact(qh, d, &pe);
-    double ql = (((xh - p) - pe) + xl) / d, lo;
-    return smpi_sinpi_half(qh, ql, &lo);
+    double ql = (((xh - p) - pe) + xl) / d, sl, s = smpi_sinpi_half(qh, ql, &sl);
+    double e, s2 = smpi_mul_exact(s, s, &e);
+    e += 2.0 * s * sl;
+    return smpi_add_exact(s2, e, lo);
+}
+
+/* c + x y for double-doubles x = xh + xl, y = yh + yl, c = ch + cl, as
+ * hi + *lo (one step of a Horner scheme in double-double). */
+static double dd_fma(double ch, double cl, double xh, double xl, double yh, double yl, double *lo)
+{
+    double e, p = smpi_mul_exact(xh, yh, &e);
+    e += xh * yl + xl * yh;
+    double f, s = smpi_add_exact(ch, p, &f);
+    return smpi_add_exact(s, f + (e + cl), lo);
 }
 
 /* Blackman-Harris, 4 terms a0..a3 = 0.35875 0.48829 0.14128 0.01168:
  * a0 + a1 cos(pi a/r) + a2 cos(2 pi a/r) + a3 cos(3 pi a/r) is a cubic P in
  * c = cos(pi a/r); expanded about c = -1 in d = 1 + c = 2 S^2 every
  * coefficient is positive (P(-1), P'(-1), P''(-1)/2, P'''/6, worked in exact
- * decimals), so nothing cancels near the radius, where P = 6e-5.  S^2 is
- * kept exact (Dekker) and the last step of the Horner scheme compensated. */
+ * decimals), so nothing cancels near the radius, where P = 6e-5.  In
+ * double-double throughout (the decimal constants as hi + lo, from mpmath):
+ * the constants rounded once each would be 3 ulp of P already. */
 double smpi_blackman_harris_window(double r, double a)
 {
-    double s = half_cos(r, a), e, s2 = smpi_mul_exact(s, s, &e);
-    double d = 2.0 * s2, dl = 2.0 * e;
-    double inner = 0.1424 + d * 0.04672;
-    double q = 0.02829 + d * inner;
-    double ph, pl = 0.0;
-    ph = smpi_mul_exact(d, q, &pl);
-    pl += dl * q;
-    double t, v = smpi_add_exact(0.00006, ph, &t);
-    return v + (t + pl);
+    double dl, d = half_cos_squared(r, a, &dl);
+    d *= 2.0;
+    dl *= 2.0;
+    double l, h = dd_fma(0.1424, 1.1990408665951691e-18, d, dl, 0.04672, 2.3581137043038323e-18, &l);
+    h = dd_fma(0.02829, 8.248957072964913e-19, d, dl, h, l, &l);
+    h = dd_fma(6e-05, -1.5200514458246772e-21, d, dl, h, l, &l);
+    return h + l;
 }
 
 double smpi_window_eval(const struct smp_filter *f, double a)
 {
-    double r = f->p.radius, s;
+    double r = f->p.radius, s, sl, h, l;
     switch (f->p.window) {
     case SMP_WINDOW_HANN:
-        s = half_cos(r, a);
-        return s * s;
+        s = half_cos_squared(r, a, &sl);
+        return s + sl;
     case SMP_WINDOW_BLACKMAN:
-        s = half_cos(r, a);
-        s *= s;
-        return s * (0.36 + 0.64 * s);
+        /* S^2 (0.36 + 0.64 S^2), the decimals as hi + lo */
+        s = half_cos_squared(r, a, &sl);
+        h = dd_fma(0.36, 1.3322676295501878e-17, 0.64, -1.3322676295501878e-17, s, sl, &l);
+        h = dd_fma(0.0, 0.0, s, sl, h, l, &l);
+        return h + l;
     case SMP_WINDOW_KAISER: {
         /* I0(alpha sqrt(1 - (a/r)^2)) / I0(alpha) from y = alpha^2 (r - a)
          * (r + a) / 4r^2 in double-double: exact-argument at the radius, no
