@@ -26,7 +26,8 @@ static double calibration(void)
     return 10.0 * N;
 }
 
-static const char *const names[] = { "box", "tent", "gaussian", "mitchell", "lanczos", "sinc", "blackman-harris", "cosc" };
+static const char *const names[] = { "box", "tent", "gaussian", "mitchell", "catmull-rom", "bspline", "lanczos", "sinc",
+                                      "blackman-harris", "cosc" };
 static smp_filter *cur;
 static smp_filter_table *tab;
 static const struct smp_filter_table_view *tv;   /* tab's, for the inline look-up */
@@ -122,7 +123,7 @@ int main(void)
     printf("| calibration: dependent multiply-add | %s |\n", median_ns(calibration));
     for (size_t k = 0; k < sizeof names / sizeof *names; k++) {
         use_filter(names[k]);
-        printf("| %s, exact (long double) | %s |\n", names[k], median_ns(eval_exact));
+        printf("| %s, exact (double) | %s |\n", names[k], median_ns(eval_exact));
         if (smp_filter_table_create(cur, 1e-6, &tab) == SMP_OK) {
             tv = smp_filter_table_get_view(tab);
             printf("| %s, table 1e-6 (%zu cells, error %.2g) | %s |\n", names[k], tv->n, tv->max_error,

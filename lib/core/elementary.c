@@ -247,7 +247,7 @@ double smpi_exp_dd(double xh, double xl)
 
 double smpi_expm1_dd(double xh, double xl)
 {
-    if (isnan(xh))
+    if (isnan(xh) || xh == 0.0)   /* expm1(-0) = -0 */
         return xh;
     if (xh > 40.0 || xh < -40.0)     /* 1 is below half an ulp of one side */
         return smpi_exp_dd(xh, xl) - 1.0;

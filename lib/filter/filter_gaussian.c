@@ -32,6 +32,10 @@ static double gaussian_eval(const struct smp_filter *f, double a)
      * tests/fuzz/fuzz_filter_spec.c and tests/test_stress_filters.c.)  Both
      * arguments in double-double: an exponent of 4 rounded once would be
      * 4 ulp of the result already. */
+    if (s < 0x1p-450) {   /* 2 s^2 would be subnormal or 0: in units of s */
+        double t = a / s, u = (r - a) / s, v = (r + a) / s;
+        return -smpi_exp(-0.5 * t * t) * smpi_expm1(-0.5 * u * v);
+    }
     double ae, a2 = smpi_mul_exact(a, a, &ae), al, ah = over_2s2(a2, ae, s, &al);
     double e1, d1 = smpi_add_exact(r, -a, &e1), e2, d2 = smpi_add_exact(r, a, &e2);
     double pe, p = smpi_mul_exact(d1, d2, &pe);

@@ -88,6 +88,8 @@ double smpi_window_eval(const struct smp_filter *f, double a)
         double pe, p = smpi_mul_exact(d1, d2, &pe);
         pe += d1 * e2 + e1 * d2;
         double al = f->p.alpha, ae, a2 = smpi_mul_exact(al, al, &ae);
+        if (r < 0x1p-400)   /* (2r)^2 would underflow: in units of r, rounded */
+            return bessel_i0_y(0.25 * a2 * ((r - a) / r) * ((r + a) / r), 0.0) / bessel_i0_y(0.25 * a2, 0.25 * ae);
         double qe, q = smpi_mul_exact(p, a2, &qe);
         qe += pe * a2 + p * ae;
         double r2e, r2 = smpi_mul_exact(2.0 * r, 2.0 * r, &r2e);
