@@ -51,6 +51,10 @@ static const struct config configs[] = {
      * far below the long double range), a subnormal Lanczos tau */
     { "gaussian", -1, 100, 1, 0.5 },   { "gaussian", -1, 999999.5, 1, 0.5 },
     { "lanczos", -1, 0, 1, 0x1p-1070 },
+    /* scales whose squares underflow (the double kernels form 2 s^2 and
+     * (2r)^2, which the long double ones did not need to avoid) */
+    { "gaussian", -1, 1.5, 1, 1e-200 }, { "gaussian", -1, 1e-300, 1, 1e-300 },
+    { "sinc", SMP_WINDOW_KAISER, 1e-300, 0, 0 }, { "sinc", SMP_WINDOW_HANN, 1e-300, 1, 0 },
 };
 #define NCONFIGS (sizeof configs / sizeof configs[0])
 
