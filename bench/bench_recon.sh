@@ -22,6 +22,18 @@ EOF2
     err=$("$BIN/recon" -r 480x270 --sampler "$sampler" --spp 16 --ref-spp 64 "$@" | awk '/^rmse/ {print $2}')
     echo "| $label | \`$*\` | $user | $spread | $real | $sps | $err |"
 }
+once() {   # recon args...: the user time of one run (bench/out/x.exr written, as in the issue)
+    { /usr/bin/time -f "%U" "$BIN/recon" --scene zoneplate -r 1920x1080 --sampler "$sampler" --spp 16 "$@" -o bench/out/x.exr; } 2>&1 | tail -1
+}
+vs() {   # filter: default, --table 1e-6 and --exact, one run each
+    d=$(once -f "$1")
+    if [ "$1" = cosc ]; then t="(no table)"; ratio="-"; else
+        t=$(once -f "$1" --table 1e-6)
+        ratio=$(awk -v d="$d" -v t="$t" 'BEGIN { printf "%.2f", d / t }')
+    fi
+    e=$(once -f "$1" --exact)
+    echo "| $1 | $d | $t | $ratio | $e |"
+}
 {
     echo "## recon: 1920x1080 at 16 spp of zoneplate"
     echo
@@ -34,16 +46,41 @@ EOF2
     run "mitchell r=2, table 1e-6" -f mitchell --table 1e-6
     run "box r=0.5, table" -f box --table 1e-6
     if [ "${FULL:-0}" = 1 ]; then   # the whole sweep only: a minute more
-        run "mitchell r=2, exact" -f mitchell
+        run "mitchell r=2, exact" -f mitchell --exact
         run "gaussian r=1.5, table" -f gaussian --table 1e-6
         run "lanczos r=3, table" -f lanczos --table 1e-6
     fi
     echo
     echo "The target of the issue: \`recon -r 1920x1080 --sampler $sampler --spp 16 -f mitchell --table 1e-6 --stats\` under 3 s of user time on one core: the first row (the machine's speed at the time is the calibration line below).  In recon the splat keeps two sums per pixel (every pixel has 16 stratified samples of its own, see recon(1)); the splat line below keeps the four of the guarded path."
     echo
+    echo "### default vs --table"
+    echo
+    echo "Every filter, one run each, user seconds: \`recon --scene zoneplate -r 1920x1080 --sampler $sampler --spp 16 -f FILTER [--table 1e-6 | --exact] -o x.exr\`; load average $(cut -d' ' -f1-3 /proc/loadavg) before the sweep.  recon's default is the table of 1e-6 (recon(1)), so the first two columns are the same work; --exact evaluates the double kernels directly (cosc has no table: its default is exact)."
+    echo
+    echo "| filter | default | --table 1e-6 | default / table | --exact |"
+    echo "|---|---|---|---|---|"
+    for f in box tent gaussian mitchell catmull-rom bspline lanczos sinc blackman-harris cosc; do vs "$f"; done
+    echo
     echo "Costs of the parts (bench_recon; the calibration line tells the machine's speed at the time: about 2.5 ns on an idle 3 GHz core):"
     echo
     "$BENCHBIN/bench_recon"
+    echo
+    echo 'Per kernel evaluation, the double kernels of this version against the long double ones they replaced (issue 16), ns, bench_recon'\''s loop, both binaries built from their trees and run one after the other on 2026-12-18 16:13 UTC, load average 5.0 (calibration 1.91 and 1.88 ns); the long double code is gone, so this table is fixed text, not rerun:'
+    echo
+    echo '| family | long double (db86c82) | double | table 1e-6 |'
+    echo '|---|---|---|---|'
+    echo '| box | 3.94 | 4.18 | 3.11 |'
+    echo '| tent | 4.27 | 4.42 | 3.11 |'
+    echo '| gaussian | 104.13 | 69.40 | 3.14 |'
+    echo '| mitchell | 20.71 | 9.12 | 3.09 |'
+    echo '| catmull-rom | 20.61 | 9.07 | 3.08 |'
+    echo '| bspline | 21.17 | 9.06 | 3.10 |'
+    echo '| lanczos | 297.53 | 60.62 | 3.09 |'
+    echo '| sinc | 153.15 | 33.61 | 3.09 |'
+    echo '| blackman-harris | 148.09 | 65.55 | 3.08 |'
+    echo '| cosc | 196.40 | 55.76 | (none) |'
+    echo
+    echo 'The README example, `bin/sampgen -s halton -n 262144 | bin/recon -r 256x256 -f lanczos --ref-spp 64 -o /tmp/zp.exr`, user seconds of the pipeline on the same day (load 5.3): 0.69 by default (the table), 4.07 with --exact (32 s with the long double kernels on a quiet machine); the two images differ by an rmse of 4.0e-7.'
     echo
     echo "Peers: none run (no library here reconstructs from scattered samples with these filters; pbrt does it inside its renderer)."
     echo
