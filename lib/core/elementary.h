@@ -34,7 +34,7 @@ static inline double smpi_add_exact(double a, double b, double *e)
 /* sin(pi x), cos(pi x): the argument reduced exactly (x - nearbyint(x)),
  * then Taylor polynomials on [-1/4, 1/4] with the leading product in
  * double-double: within 1 ulp (measured: 0.73 / 0.65 ulp), every zero and
- * one exact.  From 2^52 on every double is an integer (or half). */
+ * one exact.  From 2^52 on every double is an integer. */
 double smpi_sinpi(double x);
 double smpi_cospi(double x);
 /* sin(pi (xh + xl)) for |xh| <= 1/4 and |xl| <= 2^-50 |xh|: the reduced
