@@ -65,7 +65,7 @@ vs() {   # filter: default, --table 1e-6 and --exact, one run each
     echo
     echo "### default vs --table"
     echo
-    echo "Every filter, one run each, user seconds: \`recon --scene zoneplate -r 1920x1080 --sampler $sampler --spp 16 -f FILTER [--table 1e-6 | --exact] -o x.exr\`; load average $(cut -d' ' -f1-3 /proc/loadavg) before the sweep.  recon's default is the table of 1e-6 (recon(1)), so the first two columns are the same work; --exact evaluates the double kernels directly (cosc has no table: its default is exact)."
+    echo "Every filter, one run each on one thread, user seconds: \`recon --scene zoneplate -r 1920x1080 --sampler $sampler --spp 16 -j 1 -f FILTER [--table 1e-6 | --exact] -o x.exr\`; load average $(cut -d' ' -f1-3 /proc/loadavg) before the sweep.  recon's default is the table of 1e-6 (recon(1)), so the first two columns are the same work; --exact evaluates the double kernels directly (cosc has no table: its default is exact)."
     echo
     echo "| filter | default | --table 1e-6 | default / table | --exact |"
     echo "|---|---|---|---|---|"
