@@ -379,3 +379,99 @@ fuzz: fuzz-bin
 .PHONY: check-layout
 check-layout: lib tools
 	$(Q)sh tests/layout-check.sh $(BUILD)
+
+# ---- make test-cross: the same bits on aarch64 and armhf -------------------
+# The library, tests/cross/matrix.c and the unit tests built with Debian's
+# cross compilers (in build/cross-aarch64, build/cross-armhf) and run under
+# qemu-user (-L the cross libc; no binfmt needed).  The matrix, a fixed set of
+# the library's outputs in hex (every sampler and randomization, the sequences'
+# parts, every discrepancy measure, every filter's values and response, the
+# spectra, a small reconstruction), must equal the native one byte for byte;
+# tests/cross/summary.sh prints the first differing line of each and fails.
+# CROSS_REPORT=1 lists every differing line, grouped (for a report only: the
+# target fails all the same).  cross-deps installs what is missing: the cross
+# compilers, qemu-user and cmocka for arm64/armhf (Debian multiarch).
+CROSS_ARCHS  ?= aarch64 armhf
+CROSS_CFLAGS ?= -O2
+cross_triple_aarch64 := aarch64-linux-gnu
+cross_triple_armhf   := arm-linux-gnueabihf
+cross_deb_aarch64    := arm64
+cross_deb_armhf      := armhf
+cross_qemu_aarch64   := qemu-aarch64
+cross_qemu_armhf     := qemu-arm
+CROSS_DEB_PKGS := qemu-user $(foreach a,$(CROSS_ARCHS),gcc-$(cross_triple_$(a)) \
+  libc6-dev-$(cross_deb_$(a))-cross libcmocka-dev:$(cross_deb_$(a)))
+# The unit tests run under qemu: all but those that run the tools (the *_cli
+# and badinput ones) or test the tools' parts (which need OpenEXR and libpng,
+# not installed for the cross targets); test_discrepancy_star links the one
+# part it uses, tools/common/star_cost.c (plain C).
+CROSS_SKIP := badinput_images badinput_outputs badinput_points badinput_sizes \
+  discrep_cli recon_cli sampgen_cli spectrum_cli strat_cli \
+  format_double fuzz_regress imageio pointio recon
+# Per architecture: the tests that do not compile there, printed with the
+# reason by tests/cross/summary.sh.  Their references are __float128 (GCC has
+# it on x86 only: aarch64's long double is binary128 itself, armhf's is
+# double) and, on armhf, unsigned __int128 (no 128-bit integers on 32 bits).
+CROSS_FLOAT128_TESTS := discrepancy_l2 filter_accuracy stress_discrepancy stress_discrepancy_million
+CROSS_SKIP_aarch64 := $(CROSS_FLOAT128_TESTS)
+CROSS_SKIP_armhf   := $(CROSS_FLOAT128_TESTS) stress_sequences
+CROSS_WHY_aarch64  := __float128 references, not in aarch64 GCC
+CROSS_WHY_armhf    := __float128 references (and __int128 in stress_sequences), not in 32-bit ARM GCC
+CROSS_TESTS = $(filter-out $(CROSS_SKIP:%=test_%) $(CROSS_SKIP_$(CROSS_ARCH):%=test_%),$(TEST_SRC:tests/%.c=%))
+CROSS_DIR   := $(BUILD)/cross
+CROSS_SUPPORT_OBJ := $(BUILD)/tests/support/check.o
+# How a cross binary runs (empty natively: CROSS_ARCH unset).
+CROSS_RUN    = $(if $(CROSS_ARCH),$(cross_qemu_$(CROSS_ARCH)) -L /usr/$(cross_triple_$(CROSS_ARCH)))
+cross_make   = $(MAKE) --no-print-directory BUILD=build/cross-$(1) CROSS_ARCH=$(1) \
+  CC=$(cross_triple_$(1))-gcc AR=$(cross_triple_$(1))-ar CFLAGS='$(CROSS_CFLAGS)'
+.PHONY: test-cross cross-deps cross-all cross-bin cross-logs
+
+test-cross: cross-deps
+	$(Q)$(MAKE) --no-print-directory cross-all
+
+cross-all: $(CROSS_DIR)/matrix.txt $(CROSS_ARCHS:%=cross-run-%)
+	$(Q)CROSS_REPORT=$(CROSS_REPORT) sh tests/cross/summary.sh $(CROSS_DIR)/matrix.txt \
+	  $(foreach a,$(CROSS_ARCHS),$(a):build/cross-$(a))
+
+cross-run-%: FORCE
+	+$(Q)$(call cross_make,$*) cross-bin
+	+$(Q)$(call cross_make,$*) cross-logs
+
+# In a cross build (BUILD=build/cross-ARCH CROSS_ARCH=ARCH): the binaries,
+# then the matrix and one log per unit test (tests/run-one.sh's format).
+cross-bin: $(CROSS_DIR)/matrix $(CROSS_TESTS:%=$(CROSS_DIR)/%)
+cross-logs: $(CROSS_DIR)/matrix.txt $(CROSS_TESTS:%=$(CROSS_DIR)/%.log)
+	$(Q)printf '%s\n' $(CROSS_TESTS:%=$(CROSS_DIR)/%.log) > $(CROSS_DIR)/logs
+	$(Q)printf '%s\n' "$(strip $(CROSS_SKIP_$(CROSS_ARCH):%=test_%))" "$(CROSS_WHY_$(CROSS_ARCH))" > $(CROSS_DIR)/skipped
+
+$(CROSS_DIR)/matrix.o: tests/cross/matrix.c
+	$(say) CC $<
+	$(Q)mkdir -p $(dir $@)
+	$(Q)$(CC) $(ALL_CPPFLAGS) $(ALL_CFLAGS) $(DEPFLAGS) -c $< -o $@
+$(CROSS_DIR)/matrix: $(CROSS_DIR)/matrix.o $(LIBA)
+	$(say) LD $@
+	$(Q)$(CC) $(ALL_CFLAGS) $(LDFLAGS) $^ -lm -o $@
+$(CROSS_DIR)/matrix.txt: $(CROSS_DIR)/matrix FORCE
+	$(Q)$(CROSS_RUN) $< > $@.tmp && mv $@.tmp $@
+$(CROSS_DIR)/test_%: $(BUILD)/tests/test_%.o $(CROSS_SUPPORT_OBJ) $(LIBA)
+	$(say) LD $@
+	$(Q)mkdir -p $(dir $@)
+	$(Q)$(CC) $(ALL_CFLAGS) $(LDFLAGS) $^ $(CMOCKA_LIBS) -lm -lpthread -o $@
+$(CROSS_DIR)/test_discrepancy_star: $(BUILD)/tools/common/star_cost.o
+$(CROSS_DIR)/test_stress_discrepancy $(CROSS_DIR)/test_stress_discrepancy_million: \
+  $(BUILD)/tests/support/l2_reference.o
+$(CROSS_DIR)/test_%.log: $(CROSS_DIR)/test_% FORCE
+	$(Q)sh tests/cross/run-one.sh $@ $< $(CROSS_RUN)
+-include $(CROSS_DIR)/matrix.d
+
+cross-deps:
+	$(Q)if [ "$$(id -u)" = 0 ]; then SUDO=; else SUDO=sudo; fi; update=; \
+	for a in $(foreach a,$(CROSS_ARCHS),$(cross_deb_$(a))); do \
+	  dpkg --print-foreign-architectures | grep -qx $$a || { $$SUDO dpkg --add-architecture $$a && update=1; } || exit 1; done; \
+	missing=""; for p in $(CROSS_DEB_PKGS); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q 'ok installed' || missing="$$missing $$p"; done; \
+	if [ -n "$$missing$$update" ]; then \
+	  echo "make cross-deps: installing$$missing"; \
+	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq \
+	    --no-install-recommends $$missing >/dev/null || exit 1; \
+	fi
