@@ -20,6 +20,8 @@ for ad in "$@"; do
         if [ -s "$dir/cross/skipped" ] && [ -n "$(sed -n 1p "$dir/cross/skipped")" ]; then
             echo "unit tests $arch: NOT RUN: $(sed -n 1p "$dir/cross/skipped") ($(sed -n 2p "$dir/cross/skipped"))"
         fi
+        slow=$(sed -n 3p "$dir/cross/skipped" 2>/dev/null)
+        [ -z "$slow" ] || echo "unit tests $arch: NOT RUN, too slow under qemu (CROSS_ALL=1 runs them): $slow"
     else
         echo "unit tests $arch: not run"; failed="$failed $arch(unit tests)"
     fi
