@@ -421,7 +421,7 @@ CROSS_SKIP := badinput_images badinput_outputs badinput_points badinput_sizes \
 # reason by tests/cross/summary.sh.  Their references are __float128 (GCC has
 # it on x86 only: aarch64's long double is binary128 itself, armhf's is
 # double) and, on armhf, unsigned __int128 (no 128-bit integers on 32 bits).
-CROSS_FLOAT128_TESTS := discrepancy_l2 filter_accuracy stress_discrepancy stress_discrepancy_million
+CROSS_FLOAT128_TESTS := discrepancy_l2 stress_discrepancy stress_discrepancy_million
 # On armhf, test_seq_radical's long double reference is only a double (it
 # fails by an ulp there: 2 of its 16 tests).
 CROSS_SKIP_aarch64 := $(CROSS_FLOAT128_TESTS)
