@@ -1,8 +1,17 @@
-/* Deterministic elementary functions (see elementary.h).  The polynomial
- * coefficients are Taylor coefficients, rounded to double from 40-digit
- * values (mpmath): on the reduced ranges used the truncation errors are
- * below 2^-62 of the results, so the roundings of the evaluation are what
- * the error bounds count. */
+/* Deterministic elementary functions (see elementary.h): sin(pi x) and
+ * cos(pi x) in double and double-double, exp and expm1, log, integer powers
+ * and roots.  log follows fdlibm (Sun, 1993): log(1+f) = f - (f^2/2 -
+ * s (f^2/2 + R(s^2))) with s = f / (2 + f).  Every polynomial is a plain
+ * Taylor series (coefficients pi^n/n!, 1/n!, 2/(2k+1), rounded to double
+ * from 40-digit values) taken far enough that truncation is below 2^-60
+ * of the result on the reduced range, so the roundings of the evaluation
+ * are what the error bounds count.  Where two versions existed (the
+ * samplers' core/det_math and the filters'), the one kept is the more
+ * accurate against __float128: these sin(pi r) and cos(pi r) kernels
+ * (5 10^6 arguments on |r| in [1/8, 1/4], where the error peaks: 0.779 /
+ * 0.550 ulp, 4.2% / 0.7% misrounded, against 0.792 / 0.588 ulp, 4.3% /
+ * 1.1%, for fdlibm's kernels on the double-double 2 pi t) and this exp
+ * (10^6 arguments: 0.60 ulp, 0.8% misrounded, against 0.83 ulp, 6.6%). */
 #include "core/elementary.h"
 
 #include <math.h>
@@ -11,36 +20,6 @@
 
 #define PI_HI 3.141592653589793
 #define PI_LO 1.2246467991473532e-16
-
-/* A double-double hi + lo, |lo| <= ulp(hi)/2; only what J0 needs. */
-typedef struct { double hi, lo; } dd;
-
-static dd dd_norm(double hi, double lo)
-{
-    dd r;
-    r.hi = smpi_add_exact(hi, lo, &r.lo);
-    return r;
-}
-
-static dd dd_add(dd a, dd b)
-{
-    double e, s = smpi_add_exact(a.hi, b.hi, &e);
-    return dd_norm(s, e + (a.lo + b.lo));
-}
-
-static dd dd_mul(dd a, dd b)
-{
-    double e, p = smpi_mul_exact(a.hi, b.hi, &e);
-    return dd_norm(p, e + (a.hi * b.lo + a.lo * b.hi));
-}
-
-/* a / d for a double d: the quotient and one correction from the exact
- * remainder. */
-static dd dd_div_d(dd a, double d)
-{
-    double q = a.hi / d, e, p = smpi_mul_exact(q, d, &e);
-    return dd_norm(q, (((a.hi - p) - e) + a.lo) / d);
-}
 
 /* sin(pi (r + rl)), |r| <= 1/4, rl a small correction to the argument:
  * pi r in double-double, the odd Taylor terms pi^(2k+1)/(2k+1)! r^(2k+1),
@@ -79,6 +58,12 @@ static int is_odd(double n)
     return h != floor(h);
 }
 
+/* |x| >= 2^52 (an integer) or not finite. */
+static double cospi_huge(double x)
+{
+    return isfinite(x) ? (is_odd(fmod(x, 2.0)) ? -1.0 : 1.0) : x - x;
+}
+
 double smpi_sinpi(double x)
 {
     if (!(fabs(x) < 0x1p52))
@@ -94,11 +79,32 @@ double smpi_sinpi(double x)
 double smpi_cospi(double x)
 {
     if (!(fabs(x) < 0x1p52))
-        return isfinite(x) ? (is_odd(fmod(x, 2.0)) ? -1.0 : 1.0) : x - x;
+        return cospi_huge(x);
     double n = nearbyint(x), r = fabs(x - n), c;
     /* cos(pi r) vanishes at r = 1/2: there sin(pi (1/2 - r)), exact argument. */
     c = r <= 0.25 ? cos_reduced(r) : sin_reduced(0.5 - r, 0.0);
     return is_odd(n) ? -c : c;
+}
+
+/* The two above from one reduction, the same bits. */
+void smpi_sincospi(double x, double *s, double *c)
+{
+    if (!(fabs(x) < 0x1p52)) {
+        *s = x - x;
+        *c = cospi_huge(x);
+        return;
+    }
+    double n = nearbyint(x), r = x - n, a = fabs(r), sr, cr;
+    if (a <= 0.25) {
+        sr = sin_reduced(r, 0.0);
+        cr = cos_reduced(a);
+    } else {   /* 1/2 - |r| exact */
+        sr = copysign(cos_reduced(0.5 - a), r);
+        cr = sin_reduced(0.5 - a, 0.0);
+    }
+    int odd = is_odd(n);
+    *s = odd ? -sr : sr;
+    *c = odd ? -cr : cr;
 }
 
 double smpi_sinpi_dd(double xh, double xl)
@@ -127,8 +133,9 @@ static double sin_reduced_dd(double r, double rl, double *lo)
     return smpi_add_exact(s, t, lo);
 }
 
-/* cos(pi (r + rl)) as hi + *lo, |r| <= 1/4: as cos_reduced, the quartic
- * term in double-double too. */
+/* cos(pi (r + rl)) as hi + *lo, |r| <= 1/4: 1 - (pi r)^2/2 with r^2 and
+ * that product exact, the quartic term in double-double too, the rest of
+ * the even Taylor terms (k = 3..8) in double. */
 static double cos_reduced_dd(double r, double rl, double *lo)
 {
     double e2, r2 = smpi_mul_exact(r, r, &e2);
@@ -207,8 +214,10 @@ static double scale2(double v, int k)
     return v * pow2i(k);
 }
 
-#define LN2_HI 6.93147180369123816490e-01   /* 32 bits: k LN2_HI exact for |k| < 2^21 */
-#define LN2_LO 1.90821492927058770002e-10
+/* ln 2 = LN2_HI + LN2_LO, LN2_HI with 21 trailing zero bits: k LN2_HI is
+ * exact for |k| < 2^21 (fdlibm's split). */
+#define LN2_HI 0x1.62e42fee00000p-1
+#define LN2_LO 0x1.a39ef35793c76p-33
 #define INV_LN2 1.44269504088896338700e+00
 
 /* x = k ln2 + r: k, and expm1(r) as eh + el. */
@@ -260,101 +269,59 @@ double smpi_expm1_dd(double xh, double xl)
     return s + (e + p * el);
 }
 
-double smpi_erf(double x)
+
+double smpi_log(double x)
 {
-    if (isnan(x))
+    if (!(x > 0))
+        return x == 0 ? -HUGE_VAL : (x - x) / (x - x);
+    if (isinf(x))
         return x;
-    double a = fabs(x);
-    if (a >= 6.0)
-        return copysign(1.0, x);
-    double e2, a2 = smpi_mul_exact(a, a, &e2);
-    double w = smpi_exp_dd(-a2, -e2);
-    if (a >= 1.0) {
-        /* 1 - erfc(a), erfc(a) = e^(-a^2)/sqrt(pi) / (a + (1/2)/(a + 1/(a +
-         * (3/2)/(a + ...)))) (A&S 7.1.14), the fraction evaluated from its
-         * 300th level back; erfc < 0.16 here, so its few ulps are far
-         * below one of the result. */
-        double f = a;
-        for (int n = 300; n >= 1; n--)
-            f = a + 0.5 * n / f;
-        return copysign(1.0 - w * 0.5641895835477563 / f, x);
+    int e;
+    double m = frexp(x, &e);   /* x = m 2^e, m in [1/2, 1), exact */
+    if (m < 0x1.6a09e667f3bcdp-1) {   /* sqrt(1/2): m in [sqrt(1/2), sqrt 2) */
+        m *= 2;
+        e--;
     }
-    /* sum_n 2^n a^(2n+1) / (2n+1)!!, term by term, compensated (Kahan). */
-    double g = 2.0 * a2, term = a, sum = a, comp = 0.0;
-    for (int n = 1; n < 200 && term > sum * 0x1p-60; n++) {
-        term *= g / (2 * n + 1);
-        double y = term - comp, t = sum + y;
-        comp = (t - sum) - y;
-        sum = t;
-    }
-    /* 2/sqrt(pi) as hi + lo: its rounding would be an ulp of its own. */
-    double ce, c = smpi_mul_exact(1.1283791670955126, sum, &ce);
-    double v = (c + (ce + 1.533545961316588e-17 * sum)) * w;
-    return copysign(v, x);
+    double f = m - 1;   /* exact (Sterbenz) */
+    double s = f / (2 + f), z = s * s;
+    /* R = 2 atanh(s)/s - 2 = sum 2 z^k / (2k + 1), k = 1..11: the first
+     * omitted term is below 2^-66 for |s| <= 0.1716 */
+    double R = z * (0x1.5555555555555p-1 + z * (0x1.999999999999ap-2 +
+               z * (0x1.2492492492492p-2 + z * (0x1.c71c71c71c71cp-3 +
+               z * (0x1.745d1745d1746p-3 + z * (0x1.3b13b13b13b14p-3 +
+               z * (0x1.1111111111111p-3 + z * (0x1.e1e1e1e1e1e1ep-4 +
+               z * (0x1.af286bca1af28p-4 + z * (0x1.8618618618618p-4 +
+               z * 0x1.642c8590b2164p-4))))))))));
+    double hfsq = 0.5 * f * f, k = (double)e;
+    return k * LN2_HI + (f - ((hfsq - (s * (hfsq + R) + k * LN2_LO))));
 }
 
-/* J0 by its power series sum_k (-x^2/4)^k / (k!)^2 in double-double: the
- * largest term, near k = x/2, is below 8e6 for x < 20, 2^-104 of it is far
- * below 1e-17. */
-static double j0_series(double x)
+double smpi_pown(double x, unsigned n)
 {
-    double e, h = smpi_mul_exact(x, x, &e);
-    dd y = dd_norm(0.25 * h, 0.25 * e), term = { 1.0, 0.0 }, sum = term;
-    for (int k = 1; k < 200; k++) {
-        term = dd_div_d(dd_mul(term, y), -(double)k * k);
-        sum = dd_add(sum, term);
-        if (2.0 * k > x && fabs(term.hi) < 1e-22)
-            break;
+    double y = 1;
+    while (n) {
+        if (n & 1)
+            y *= x;
+        n >>= 1;
+        if (n)
+            x *= x;
     }
-    return sum.hi + sum.lo;
+    return y;
 }
 
-/* J0(x) = sqrt(2 / (pi x)) (P cos chi - Q sin chi), chi = x - pi/4, with
- * P = sum_k (-1)^k b_2k, Q = sum_k (-1)^(k+1) b_(2k+1),
- * b_m = prod_{j<=m} (2j-1)^2 / (m! (8x)^m) (A&S 9.2.5, 9.2.9-10 at nu = 0),
- * summed up to the smallest term (below 1e-17 from x = 20 on). */
-static double j0_asymptotic(double x)
+double smpi_rootn(double x, unsigned n)
 {
-    double p = 1.0, q = 0.0, b = 1.0;
-    for (int m = 1; m < 100; m++) {
-        double nb = b * ((2.0 * m - 1) * (2.0 * m - 1)) / (8.0 * m * x);
-        if (!(nb < b) || nb < 1e-19)
-            break;
-        b = nb;
-        switch (m & 3) {
-        case 1: q -= b; break;
-        case 2: p -= b; break;
-        case 3: q += b; break;
-        default: p += b; break;
-        }
-    }
-    /* chi / (pi/2) = x (2/pi) - 1/2 = k + f, |f| <= 1/2, in double-double:
-     * x 2/pi exact (Dekker) plus x times the low part of 2/pi. */
-    double tl, th = smpi_mul_exact(x, 0.6366197723675814, &tl);
-    tl += x * -3.935735335036497e-17;
-    double k1 = nearbyint(th), g = ((th - k1) + tl) - 0.5;
-    double k2 = nearbyint(g), f = g - k2;
-    double m1 = k1 - 4.0 * floor(k1 * 0.25), m2 = k2 - 4.0 * floor(k2 * 0.25);
-    int quadrant = (int)(m1 + m2) & 3;
-    /* cos and sin of (pi/2) f, f/2 in [-1/4, 1/4] */
-    double c = cos_reduced(0.5 * f), s = sin_reduced(0.5 * f, 0.0), cc, sc;
-    switch (quadrant) {   /* cos and sin of chi = (pi/2)(quadrant + f) */
-    case 0: cc = c; sc = s; break;
-    case 1: cc = -s; sc = c; break;
-    case 2: cc = -c; sc = -s; break;
-    default: cc = s; sc = -c; break;
-    }
-    return sqrt(0.6366197723675814 / x) * (p * cc - q * sc);
-}
-
-double smpi_j0(double x)
-{
-    double a = fabs(x);
-    if (isnan(a))
-        return a;
-    if (a < 20.0)
-        return j0_series(a);
-    if (!(a < HUGE_VAL))
-        return 0.0;
-    return j0_asymptotic(a);
+    if (n == 1 || x == 0 || isinf(x) || isnan(x))
+        return x;
+    if (n == 2)
+        return sqrt(x);
+    /* log x carries an absolute error of about ulp(log x), which exp turns
+     * into a relative one of |log x| / n ulps (several for small x); one
+     * Newton step on y^n = x, whose y^n is good to about log2(n) ulps,
+     * takes it below an ulp or two */
+    double y = smpi_exp(smpi_log(x) / (double)n);
+    double p = smpi_pown(y, n);
+    if (p >= 0x1p-1022 && p <= 0x1p1023 && x >= 0x1p-1022)
+        y += y * ((x / p - 1) / (double)n);
+    return y;
 }

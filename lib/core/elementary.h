@@ -1,14 +1,21 @@
-/* Deterministic elementary functions: sin(pi x), cos(pi x), exp, expm1, erf
- * and the Bessel function J0, in double (double-double where a step needs
- * it), from +, -, *, / and sqrt, floor, nearbyint, fabs only.  Those are
- * exact or correctly rounded in IEEE 754, and the library is compiled with
- * -ffp-contract=off, so every platform computes the same bits, which libm's
- * sin, exp or j0 (their last bits differ between libms) would not give.
+/* Deterministic elementary functions: sin(pi x), cos(pi x), exp, expm1,
+ * log, integer powers and roots, erf and the Bessel function J0, in double
+ * (double-double where a step needs it), from +, -, *, / and sqrt, floor,
+ * nearbyint, fabs, frexp, ldexp, fmod only.  Those are exact or correctly
+ * rounded in IEEE 754, and the library is compiled with -ffp-contract=off
+ * (and SSE2 or another strict double arithmetic, not x87's extended
+ * registers), so every platform computes the same bits, which libm's sin,
+ * exp, log, pow or j0 (their last bits differ between C libraries and
+ * architectures) would not give: a sample generator, a discrepancy search,
+ * a periodogram or a filter calling them would differ between machines.
  * The products that must be exact use Dekker's splitting (Dekker 1971, "A
  * floating-point technique for extending the available precision"), not
  * fma(), a library call on x86-64 without -mfma.  Accuracy of each below:
- * the measured maxima are over 20,000 random arguments against mpmath at 40
- * digits (tests/test_filter_elementary.c holds published values). */
+ * measured maxima over 10^6 to 10^7 arguments against __float128 (sin,
+ * cos, exp, log, roots) or 20,000 against mpmath at 40 digits (erf, J0);
+ * tests/test_elementary.c checks published values, closed forms and
+ * identities.  elementary.c holds the elementary functions, erf_j0.c erf
+ * and J0. */
 #ifndef SMP_ELEMENTARY_H
 #define SMP_ELEMENTARY_H
 
@@ -33,12 +40,16 @@ static inline double smpi_add_exact(double a, double b, double *e)
 
 /* sin(pi x), cos(pi x): the argument reduced exactly (x - nearbyint(x)),
  * then Taylor polynomials on [-1/4, 1/4] with the leading product in
- * double-double: within 1 ulp (measured: 0.73 / 0.65 ulp), every zero and
- * one exact.  From 2^52 on every double is an integer. */
+ * double-double: within 1 ulp (measured 0.78 ulp; the cos polynomial
+ * alone 0.55), every zero and one exact, odd and even bit for bit.  From
+ * 2^52 on every double is an integer.  sin and cos of t turns are
+ * smpi_sincospi(2 t) (2 t is exact): both from one reduction, the same
+ * bits as smpi_sinpi and smpi_cospi. */
 double smpi_sinpi(double x);
 double smpi_cospi(double x);
+void smpi_sincospi(double x, double *s, double *c);
 /* sin(pi (xh + xl)) for |xh| <= 1/4 and |xl| <= 2^-50 |xh|: the reduced
- * argument of a double-double (the low part through its derivative). */
+ * argument of a double-double. */
 double smpi_sinpi_dd(double xh, double xl);
 
 /* sin(pi (xh + xl)) for 0 <= xh <= 1/2, |xl| <= 2^-50 xh (a window's
@@ -53,12 +64,24 @@ double smpi_cospi2(double x, double *lo);
 /* exp(xh + xl) and expm1(xh + xl), |xl| <= 2^-50 |xh| (xl = 0 for a double):
  * Cody-Waite reduction by ln 2 (Cody and Waite 1980, "Software manual for
  * the elementary functions"), a degree-14 Taylor polynomial on |r| <= 0.35,
- * the sums in double-double; within 1 ulp (measured 1.0 ulp, in the
- * subnormal range; 0.5 elsewhere), overflowing to inf, underflowing to 0. */
+ * the sums in double-double; within 1 ulp (exp measured 0.60 ulp, 0.73
+ * in the subnormal range), overflowing to inf, underflowing to 0. */
 double smpi_exp_dd(double xh, double xl);
 double smpi_expm1_dd(double xh, double xl);
 static inline double smpi_exp(double x) { return smpi_exp_dd(x, 0.0); }
 static inline double smpi_expm1(double x) { return smpi_expm1_dd(x, 0.0); }
+
+/* log x for finite x > 0 (subnormals too); -inf at 0, NaN below: fdlibm's
+ * reduction to m in [sqrt(1/2), sqrt 2), Taylor series of atanh to s^23.
+ * Within 1 ulp (measured 0.70). */
+double smpi_log(double x);
+
+/* x^n for an integer n >= 0, by repeated squaring (x^0 = 1). */
+double smpi_pown(double x, unsigned n);
+
+/* The n-th root of x >= 0, n >= 1: x for n = 1, sqrt for n = 2, else
+ * exp(log(x) / n) and a Newton step; 0 at 0.  Within 3 ulp. */
+double smpi_rootn(double x, unsigned n);
 
 /* erf(x): erf(x) = 2/sqrt(pi) e^(-x^2) sum_n 2^n x^(2n+1) / (1 3 ... (2n+1))
  * (Abramowitz & Stegun 7.1.6), positive terms, nothing cancels; 1 from

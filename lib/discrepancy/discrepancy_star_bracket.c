@@ -21,13 +21,13 @@
  * come down the recursion with the points that can still change them, as
  * Thiemard's range counting does (here: lists filtered per box).  Volumes
  * are rounded outwards: the bound is rigorous.  theta's root is
- * core/det_math.h's, not libm's pow: the same cover, hence the same bound,
+ * core/elementary.h's, not libm's pow: the same cover, hence the same bound,
  * on every platform. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "core/det_math.h"
+#include "core/elementary.h"
 #include "sampling.h"
 
 struct bracket {
@@ -71,7 +71,7 @@ static void corner_box(const double *a, const double *b, unsigned d, double targ
                 nfree++;
             }
         }
-        double theta = nfree ? smpi_det_rootn(target / (fixed * free_vol), nfree) : 1.0;
+        double theta = nfree ? smpi_rootn(target / (fixed * free_vol), nfree) : 1.0;
         int changed = 0;
         for (unsigned k = 0; k < d; k++) {
             c[k] = clamped[k] ? a[k] : theta * b[k];

@@ -26,13 +26,13 @@
  *    replaces x when f(y) >= f(x) - T_s.
  * Every value is an exact local discrepancy up to the rounding of the
  * volume, which is rounded so as to keep the bound a lower one.  The powers
- * and roots are core/det_math.h's, not libm's pow: the same search, hence
+ * and roots are core/elementary.h's, not libm's pow: the same search, hence
  * the same bound, on every platform. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "core/det_math.h"
+#include "core/elementary.h"
 #include "core/hash.h"
 #include "sampling.h"
 #include "discrepancy/star_grid.h"
@@ -156,7 +156,7 @@ static double objective(struct ta *t)
 static void random_point(struct ta *t, double *x)
 {
     for (unsigned k = 0; k < t->d; k++)
-        x[k] = to_grid(t, k, smpi_det_rootn(unit(t), t->d));
+        x[k] = to_grid(t, k, smpi_rootn(unit(t), t->d));
 }
 
 /* The index of the grid value v of axis k. */
@@ -192,9 +192,9 @@ static void neighbour(struct ta *t, const double *x, size_t reach)
         /* the interval whose rounding gives grid values first_i..last_i */
         double lo = t->open ? (first_i > 0 ? g[first_i - 1] : 0.0) : g[first_i];
         double hi = t->open ? g[last_i] : (last_i < top ? g[last_i + 1] : 1.0);
-        lo = smpi_det_pown(lo, t->d);
-        hi = smpi_det_pown(hi, t->d);
-        t->y[k] = to_grid(t, k, smpi_det_rootn(lo + (hi - lo) * unit(t), t->d));
+        lo = smpi_pown(lo, t->d);
+        hi = smpi_pown(hi, t->d);
+        t->y[k] = to_grid(t, k, smpi_rootn(lo + (hi - lo) * unit(t), t->d));
     }
 }
 

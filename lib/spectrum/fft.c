@@ -9,7 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "core/det_math.h"
+#include "core/elementary.h"
 #include "spectrum/spectrum_impl.h"
 
 enum { MAX_DIRECT_RADIX = 31, MAX_FACTORS = 64 };
@@ -32,7 +32,7 @@ static void unit_root(uint64_t num, uint64_t den, double *re, double *im)
     if (t > 0.5)
         t -= 1.0;
     double s;
-    smpi_det_sincos_turn(t, &s, re);   /* not libm's: the same bits everywhere */
+    smpi_sincospi(2 * t, &s, re);   /* not libm's: the same bits everywhere */
     *im = -s;
 }
 

@@ -12,7 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "core/det_math.h"
+#include "core/elementary.h"
 #include "spectrum/spectrum_impl.h"
 
 /* Rows spread at a time; columns transformed at a time (four cache lines of
@@ -39,10 +39,10 @@ struct nufft2 {
  * checked against direct sums in tests/test_spectrum.c. */
 static int half_width(double tol)
 {
-    /* ceil(-log10 tol) by core/det_math.h's log, the same on every platform;
+    /* ceil(-log10 tol) by core/elementary.h's log, the same on every platform;
      * the 1e-12 keeps tol = 1e-6 (just below 10^-6 once rounded) at m = 6
      * whatever the last bit of the quotient */
-    int m = (int)ceil(-smpi_det_log(tol) / 2.302585092994045684 - 1e-12);
+    int m = (int)ceil(-smpi_log(tol) / 2.302585092994045684 - 1e-12);
     return m < 2 ? 2 : m;
 }
 
@@ -145,7 +145,7 @@ static long gauss_weights(const struct nufft2 *q, double s, double *g)
     long j0 = (long)floor(s) - q->m + 1;
     for (int i = 0; i < 2 * q->m; i++) {
         double dd = (double)(j0 + i) - s;
-        g[i] = smpi_det_exp(-q->lambda * dd * dd);
+        g[i] = smpi_exp(-q->lambda * dd * dd);
     }
     return j0;
 }
@@ -216,7 +216,7 @@ static void spread_and_transform_rows(struct nufft2 *q)
 /* The Gaussian's deconvolution for mode k, with the 1/nf of F_tau. */
 static double deconv(const struct nufft2 *q, long k)
 {
-    return sqrt(SPX_TWO_PI / 2 / q->tau) * smpi_det_exp((double)k * (double)k * q->tau) / (double)q->nf;
+    return sqrt(SPX_TWO_PI / 2 / q->tau) * smpi_exp((double)k * (double)k * q->tau) / (double)q->nf;
 }
 
 static void emit(const struct nufft2 *q, double *power, long u, long v, double val)

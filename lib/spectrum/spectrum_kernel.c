@@ -8,7 +8,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "core/det_math.h"
+#include "core/elementary.h"
 #include "core/compiler.h"
 #include "spectrum/spectrum_impl.h"
 
@@ -27,7 +27,7 @@ void smpi_sincos_turns(double f, double x, double *c, double *s)
     double t = (p - floor(p)) + e;   /* p - floor(p) is exact */
     if (t > 0.5)
         t -= 1.0;                    /* exact; |t| <= 1/2 keeps 2 pi t small */
-    smpi_det_sincos_turn(t, s, c);   /* not libm's: the same bits everywhere */
+    smpi_sincospi(2 * t, s, c);   /* not libm's: the same bits everywhere */
 }
 
 void smpi_phasor_run(double x, double step, unsigned u0, unsigned u1, double *c, double *s,

@@ -18,7 +18,7 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "core/det_math.h"
+#include "core/elementary.h"
 #include "stratified/bluenoise/disk_grid.h"
 #include "stratified/strata.h"
 #include "stratified/bluenoise/whole_set.h"
@@ -82,7 +82,7 @@ static int bridson_grow(struct disk_grid *dg, struct smpi_pcg32 *rng, unsigned k
     double rho = 2 * dg->r * (1 + 1e-7), rc, rs;
     /* the rotation by 1/K turn, not libm's cos and sin: the same set on
      * every platform */
-    smpi_det_sincos_turn(1.0 / k, &rs, &rc);
+    smpi_sincospi(2 * (1.0 / k), &rs, &rc);
     size_t live = 1;
     smpi_dg_insert(dg, smpi_pcg32_unit(rng), smpi_pcg32_unit(rng));
     active[0] = 0;

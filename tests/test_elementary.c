@@ -1,16 +1,25 @@
-/* The deterministic elementary functions under the filters
- * (lib/core/elementary.h) against published values: J0 from Abramowitz &
+/* The deterministic elementary functions of lib/core/elementary.h.
+ * Under the filters, against published values: J0 from Abramowitz &
  * Stegun table 9.1 (x <= 17.5; the x = 1, 2, 5 values to the table's 18
  * decimals) and beyond it, with the zeros of J0, from mpmath 1.3 besselj,
  * besseljzero at 40 digits; erf (A&S table 7.1 and mpmath), exp and expm1
  * (mpmath); sin(pi x) and cos(pi x) at the points where they are
  * algebraic, and their exact zeros and ones.  Bounds: what elementary.h
  * states (1 ulp for sinpi, cospi, exp, expm1; 3 ulp for erf; 1e-15
- * absolute for J0). */
+ * absolute for J0).
+ * Under the samplers, star bounds and periodograms (sin and cos of a turn,
+ * log, exp, powers, roots), against closed forms (exact quadrant values,
+ * sin 30 deg = 1/2, cos 36 deg = (1 + sqrt 5)/4, log 2^k = k ln 2, exact
+ * powers and roots), identities (s^2 + c^2 = 1, periodicity and symmetry
+ * bit for bit, exp log x = x) and, within two ulps, the C library's
+ * functions (glibc's are within an ulp; an error of ours larger than two
+ * is ours). */
 #include "check.h"
 
 #include <float.h>
 #include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
 
 #include "core/elementary.h"
 
@@ -138,6 +147,161 @@ static void sinpi_cospi_at_algebraic_points(void **state)
     }
 }
 
+static const double PI = 3.14159265358979323846;
+static const double LN2 = 0.69314718055994530942;
+
+static uint64_t rng_state = 0x853c49e6748fea9bu;
+static double urand(void)
+{
+    uint64_t z = (rng_state += 0x9e3779b97f4a7c15u);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
+    return (double)((z ^ (z >> 31)) >> 11) * 0x1p-53;
+}
+
+/* |a - b| within n units in the last place of b. */
+static void assert_ulps(double a, double b, double n)
+{
+    if (!(ulps(a, b) <= n))
+        fail_msg("%.17g is %.3g ulp from %.17g (bound %g)", a, ulps(a, b), b, n);
+}
+
+/* sin and cos of t turns, as the samplers and the periodograms take them:
+ * sin(pi 2t) and cos(pi 2t), 2t exact. */
+static void sincos_turn(double t, double *s, double *c)
+{
+    smpi_sincospi(2 * t, s, c);
+}
+
+static void sincos_turn_closed_forms(void **state)
+{
+    (void)state;
+    double s, c;
+    static const double quarter[4][2] = {{0, 1}, {1, 0}, {0, -1}, {-1, 0}};
+    for (int q = -8; q <= 8; q++) {   /* multiples of a quarter turn: exact */
+        sincos_turn(q * 0.25, &s, &c);
+        assert_double_eq(s, quarter[(q + 8) % 4][0]);
+        assert_double_eq(c, quarter[(q + 8) % 4][1]);
+    }
+    /* dyadic turns are exact inputs: within an ulp (the references'
+     * sqrt are correctly rounded, so 1.5 ulps with the nested ones) */
+    sincos_turn(1.0 / 8, &s, &c);
+    assert_ulps(s, sqrt(0.5), 1);
+    assert_ulps(c, sqrt(0.5), 1);
+    sincos_turn(1.0 / 16, &s, &c);   /* 22.5 degrees */
+    assert_ulps(s, sqrt(2 - sqrt(2.0)) / 2, 1.5);
+    assert_ulps(c, sqrt(2 + sqrt(2.0)) / 2, 1.5);
+    sincos_turn(-3.0 / 16, &s, &c);  /* -67.5 degrees */
+    assert_ulps(s, -sqrt(2 + sqrt(2.0)) / 2, 1.5);
+    assert_ulps(c, sqrt(2 - sqrt(2.0)) / 2, 1.5);
+    /* 1/12, 1/6, 1/10, 1/5 turn round on input, by up to ulp(t)/2, which
+     * moves sin and cos by up to 2 pi ulp(t)/2: about 1.2 ulps of the
+     * result at 1/5 turn; with the reference's rounding, 2.5 ulps */
+    sincos_turn(1.0 / 12, &s, &c);   /* 30 degrees */
+    assert_ulps(s, 0.5, 2.5);
+    assert_ulps(c, sqrt(3.0) / 2, 2.5);
+    sincos_turn(1.0 / 6, &s, &c);    /* 60 degrees */
+    assert_ulps(s, sqrt(3.0) / 2, 2.5);
+    assert_ulps(c, 0.5, 2.5);
+    sincos_turn(1.0 / 10, &s, &c);   /* 36 degrees */
+    assert_ulps(c, (1 + sqrt(5.0)) / 4, 2.5);
+    sincos_turn(1.0 / 5, &s, &c);    /* 72 degrees */
+    assert_ulps(c, (sqrt(5.0) - 1) / 4, 2.5);
+    sincos_turn(5.0 / 12, &s, &c);   /* 150 degrees */
+    assert_ulps(s, 0.5, 2.5);
+    assert_ulps(c, -sqrt(3.0) / 2, 2.5);
+}
+
+static void sincos_turn_identities_and_libm(void **state)
+{
+    (void)state;
+    for (int i = 0; i < 200000; i++) {
+        double t = urand() - 0.5, s, c, s2, c2;
+        sincos_turn(t, &s, &c);
+        assert_close(s * s + c * c, 1.0, 4 * 0x1p-53);
+        /* the reduction is exact: whole turns and the sign change nothing */
+        sincos_turn(t + 1024, &s2, &c2);
+        double back = (t + 1024) - 1024;   /* the t that was really reduced */
+        double s3, c3;
+        sincos_turn(back, &s3, &c3);
+        assert_double_eq(s2, s3);
+        assert_double_eq(c2, c3);
+        sincos_turn(-t, &s2, &c2);
+        assert_double_eq(s2, -s);
+        assert_double_eq(c2, c);
+        /* within an eighth turn, 2 pi t rounds by half an ulp at most, so
+         * libm's sin(2 pi t) is within about 1.5 ulps of the truth */
+        if (fabs(t) <= 0.125 && fabs(t) > 1e-3) {
+            assert_ulps(s, sin(2 * PI * t), 2.5);
+            assert_ulps(c, cos(2 * PI * t), 2.5);
+        }
+    }
+}
+
+static void log_and_exp(void **state)
+{
+    (void)state;
+    assert_double_eq(smpi_log(1), 0);
+    assert_double_eq(smpi_exp(0), 1);
+    assert_true(isinf(smpi_log(0)) && smpi_log(0) < 0);
+    assert_true(isnan(smpi_log(-1)));
+    assert_double_eq(smpi_exp(-800), 0);
+    assert_true(isinf(smpi_exp(800)));
+    for (int k = -1074; k <= 1023; k += 7)
+        assert_ulps(smpi_log(ldexp(1, k)), k * LN2, 1);
+    for (int k = -1020; k <= 1020; k += 5)   /* exp(k ln 2) = 2^k: ln2 rounds */
+        assert_rel(smpi_exp(k * LN2), ldexp(1, k), (abs(k) + 2) * 0x1p-53);
+    for (int i = 0; i < 200000; i++) {
+        double u = urand(), x = ldexp(0.5 + 0.5 * u, (int)(urand() * 2090) - 1070);
+        assert_ulps(smpi_log(x), log(x), 2);
+        double y = (urand() - 0.5) * 1400;
+        assert_ulps(smpi_exp(y), exp(y), 2);
+        double z = (urand() - 0.5) * 2;   /* exp log z = z where log z is small */
+        double e = smpi_exp(smpi_log(fabs(z) + 0.5));
+        assert_rel(e, fabs(z) + 0.5, 4 * 0x1p-53);
+    }
+}
+
+static void powers_and_roots(void **state)
+{
+    (void)state;
+    assert_double_eq(smpi_pown(0.7, 0), 1);
+    assert_double_eq(smpi_pown(0.5, 10), 0x1p-10);
+    assert_double_eq(smpi_pown(3, 20), 3486784401.0);
+    assert_double_eq(smpi_pown(-2, 5), -32);
+    for (unsigned n = 1; n <= 64; n++) {
+        assert_double_eq(smpi_rootn(0, n), 0);
+        assert_double_eq(smpi_rootn(1, n), 1);
+        assert_ulps(smpi_rootn(ldexp(1, -(int)(3 * n)), n), 0.125, 1);
+    }
+    assert_ulps(smpi_rootn(27, 3), 3, 1);
+    assert_ulps(smpi_rootn(3486784401.0, 20), 3, 1);
+    assert_double_eq(smpi_rootn(0.3, 2), sqrt(0.3));
+    for (int i = 0; i < 200000; i++) {
+        double u = urand();
+        unsigned n = 3 + (unsigned)(urand() * 250);
+        assert_ulps(smpi_rootn(u, n), pow(u, 1.0 / n), 3);
+        /* small x: log x is large, and exp(log(x) / n) alone would be off
+         * by |log x| / n ulps.  pow(x, 1.0 / n) is no reference there (1/n
+         * rounds, by |log x| 2^-53 / n relative in the result); but x =
+         * z^n, rounded and normal, has the n-th root z (1 + 2^-53 / n) */
+        double z = ldexp(0.5 + 0.5 * urand(), -(int)(urand() * (1000.0 / n - 1)));
+        assert_ulps(smpi_rootn(pow(z, n), n), z, 1.5);
+    }
+}
+
+/* smpi_sincospi is smpi_sinpi and smpi_cospi from one reduction: the same
+ * bits. */
+static void sincospi_is_sinpi_and_cospi(void **state)
+{
+    (void)state;
+    for (int i = 0; i < 100000; i++) {
+        double x = (urand() - 0.5) * ldexp(1, (int)(urand() * 60) - 20), s, c;
+        smpi_sincospi(x, &s, &c);
+        assert_true(s == smpi_sinpi(x) && c == smpi_cospi(x));
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -145,6 +309,11 @@ int main(void)
         cmocka_unit_test(erf_matches_published_values),
         cmocka_unit_test(exp_and_expm1_match_published_values),
         cmocka_unit_test(sinpi_cospi_at_algebraic_points),
+        cmocka_unit_test(sincos_turn_closed_forms),
+        cmocka_unit_test(sincos_turn_identities_and_libm),
+        cmocka_unit_test(sincospi_is_sinpi_and_cospi),
+        cmocka_unit_test(log_and_exp),
+        cmocka_unit_test(powers_and_roots),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
