@@ -4,6 +4,9 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 int film_init(struct film *fm, int w, int h, int c, const smp_filter *f,
               const smp_filter_table *tab)
@@ -248,15 +251,20 @@ static inline int tile_axis(const struct film *fm, const struct tab_view *t, int
     return (b - a < tw) & ((unsigned)*off <= 1u);
 }
 
+/* The tile: two planes of TILE x TILE cells, sum w f at t[TILE j + i] and
+ * sum w TILE^2 cells further on, so that a row of weights adds to each
+ * plane in whole vectors. */
+enum { PLANE = TILE * TILE };
+
 /* The outer product wy wx^T, times (v, 1), into the tile at t (rows TILE
  * cells apart). */
 static inline void tile_add(double *t, int tw, const double *wx, const double *wy, double v)
 {
     for (int j = 0; j < tw; j++)
         for (int i = 0; i < tw; i++) {
-            double w = wy[j] * wx[i], *q = t + 2 * (TILE * j + i);
-            q[0] += w * v;
-            q[1] += w * 1.0;
+            double w = wy[j] * wx[i];
+            t[TILE * j + i] += w * v;
+            t[PLANE + TILE * j + i] += w * 1.0;
         }
 }
 
@@ -270,43 +278,106 @@ static void tile_flush(struct film *fm, const double *t, int px, int py)
     for (int j = j0; j < j1; j++) {
         double *a = fm->acc + 4 * ((size_t)(y0 + j) * fm->w + x0);
         for (int i = i0; i < i1; i++) {
-            a[4 * i] += t[2 * (TILE * j + i)];
-            a[4 * i + 1] += t[2 * (TILE * j + i) + 1];
+            a[4 * i] += t[TILE * j + i];
+            a[4 * i + 1] += t[PLANE + TILE * j + i];
         }
     }
 }
 
+#if defined(__SSE2__)
+/* Two look-ups of tab_at() side by side: the same operations lane by lane
+ * (|d| by the sign mask, min as the ternary, truncation as the cast), so
+ * the same bits. */
+static inline __m128d tab_at2(const struct tab_view *t, __m128d d)
+{
+    __m128d a = _mm_mul_pd(_mm_andnot_pd(_mm_set1_pd(-0.0), d), _mm_set1_pd(t->scale));
+    a = _mm_min_pd(a, _mm_set1_pd(t->limit));
+    __m128i i = _mm_cvttpd_epi32(a);   /* a <= n <= 2^24: fits an int */
+    __m128d fr = _mm_sub_pd(a, _mm_cvtepi32_pd(i));
+    int i0 = _mm_cvtsi128_si32(i), i1 = _mm_cvtsi128_si32(_mm_shuffle_epi32(i, 1));
+    __m128d p0 = _mm_loadu_pd(t->v + 2 * i0), p1 = _mm_loadu_pd(t->v + 2 * i1);
+    return _mm_add_pd(_mm_unpacklo_pd(p0, p1), _mm_mul_pd(fr, _mm_unpackhi_pd(p0, p1)));
+}
+
+/* ifloor() on two lanes, into the low two ints: truncation, less one
+ * where that rounded up (the all-ones mask is -1). */
+static inline __m128i vfloor(__m128d v)
+{
+    __m128i i = _mm_cvttpd_epi32(v);
+    __m128i lt = _mm_castpd_si128(_mm_cmplt_pd(v, _mm_cvtepi32_pd(i)));
+    return _mm_add_epi32(i, _mm_shuffle_epi32(lt, _MM_SHUFFLE(3, 3, 2, 0)));
+}
+
+/* The four weights of one axis, pixels a .. a + 3 at offsets
+ * (a + i) + 1/2 - x as film_splat() forms them ((a + i) + 1/2 is exact). */
+static inline void axis4(const struct tab_view *t, int a, double x, __m128d *w01, __m128d *w23)
+{
+    __m128d h = _mm_set1_pd(0.5), xv = _mm_set1_pd(x);
+    __m128d c01 = _mm_cvtepi32_pd(_mm_set_epi32(0, 0, a + 1, a));
+    __m128d c23 = _mm_cvtepi32_pd(_mm_set_epi32(0, 0, a + 3, a + 2));
+    *w01 = tab_at2(t, _mm_sub_pd(_mm_add_pd(c01, h), xv));
+    *w23 = tab_at2(t, _mm_sub_pd(_mm_add_pd(c23, h), xv));
+}
+#endif
+
 /* Radius 2 (Mitchell, Catmull-Rom): four weights per axis, kept in
- * registers (through arrays, the 16-byte loads of pairs of weights stored
- * 8 bytes at a time miss the store forwarding), the 4 x 4 outer product
- * written out. */
+ * registers, the 4 x 4 outer product written out; with SSE2, two weights
+ * and two cells a vector (the products and sums as the scalar ones, in
+ * the same order per cell: the same bits). */
 static void tile_samples4(struct film *fm, const struct tab_view *tv, double *t, int px,
                           int py, int n, const double *x, const double *y, const double *v)
 {
     const double r = fm->r;
     for (int k = 0; k < n; k++) {
+#if defined(__SSE2__)
+        /* span()'s ends for x and y side by side: ceil(x - r - 1/2) and
+         * floor(x + r - 1/2), the same operations as ifloor() per lane. */
+        __m128d xy = _mm_set_pd(y[k], x[k]), rv = _mm_set1_pd(r), h = _mm_set1_pd(0.5);
+        __m128i ai = vfloor(_mm_sub_pd(_mm_setzero_pd(), _mm_sub_pd(_mm_sub_pd(xy, rv), h)));
+        __m128i bi = vfloor(_mm_sub_pd(_mm_add_pd(xy, rv), h));
+        int ax = -_mm_cvtsi128_si32(ai), ay = -_mm_cvtsi128_si32(_mm_shuffle_epi32(ai, 1));
+        int bx = _mm_cvtsi128_si32(bi), by = _mm_cvtsi128_si32(_mm_shuffle_epi32(bi, 1));
+#else
         int ax = -ifloor(-(x[k] - r - 0.5)), bx = ifloor(x[k] + r - 0.5);
         int ay = -ifloor(-(y[k] - r - 0.5)), by = ifloor(y[k] + r - 0.5);
+#endif
         int sx = ax - (px + fm->tlo), sy = ay - (py + fm->tlo);
         /* Four pixels on each axis, as nearly always (else by itself). */
         if ((bx - ax != 3) | (by - ay != 3) | ((unsigned)sx > 1u) | ((unsigned)sy > 1u)) {
             film_splat(fm, x[k], y[k], &v[k]);
             continue;
         }
+        double *q = t + TILE * sy + sx;
+#if defined(__SSE2__)
+        __m128d x01, x23, y01, y23, val = _mm_set1_pd(v[k]);
+        axis4(tv, ax, x[k], &x01, &x23);
+        axis4(tv, ay, y[k], &y01, &y23);
+        double wy[4];
+        _mm_storeu_pd(wy, y01);
+        _mm_storeu_pd(wy + 2, y23);
+        for (int j = 0; j < 4; j++, q += TILE) {
+            __m128d b = _mm_set1_pd(wy[j]);
+            __m128d a01 = _mm_mul_pd(b, x01), a23 = _mm_mul_pd(b, x23);
+            _mm_storeu_pd(q, _mm_add_pd(_mm_loadu_pd(q), _mm_mul_pd(a01, val)));
+            _mm_storeu_pd(q + 2, _mm_add_pd(_mm_loadu_pd(q + 2), _mm_mul_pd(a23, val)));
+            _mm_storeu_pd(q + PLANE, _mm_add_pd(_mm_loadu_pd(q + PLANE), a01));
+            _mm_storeu_pd(q + PLANE + 2, _mm_add_pd(_mm_loadu_pd(q + PLANE + 2), a23));
+        }
+#else
         double wx[4], wy[4];
         for (int i = 0; i < 4; i++) {
             /* The offsets as film_splat() forms them: the same weights. */
             wx[i] = tab_at(tv, ax + i + 0.5 - x[k]);
             wy[i] = tab_at(tv, ay + i + 0.5 - y[k]);
         }
-        double *q = t + 2 * (TILE * sy + sx), val = v[k];
-        for (int j = 0; j < 4; j++, q += 2 * TILE) {
-            double a0 = wy[j] * wx[0], a1 = wy[j] * wx[1], a2 = wy[j] * wx[2], a3 = wy[j] * wx[3];
-            q[0] += a0 * val; q[1] += a0;
-            q[2] += a1 * val; q[3] += a1;
-            q[4] += a2 * val; q[5] += a2;
-            q[6] += a3 * val; q[7] += a3;
-        }
+        double val = v[k];
+        for (int j = 0; j < 4; j++, q += TILE)
+            for (int i = 0; i < 4; i++) {
+                double a = wy[j] * wx[i];
+                q[i] += a * val;
+                q[PLANE + i] += a;
+            }
+#endif
     }
 }
 
@@ -322,7 +393,7 @@ static void tile_samples(struct film *fm, const struct tab_view *tv, int tw, dou
             film_splat(fm, x[k], y[k], &v[k]);
             continue;
         }
-        tile_add(t + 2 * (TILE * sy + sx), tw, wx, wy, v[k]);
+        tile_add(t + TILE * sy + sx, tw, wx, wy, v[k]);
     }
 }
 
@@ -334,11 +405,13 @@ void film_splat_pixel(struct film *fm, int px, int py, int n, const double *x,
             film_splat(fm, x[k], y[k], &v[k]);
         return;
     }
-    double t[2 * TILE * TILE];
+    double t[2 * PLANE];
     const struct tab_view tv = { fm->tvd, fm->tab->scale, fm->tab->limit };
+    /* Rows 0 .. tw, cells 0 .. tw of both planes (TILE = 8 cells a row:
+     * whole rows, which the compiler writes as a few vector stores). */
     for (int j = 0; j <= fm->tw; j++)
-        for (int i = 0; i <= 2 * fm->tw + 1; i++)
-            t[2 * TILE * j + i] = 0.0;
+        for (int i = 0; i < TILE; i++)
+            t[TILE * j + i] = t[PLANE + TILE * j + i] = 0.0;
     if (fm->tw == 4)
         tile_samples4(fm, &tv, t, px, py, n, x, y, v);
     else
