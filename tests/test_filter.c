@@ -506,10 +506,46 @@ static void tabulated_fast_path(void **state)
         }
         smp_filter_free(f);
     }
-    smp_filter *c = make("cosc");
+}
+
+/* The odd table (cosc): within tol of the kernel on both sides, the sign
+ * of x applied (exactly antisymmetric), 0 at 0, and at the closed form
+ * cos(pi x)/x - sin(pi x)/(pi x^2): -1 at x = 1, -4/pi at x = 1/2. */
+static void odd_table(void **state)
+{
+    (void)state;
+    smp_filter *c = make("cosc"), *m = make("mitchell");
+    double r = smp_filter_radius(c);
+    for (double tol = 1e-3; tol >= 1e-7; tol /= 100) {
+        smp_filter_table *t = NULL;
+        assert_int_equal(smp_filter_table_create(c, tol, &t), SMP_OK);
+        const struct smp_filter_table_view *tv = smp_filter_table_get_view(t);
+        assert_int_equal(tv->odd, 1);
+        assert_true(tv->max_error <= tol);
+        double worst = 0.0;
+        for (int i = 0; i < 100000; i++) {
+            double x = r * (i + 0.37) / 100000, k = smp_filter_eval(c, x);
+            double p = smp_filter_table_eval(tv, x), q = smp_filter_table_eval(tv, -x);
+            worst = fmax(worst, fmax(fabs(p - k), fabs(q + k)));
+            assert_true(q == -p);
+            if (fabs(k) > 2 * tol)   /* the sign right on both sides */
+                assert_true((p > 0) == (k > 0) && (q > 0) == (k < 0));
+        }
+        assert_true(worst <= tol * 1.01);
+        assert_true(smp_filter_table_eval(tv, 0.0) == 0.0);
+        assert_true(smp_filter_table_eval(tv, -0.0) == 0.0);
+        assert_close(smp_filter_table_eval(tv, 1.0), -1.0, tol);
+        assert_close(smp_filter_table_eval(tv, -1.0), 1.0, tol);
+        assert_close(smp_filter_table_eval(tv, 0.5), -4.0 / M_PI, tol);
+        assert_close(smp_filter_table_eval(tv, -0.5), 4.0 / M_PI, tol);
+        assert_true(smp_filter_table_eval(tv, r) == 0.0 && smp_filter_table_eval(tv, -r) == 0.0);
+        smp_filter_table_free(t);
+    }
     smp_filter_table *t = NULL;
-    assert_int_equal(smp_filter_table_create(c, 1e-3, &t), SMP_ENOTSUP);
-    assert_null(t);
+    assert_int_equal(smp_filter_table_create(m, 1e-6, &t), SMP_OK);
+    assert_int_equal(smp_filter_table_get_view(t)->odd, 0);
+    smp_filter_table_free(t);
+    smp_filter_free(m);
     smp_filter_free(c);
 }
 
@@ -529,6 +565,7 @@ int main(void)
         cmocka_unit_test(radial_response),
         cmocka_unit_test(importance_sampling),
         cmocka_unit_test(tabulated_fast_path),
+        cmocka_unit_test(odd_table),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,5 +1,6 @@
 /* recon end to end: errors, exit codes, no partial output, PNG and EXR out,
- * --values, --sampler, --adaptive, --fis, --ref and --ref-spp. */
+ * --values, --sampler, --adaptive, --fis, --ref and --ref-spp, --exact
+ * against the default table. */
 #include "check.h"
 
 #include <math.h>
@@ -77,6 +78,7 @@ static void bad_input(void **state)
         { 2, "-r 8x8 --sampler vdc --spp 4", NULL }, { 2, "-r 8x8 --frobnicate", good },
         { 1, "-r 8x8 --ref /nonexistent.exr", good }, { 2, "-r 8x8 --fis", good },
         { 2, "-r 8x8 --ref-spp 4 --ref x.png", good },
+        { 2, "-r 8x8 --exact --table 1e-6", good }, { 2, "-r 8x8 --table 1e-6 --exact", good },
     };
     for (size_t k = 0; k < sizeof cases / sizeof *cases; k++) {
         int rc = run_tool(out, err, "recon %s -o '%s' %s", cases[k].args, png,
@@ -198,6 +200,62 @@ static void sampler_runs(void **state)
     assert_true(read_number("rmse") < 0.02);
 }
 
+/* The largest difference between the EXR images of recon with `a` and
+ * with `b` (the same run otherwise). */
+static double exr_difference(const char *run, const char *a, const char *b)
+{
+    char pa[600], pb[600], msg[256];
+    snprintf(pa, sizeof pa, "%s/a.exr", dir);
+    snprintf(pb, sizeof pb, "%s/b.exr", dir);
+    assert_int_equal(run_tool(out, err, "recon %s %s -o '%s'", run, a, pa), 0);
+    assert_int_equal(run_tool(out, err, "recon %s %s -o '%s'", run, b, pb), 0);
+    struct image ia, ib;
+    assert_int_equal(image_read(pa, &ia, msg, sizeof msg), 0);
+    assert_int_equal(image_read(pb, &ib, msg, sizeof msg), 0);
+    assert_int_equal(ia.w * ia.h * ia.c, ib.w * ib.h * ib.c);
+    double d = 0.0;
+    for (int p = 0; p < ia.w * ia.h * ia.c; p++)
+        d = fmax(d, fabs((double)ia.px[p] - ib.px[p]));
+    image_free(&ia);
+    image_free(&ib);
+    return d;
+}
+
+/* --exact evaluates the kernels; the default table is within 1e-6 of them
+ * per weight (smp_filter(3)), so the two images agree to about that much of
+ * the pixel values (the zone plate's in [0, 1]): 1e-5 asked, for an even
+ * filter on both the tile path (--sampler) and the sample-by-sample one
+ * (a points file).  A coarse table is not that close: the comparison can
+ * tell.  (Not cosc: odd, its weights sum to about 0 around a pixel, and
+ * sum(w f) / sum(w) magnifies any change of a weight without bound, the
+ * |w| fallback flipping at some pixels; its odd table is checked against
+ * the kernel in test_filter.c.) */
+static void exact_against_the_default_table(void **state)
+{
+    (void)state;
+    if (!smp_sampler_find("sobol"))
+        skip();
+    static const char *const filters[] = { "mitchell", "lanczos" };
+    char run[800];
+    for (size_t k = 0; k < 2; k++) {
+        snprintf(run, sizeof run, "-r 48x32 --scene zoneplate --sampler sobol --spp 16 -f %s -q", filters[k]);
+        double d = exr_difference(run, "", "--exact");
+        if (!(d <= 1e-5))   /* measured: mitchell 4.8e-7, lanczos 8.9e-7 */
+            fail_msg("%s: default and --exact differ by %g", filters[k], d);
+    }
+    char pts[600];
+    snprintf(pts, sizeof pts, "%s/zp.txt", dir);
+    FILE *fp = fopen(pts, "w");
+    assert_non_null(fp);
+    for (int i = 0; i < 32 * 24 * 16; i++)
+        fprintf(fp, "%.17g %.17g\n", uniform(), uniform());
+    fclose(fp);
+    snprintf(run, sizeof run, "-r 32x24 --scene zoneplate -f lanczos -q '%s'", pts);
+    assert_true(exr_difference(run, "", "--exact") <= 1e-5);
+    snprintf(run, sizeof run, "-r 48x32 --scene zoneplate --sampler sobol --spp 16 -f lanczos -q");
+    assert_true(exr_difference(run, "--table 1e-2", "--exact") > 1e-5);   /* measured: 7.6e-3 */
+}
+
 /* --adaptive spends fewer samples than the uniform maximum and reaches a
  * lower error than a uniform run of the same budget on an edge. */
 static void adaptive_beats_uniform_on_an_edge(void **state)
@@ -218,6 +276,7 @@ int main(void)
         cmocka_unit_test(end_to_end),
         cmocka_unit_test(sampler_runs),
         cmocka_unit_test(adaptive_beats_uniform_on_an_edge),
+        cmocka_unit_test(exact_against_the_default_table),
     };
     return cmocka_run_group_tests(tests, setup, teardown_tmpdir);
 }

@@ -333,7 +333,7 @@ static void table_agrees_at_the_extremes(void **state)
     char what[96];
     for (size_t c = 0; c < NCONFIGS; c++) {
         if (!strcmp(configs[c].name, "cosc") || configs[c].radius > 1e3 || is_spike(&configs[c]))
-            continue;   /* no table for cosc (SMP_ENOTSUP) */
+            continue;   /* cosc's table is odd: test_filter.c's odd_table */
         smp_filter *f = make(&configs[c]);
         describe(&configs[c], what, sizeof what);
         smp_filter_table *tab;

@@ -361,8 +361,8 @@ static void setup(struct run *r)
     char err[512];
     if (filter_from_spec(r->o.filter, &r->filter, err, sizeof err))
         cli_usage_error("%s", err);
-    /* The default is the table of DEFAULT_TABLE_TOL (recon(1)); cosc has
-     * none (SMP_ENOTSUP) and is evaluated exactly then, as with --exact. */
+    /* The default is the table of DEFAULT_TABLE_TOL (recon(1)), cosc's an
+     * odd one; should a table fail, the kernel evaluated as with --exact. */
     if (r->o.table == 0.0 && !r->o.exact) {
         if (smp_filter_table_create(r->filter, DEFAULT_TABLE_TOL, &r->table) != SMP_OK)
             r->table = NULL;

@@ -122,8 +122,10 @@ double smp_filter_sample1(const smp_filter_sampler *s, double u, double *x);
 
 /* The tabulated fast path: k(|x|) linearly interpolated from a table whose
  * size follows the absolute error asked for (tol > 0); the error reached,
- * measured on a grid 16 times finer than the table, is in max_error.
- * SMP_ENOTSUP for cosc (odd), SMP_ERANGE past 2^24 cells.  The view is the
+ * measured on a grid 16 times finer than the table, is in max_error.  An
+ * odd kernel (cosc) is tabulated on |x| too and its sign applied: odd = 1
+ * in the view, the value at x < 0 the negated one at |x| (0 at 0, as
+ * k(0) = 0).  SMP_ERANGE past 2^24 cells.  The view is the
  * table's contents, read only, for an inline evaluation (recon's inner
  * loop) or a caller's own layout of the values. */
 typedef struct smp_filter_table smp_filter_table;
@@ -133,6 +135,7 @@ struct smp_filter_table_view {
     size_t n;                    /* cells; n + 2 values, v[n + 1] = 0 */
     double max_error;
     const double *v;
+    int odd;                     /* k(-x) = -k(x): the sign of x applied */
 };
 int smp_filter_table_create(const smp_filter *f, double tol, smp_filter_table **out);
 void smp_filter_table_free(smp_filter_table *t);
@@ -144,7 +147,8 @@ static inline double smp_filter_table_eval(const struct smp_filter_table_view *t
         return 0.0;
     long i = (long)a;   /* signed: a cheap conversion; a < n <= 2^24 */
     double fr = a - (double)i;
-    return t->v[i] + fr * (t->v[i + 1] - t->v[i]);
+    double k = t->v[i] + fr * (t->v[i + 1] - t->v[i]);
+    return t->odd && x < 0 ? -k : k;
 }
 
 #if defined(__GNUC__)

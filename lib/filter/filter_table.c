@@ -2,7 +2,8 @@
  * interpolated.  Linear interpolation errs by at most h^2 max|k''| / 8
  * (the remainder of the interpolating line), so h follows from the error
  * asked for and an estimate of max|k''| by second differences; the error
- * actually reached is then measured on a grid 16 times finer. */
+ * actually reached is then measured on a grid 16 times finer (on x > 0:
+ * an even or odd kernel's error is the same at -x). */
 #include "filter/filter_impl.h"
 
 #include <stdlib.h>
@@ -26,8 +27,8 @@ static double max_second_derivative(const smp_filter *f)
 
 int smp_filter_table_create(const smp_filter *f, double tol, smp_filter_table **out)
 {
-    if (!f || !out || !(tol > 0.0) || f->p.kind == SMP_FILTER_COSC)
-        return f && out && f->p.kind == SMP_FILTER_COSC ? SMP_ENOTSUP : SMP_EINVAL;
+    if (!f || !out || !(tol > 0.0))
+        return SMP_EINVAL;
     double r = f->p.radius, k2 = max_second_derivative(f);
     double n = k2 > 0.0 ? ceil(r / sqrt(8.0 * tol / k2)) : 1.0;
     if (!(n >= 1.0 && n <= (double)(1u << 24)))
@@ -41,6 +42,9 @@ int smp_filter_table_create(const smp_filter *f, double tol, smp_filter_table **
     tv->scale = tv->n / r;
     tv->limit = (double)tv->n;
     tv->v = t->v;
+    /* An odd kernel: the values on |x| (smp_filter_eval() at x >= 0 is the
+     * family's own), the eval negating them at x < 0. */
+    tv->odd = f->fam->odd;
     for (size_t i = 0; i <= tv->n; i++)
         t->v[i] = smp_filter_eval(f, i == tv->n ? r : i / tv->scale);
     t->v[tv->n + 1] = 0.0;

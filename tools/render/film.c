@@ -225,6 +225,7 @@ int film_tiles(const struct film *fm)
 struct tab_view {
     const double *v;
     double scale, limit;
+    int odd;                  /* the table's: k(-x) = -k(x) */
 };
 
 static inline double tab_at(const struct tab_view *t, double d)
@@ -233,7 +234,8 @@ static inline double tab_at(const struct tab_view *t, double d)
     a = a < t->limit ? a : t->limit;
     long i = (long)a;
     double fr = a - (double)i;
-    return t->v[2 * i] + fr * t->v[2 * i + 1];
+    double k = t->v[2 * i] + fr * t->v[2 * i + 1];
+    return t->odd && d < 0 ? -k : k;
 }
 
 /* One axis of a sample at x in pixel p: the weights of its pixels a, a + 1,
@@ -287,16 +289,20 @@ static void tile_flush(struct film *fm, const double *t, int px, int py)
 #if defined(__SSE2__)
 /* Two look-ups of tab_at() side by side: the same operations lane by lane
  * (|d| by the sign mask, min as the ternary, truncation as the cast), so
- * the same bits. */
+ * the same bits; an odd table's sign by d's sign bit, flipped in (the
+ * negation: -0 where tab_at() gives -0.0 too, only at d < 0 with k = 0,
+ * which adds as 0), an even one's mask 0. */
 static inline __m128d tab_at2(const struct tab_view *t, __m128d d)
 {
+    __m128d sg = _mm_and_pd(d, _mm_set1_pd(t->odd ? -0.0 : 0.0));
     __m128d a = _mm_mul_pd(_mm_andnot_pd(_mm_set1_pd(-0.0), d), _mm_set1_pd(t->scale));
     a = _mm_min_pd(a, _mm_set1_pd(t->limit));
     __m128i i = _mm_cvttpd_epi32(a);   /* a <= n <= 2^24: fits an int */
     __m128d fr = _mm_sub_pd(a, _mm_cvtepi32_pd(i));
     int i0 = _mm_cvtsi128_si32(i), i1 = _mm_cvtsi128_si32(_mm_shuffle_epi32(i, 1));
     __m128d p0 = _mm_loadu_pd(t->v + 2 * i0), p1 = _mm_loadu_pd(t->v + 2 * i1);
-    return _mm_add_pd(_mm_unpacklo_pd(p0, p1), _mm_mul_pd(fr, _mm_unpackhi_pd(p0, p1)));
+    __m128d k = _mm_add_pd(_mm_unpacklo_pd(p0, p1), _mm_mul_pd(fr, _mm_unpackhi_pd(p0, p1)));
+    return _mm_xor_pd(k, sg);
 }
 
 /* ifloor() on two lanes, into the low two ints: truncation, less one
@@ -406,7 +412,7 @@ void film_splat_pixel(struct film *fm, int px, int py, int n, const double *x,
         return;
     }
     double t[2 * PLANE];
-    const struct tab_view tv = { fm->tvd, fm->tab->scale, fm->tab->limit };
+    const struct tab_view tv = { fm->tvd, fm->tab->scale, fm->tab->limit, fm->tab->odd };
     /* Rows 0 .. tw, cells 0 .. tw of both planes (TILE = 8 cells a row:
      * whole rows, which the compiler writes as a few vector stores). */
     for (int j = 0; j <= fm->tw; j++)
