@@ -27,10 +27,8 @@ once() {   # recon args...: the user time of one run on one thread (bench/out/x.
 }
 vs() {   # filter: default, --table 1e-6 and --exact, one run each
     d=$(once -f "$1")
-    if [ "$1" = cosc ]; then t="(no table)"; ratio="-"; else
-        t=$(once -f "$1" --table 1e-6)
-        ratio=$(awk -v d="$d" -v t="$t" 'BEGIN { printf "%.2f", d / t }')
-    fi
+    t=$(once -f "$1" --table 1e-6)
+    ratio=$(awk -v d="$d" -v t="$t" 'BEGIN { printf "%.2f", d / t }')
     e=$(once -f "$1" --exact)
     echo "| $1 | $d | $t | $ratio | $e |"
 }
@@ -61,11 +59,11 @@ vs() {   # filter: default, --table 1e-6 and --exact, one run each
         run "lanczos r=3, table" -f lanczos --table 1e-6 -j 1
     fi
     echo
-    echo "The target of the issue: \`recon -r 1920x1080 --sampler $sampler --spp 16 -f mitchell --table 1e-6 --stats\` under 3 s of user time on one core: the first row; the second, the same at -j 2, whose wall time against the first is the threads' speed-up (on a shared machine, only when a second core is free) (the machine's speed at the time is the calibration line below).  In recon the splat keeps two sums per pixel (every pixel has 16 stratified samples of its own, see recon(1)); the splat line below keeps the four of the guarded path."
+    echo "The target of the issue: \`recon -r 1920x1080 --sampler $sampler --spp 16 -f mitchell --table 1e-6 --stats\` at most 2 s of user time on one core (it was 3 s before the splat in SSE2): the first row; the second, the same at -j 2, whose wall time against the first is the threads' speed-up (on a shared machine, only when a second core is free) (the machine's speed at the time is the calibration line below).  In recon the splat keeps two sums per pixel (every pixel has 16 stratified samples of its own, see recon(1)); the splat line below keeps the four of the guarded path."
     echo
     echo "### default vs --table"
     echo
-    echo "Every filter, one run each on one thread, user seconds: \`recon --scene zoneplate -r 1920x1080 --sampler $sampler --spp 16 -j 1 -f FILTER [--table 1e-6 | --exact] -o x.exr\`; load average $(cut -d' ' -f1-3 /proc/loadavg) before the sweep.  recon's default is the table of 1e-6 (recon(1)), so the first two columns are the same work; --exact evaluates the double kernels directly (cosc has no table: its default is exact)."
+    echo "Every filter, one run each on one thread, user seconds: \`recon --scene zoneplate -r 1920x1080 --sampler $sampler --spp 16 -j 1 -f FILTER [--table 1e-6 | --exact] -o x.exr\`; load average $(cut -d' ' -f1-3 /proc/loadavg) before the sweep.  recon's default is the table of 1e-6 (recon(1)), so the first two columns are the same work; --exact evaluates the double kernels directly (cosc, odd, has an odd table: k on |x|, the sign of x applied)."
     echo
     echo "| filter | default | --table 1e-6 | default / table | --exact |"
     echo "|---|---|---|---|---|"
