@@ -59,11 +59,21 @@ static inline void smpi_pcg32_seed(struct smpi_pcg32 *g, uint64_t seed, uint64_t
     smpi_pcg32_next(g);
 }
 
+/* 64 random bits from two draws, the first the high word.  The draws are
+ * separate declarations: the operands of one expression (a | b, f(a(), b()))
+ * are unsequenced in C, and compilers order them differently on different
+ * targets, which gave other bits on aarch64 and armhf. */
+static inline uint64_t smpi_pcg32_next64(struct smpi_pcg32 *g)
+{
+    uint64_t hi = smpi_pcg32_next(g);
+    uint64_t lo = smpi_pcg32_next(g);
+    return (hi << 32) | lo;
+}
+
 /* A double in [0,1) with 53 random bits from two draws. */
 static inline double smpi_pcg32_unit(struct smpi_pcg32 *g)
 {
-    uint64_t hi = smpi_pcg32_next(g), lo = smpi_pcg32_next(g);
-    return smpi_unit_from_bits((hi << 32) | lo);
+    return smpi_unit_from_bits(smpi_pcg32_next64(g));
 }
 
 #endif

@@ -54,13 +54,13 @@ struct ta {
 
 static double unit(struct ta *t)
 {
-    uint64_t bits = (uint64_t)smpi_pcg32_next(&t->rng) << 32 | smpi_pcg32_next(&t->rng);
+    uint64_t bits = smpi_pcg32_next64(&t->rng);
     return smpi_unit_from_bits(bits);
 }
 
 static size_t below(struct ta *t, size_t bound)
 {
-    uint64_t bits = (uint64_t)smpi_pcg32_next(&t->rng) << 32 | smpi_pcg32_next(&t->rng);
+    uint64_t bits = smpi_pcg32_next64(&t->rng);
     return (size_t)smpi_bounded(bits, bound);
 }
 

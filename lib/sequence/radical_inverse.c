@@ -298,7 +298,7 @@ void smp_digit_permutation(unsigned base, uint64_t seed, uint64_t stream, uint16
     for (unsigned k = 0; k < base; k++)
         perm[k] = (uint16_t)k;
     for (unsigned k = base - 1; k >= 1; k--) {
-        uint64_t bits = (uint64_t)smpi_pcg32_next(&g) << 32 | smpi_pcg32_next(&g);
+        uint64_t bits = smpi_pcg32_next64(&g);
         unsigned j = (unsigned)smpi_bounded(bits, k + 1);
         uint16_t t = perm[k];
         perm[k] = perm[j];

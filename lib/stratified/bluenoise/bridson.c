@@ -84,7 +84,11 @@ static int bridson_grow(struct disk_grid *dg, struct smpi_pcg32 *rng, unsigned k
      * every platform */
     smpi_sincospi(2 * (1.0 / k), &rs, &rc);
     size_t live = 1;
-    smpi_dg_insert(dg, smpi_pcg32_unit(rng), smpi_pcg32_unit(rng));
+    /* y drawn first: the order the x86-64 build had (its arguments were
+     * unsequenced), now the same on every target */
+    double y0 = smpi_pcg32_unit(rng);
+    double x0 = smpi_pcg32_unit(rng);
+    smpi_dg_insert(dg, x0, y0);
     active[0] = 0;
     while (live) {
         size_t a = live - 1 - (size_t)smpi_bounded((uint64_t)smpi_pcg32_next(rng) << 32,
@@ -117,7 +121,7 @@ static int bridson_grow(struct disk_grid *dg, struct smpi_pcg32 *rng, unsigned k
 static void keep_random_subset(double *xy, uint64_t count, uint64_t n, struct smpi_pcg32 *rng)
 {
     for (uint64_t k = 0; k < n; k++) {
-        uint64_t bits = ((uint64_t)smpi_pcg32_next(rng) << 32) | smpi_pcg32_next(rng);
+        uint64_t bits = smpi_pcg32_next64(rng);
         uint64_t j = k + smpi_bounded(bits, count - k);
         double tx = xy[2 * k], ty = xy[2 * k + 1];
         xy[2 * k] = xy[2 * j];

@@ -175,7 +175,7 @@ static void throw_darts(struct disk_grid *dg, struct smpi_pcg32 *rng, struct squ
 {
     uint64_t darts = (uint64_t)attempts * *live;
     for (uint64_t t = 0; t < darts && *live && dg->count < stop; t++) {
-        size_t k = (size_t)smpi_bounded(((uint64_t)smpi_pcg32_next(rng) << 32) | smpi_pcg32_next(rng), *live);
+        size_t k = (size_t)smpi_bounded(smpi_pcg32_next64(rng), *live);
         double x = sq[k].x + side * smpi_pcg32_unit(rng);
         double y = sq[k].y + side * smpi_pcg32_unit(rng);
         if (x >= 1 || y >= 1 || smpi_dg_conflict(dg, x, y))
