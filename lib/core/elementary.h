@@ -19,6 +19,8 @@
 #ifndef SMP_ELEMENTARY_H
 #define SMP_ELEMENTARY_H
 
+#include "core/dd.h"
+
 /* a * b = p + *e exactly (Dekker's product: Veltkamp's split in two halves
  * of 26 bits, whose products are exact).  |a|, |b| below 2^995. */
 static inline double smpi_mul_exact(double a, double b, double *e)
@@ -36,6 +38,30 @@ static inline double smpi_add_exact(double a, double b, double *e)
     double s = a + b, bb = s - a;
     *e = (a - (s - bb)) + (b - bb);
     return s;
+}
+
+/* Double-double hi + lo (|lo| <= ulp(hi)/2) on the exact operations above:
+ * the pair renormalised, a sum and a product, each with one error term
+ * (Dekker 1971).  For the constants and series that J0 and Mitchell's
+ * prepare need; core/dd.h's smpi_dd_* are the fma-based set the
+ * discrepancy sums use. */
+static inline smpi_dd smpi_ddx_make(double hi, double lo)
+{
+    smpi_dd r;
+    r.hi = smpi_add_exact(hi, lo, &r.lo);
+    return r;
+}
+
+static inline smpi_dd smpi_ddx_add(smpi_dd a, smpi_dd b)
+{
+    double e, s = smpi_add_exact(a.hi, b.hi, &e);
+    return smpi_ddx_make(s, e + (a.lo + b.lo));
+}
+
+static inline smpi_dd smpi_ddx_mul(smpi_dd a, smpi_dd b)
+{
+    double e, p = smpi_mul_exact(a.hi, b.hi, &e);
+    return smpi_ddx_make(p, e + (a.hi * b.lo + a.lo * b.hi));
 }
 
 /* sin(pi x), cos(pi x): the argument reduced exactly (x - nearbyint(x)),

@@ -5,34 +5,15 @@
 
 #include <math.h>
 
-/* A double-double hi + lo, |lo| <= ulp(hi)/2; only what J0 needs. */
-typedef struct { double hi, lo; } dd;
-
-static dd dd_norm(double hi, double lo)
-{
-    dd r;
-    r.hi = smpi_add_exact(hi, lo, &r.lo);
-    return r;
-}
-
-static dd dd_add(dd a, dd b)
-{
-    double e, s = smpi_add_exact(a.hi, b.hi, &e);
-    return dd_norm(s, e + (a.lo + b.lo));
-}
-
-static dd dd_mul(dd a, dd b)
-{
-    double e, p = smpi_mul_exact(a.hi, b.hi, &e);
-    return dd_norm(p, e + (a.hi * b.lo + a.lo * b.hi));
-}
+/* A double-double hi + lo (smpi_ddx_* of elementary.h). */
+typedef smpi_dd dd;
 
 /* a / d for a double d: the quotient and one correction from the exact
  * remainder. */
 static dd dd_div_d(dd a, double d)
 {
     double q = a.hi / d, e, p = smpi_mul_exact(q, d, &e);
-    return dd_norm(q, (((a.hi - p) - e) + a.lo) / d);
+    return smpi_ddx_make(q, (((a.hi - p) - e) + a.lo) / d);
 }
 
 double smpi_erf(double x)
@@ -74,10 +55,10 @@ double smpi_erf(double x)
 static double j0_series(double x)
 {
     double e, h = smpi_mul_exact(x, x, &e);
-    dd y = dd_norm(0.25 * h, 0.25 * e), term = { 1.0, 0.0 }, sum = term;
+    dd y = smpi_ddx_make(0.25 * h, 0.25 * e), term = { 1.0, 0.0 }, sum = term;
     for (int k = 1; k < 200; k++) {
-        term = dd_div_d(dd_mul(term, y), -(double)k * k);
-        sum = dd_add(sum, term);
+        term = dd_div_d(smpi_ddx_mul(term, y), -(double)k * k);
+        sum = smpi_ddx_add(sum, term);
         if (2.0 * k > x && fabs(term.hi) < 1e-22)
             break;
     }

@@ -8,30 +8,20 @@
  * subtraction (Sterbenz) and one rounding. */
 #include "filter/filter_impl.h"
 
-/* Double-double pairs for the constants, formed once by prepare. */
-typedef struct { double h, l; } pair;
+/* Double-double pairs for the constants, formed once by prepare
+ * (smpi_ddx_* of core/elementary.h). */
+typedef smpi_dd pair;
 
-static pair pr(double h, double l) { pair r; r.h = smpi_add_exact(h, l, &r.l); return r; }
-static pair pr_add(pair a, pair b)
-{
-    double e, s = smpi_add_exact(a.h, b.h, &e);
-    return pr(s, e + (a.l + b.l));
-}
-static pair pr_mul(pair a, pair b)
-{
-    double e, p = smpi_mul_exact(a.h, b.h, &e);
-    return pr(p, e + (a.h * b.l + a.l * b.h));
-}
 static pair pr_div(pair a, pair b)
 {
-    double q = a.h / b.h, e, p = smpi_mul_exact(q, b.h, &e);
-    return pr(q, (((a.h - p) - e) + a.l - q * b.l) / b.h);
+    double q = a.hi / b.hi, e, p = smpi_mul_exact(q, b.hi, &e);
+    return smpi_ddx_make(q, (((a.hi - p) - e) + a.lo - q * b.lo) / b.hi);
 }
 /* c0 + cb B + cc C, exactly but for the last rounding to a pair */
 static pair lin(double c0, double cb, double cc, double b, double c)
 {
     double e1, p1 = smpi_mul_exact(cb, b, &e1), e2, p2 = smpi_mul_exact(cc, c, &e2);
-    return pr_add(pr_add(pr(c0, 0.0), pr(p1, e1)), pr(p2, e2));
+    return smpi_ddx_add(smpi_ddx_add(smpi_ddx_make(c0, 0.0), smpi_ddx_make(p1, e1)), smpi_ddx_make(p2, e2));
 }
 
 /* aux: the root of the outer cubic in |x|, r (B + 3C)/(B + 6C), and the
@@ -45,23 +35,23 @@ static int mitchell_prepare(struct smp_filter *f)
     double b = f->p.b, c = f->p.c, r = f->p.radius;
     if (!isfinite(b) || !isfinite(c) || fabs(b) > 1e3 || fabs(c) > 1e3)
         return SMP_EINVAL;
-    pair six = pr(6.0, 0.0), k = lin(0.0, 1.0, 6.0, b, c), half = pr(0.5 * r, 0.0);
-    pair root = k.h != 0.0 ? pr_div(pr_mul(pr(r, 0.0), lin(0.0, 1.0, 3.0, b, c)), k) : pr(0.0, 0.0);
-    pair q0 = pr_div(lin(6.0, -2.0, 0.0, b, c), six), b6 = pr_div(pr(b, 0.0), six);
-    pair h2 = pr_mul(half, half), kk;
-    if (k.h != 0.0)
-        kk = pr_div(k, pr_mul(six, pr_mul(h2, half)));
+    pair six = smpi_ddx_make(6.0, 0.0), k = lin(0.0, 1.0, 6.0, b, c), half = smpi_ddx_make(0.5 * r, 0.0);
+    pair root = k.hi != 0.0 ? pr_div(smpi_ddx_mul(smpi_ddx_make(r, 0.0), lin(0.0, 1.0, 3.0, b, c)), k) : smpi_ddx_make(0.0, 0.0);
+    pair q0 = pr_div(lin(6.0, -2.0, 0.0, b, c), six), b6 = pr_div(smpi_ddx_make(b, 0.0), six);
+    pair h2 = smpi_ddx_mul(half, half), kk;
+    if (k.hi != 0.0)
+        kk = pr_div(k, smpi_ddx_mul(six, smpi_ddx_mul(h2, half)));
     else
-        kk = pr_div(pr(-c, 0.0), h2);
+        kk = pr_div(smpi_ddx_make(-c, 0.0), h2);
     double *x = f->aux;
-    x[0] = root.h; x[1] = root.l; x[2] = q0.h; x[3] = q0.l;
-    x[4] = pr_div(lin(-18.0, 12.0, 6.0, b, c), six).h;
-    x[5] = x[10] = pr_div(lin(12.0, -9.0, -6.0, b, c), six).h;
-    x[6] = b6.h; x[7] = b6.l;
-    x[8] = pr_div(lin(0.0, 3.0, 6.0, b, c), six).h;
-    x[9] = pr_div(lin(18.0, -15.0, -12.0, b, c), six).h;
-    x[11] = kk.h; x[12] = kk.l;
-    x[13] = k.h != 0.0;
+    x[0] = root.hi; x[1] = root.lo; x[2] = q0.hi; x[3] = q0.lo;
+    x[4] = pr_div(lin(-18.0, 12.0, 6.0, b, c), six).hi;
+    x[5] = x[10] = pr_div(lin(12.0, -9.0, -6.0, b, c), six).hi;
+    x[6] = b6.hi; x[7] = b6.lo;
+    x[8] = pr_div(lin(0.0, 3.0, 6.0, b, c), six).hi;
+    x[9] = pr_div(lin(18.0, -15.0, -12.0, b, c), six).hi;
+    x[11] = kk.hi; x[12] = kk.lo;
+    x[13] = k.hi != 0.0;
     return SMP_OK;
 }
 
