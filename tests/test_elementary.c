@@ -104,6 +104,32 @@ static void exp_and_expm1_match_published_values(void **state)
     assert_true(smpi_exp(-745.0) > 0.0 && smpi_exp(-745.0) < 1e-322);   /* subnormal, not 0 */
 }
 
+/* smpi_hypot: Pythagorean triples exactly (their squares and sums are exact
+ * doubles, so sqrt is the one rounding), the same scaled by powers of two
+ * far beyond the squares' range (2^+-600: exact scaling), within 1 ulp of
+ * a correctly rounded reference (libm's hypot, correctly rounded in glibc
+ * 2.35 on) elsewhere, and the special values. */
+static void hypot_exact_and_scaled(void **state)
+{
+    (void)state;
+    static const double t[][3] = { {3, 4, 5}, {5, 12, 13}, {8, 15, 17}, {20, 21, 29}, {119, 120, 169} };
+    for (size_t i = 0; i < sizeof t / sizeof t[0]; i++) {
+        assert_true(smpi_hypot(t[i][0], t[i][1]) == t[i][2]);
+        assert_true(smpi_hypot(-t[i][1], t[i][0]) == t[i][2]);
+        assert_true(smpi_hypot(ldexp(t[i][0], 600), ldexp(t[i][1], 600)) == ldexp(t[i][2], 600));
+        assert_true(smpi_hypot(ldexp(t[i][0], -600), ldexp(t[i][1], -600)) == ldexp(t[i][2], -600));
+    }
+    assert_true(smpi_hypot(1e308, 1e308) == hypot(1e308, 1e308));   /* no overflow */
+    assert_true(smpi_hypot(0.0, 0.0) == 0.0 && smpi_hypot(-0.0, 2.5) == 2.5);
+    assert_true(smpi_hypot(INFINITY, NAN) == INFINITY && isnan(smpi_hypot(NAN, 1.0)));
+    uint64_t z = 0x9e3779b97f4a7c15u;
+    for (int k = 0; k < 100000; k++) {
+        z = z * 6364136223846793005u + 1442695040888963407u;
+        double x = (double)(z >> 11) * 0x1p-53 * 8 - 4, y = (double)(z & 0xfffff) * 0x1p-18;
+        assert_true(ulps(smpi_hypot(x, y), hypot(x, y)) <= 1.0);
+    }
+}
+
 static void sinpi_cospi_at_algebraic_points(void **state)
 {
     (void)state;
@@ -308,6 +334,7 @@ int main(void)
         cmocka_unit_test(j0_matches_published_values),
         cmocka_unit_test(erf_matches_published_values),
         cmocka_unit_test(exp_and_expm1_match_published_values),
+        cmocka_unit_test(hypot_exact_and_scaled),
         cmocka_unit_test(sinpi_cospi_at_algebraic_points),
         cmocka_unit_test(sincos_turn_closed_forms),
         cmocka_unit_test(sincos_turn_identities_and_libm),

@@ -21,6 +21,8 @@
 
 #include "core/dd.h"
 
+#include <math.h>
+
 /* a * b = p + *e exactly (Dekker's product: Veltkamp's split in two halves
  * of 26 bits, whose products are exact).  |a|, |b| below 2^995. */
 static inline double smpi_mul_exact(double a, double b, double *e)
@@ -38,6 +40,28 @@ static inline double smpi_add_exact(double a, double b, double *e)
     double s = a + b, bb = s - a;
     *e = (a - (s - bb)) + (b - bb);
     return s;
+}
+
+/* sqrt(x^2 + y^2), the same bits on every platform (libm's hypot differs
+ * by an ulp between glibc's x86-64 and aarch64 builds): the two squares
+ * and their sum rounded as written, one sqrt; arguments beyond 2^+-500
+ * scaled by a power of two first, which is exact, so nothing overflows or
+ * underflows.  Within 1 ulp. */
+static inline double smpi_hypot(double x, double y)
+{
+    double ax = fabs(x), ay = fabs(y), m = ax > ay ? ax : ay;
+    if (isinf(ax) || isinf(ay))
+        return INFINITY;
+    if (!(m > 0x1p-500 && m < 0x1p500)) {
+        if (!(m > 0))
+            return m + (ax + ay);      /* 0, or NaN */
+        int e;
+        frexp(m, &e);
+        ax = ldexp(ax, -e);
+        ay = ldexp(ay, -e);
+        return ldexp(sqrt(ax * ax + ay * ay), e);
+    }
+    return sqrt(ax * ax + ay * ay);
 }
 
 /* Double-double hi + lo (|lo| <= ulp(hi)/2) on the exact operations above:

@@ -62,7 +62,7 @@ double smp_filter_eval(const smp_filter *f, double x)
 double smp_filter_eval2(const smp_filter *f, double x, double y)
 {
     if (f->p.shape == SMP_FILTER_RADIAL) {
-        double r = hypot(x, y);
+        double r = smpi_hypot(x, y);
         return r <= f->p.radius ? f->fam->eval(f, r) : 0.0;
     }
     return smp_filter_eval(f, x) * smp_filter_eval(f, y);
@@ -115,5 +115,5 @@ void smp_filter_response2(const smp_filter *f, double u, double v, double out[2]
     if (!isfinite(u) || !isfinite(v))
         return;
     /* Radial: the Hankel transform of order 0 (Bracewell, ch. 12). */
-    out[0] = smpi_filter_quad_half(f, hypot(u, v), SMPI_QUAD_HANKEL);
+    out[0] = smpi_filter_quad_half(f, smpi_hypot(u, v), SMPI_QUAD_HANKEL);
 }
