@@ -14,7 +14,10 @@
 
 struct set { smp_sampler *s; uint64_t n; double *xy; int rc; };
 
-static struct set make(const char *name, uint64_t n, double r, int torus, uint64_t seed)
+/* smp_sampler_create with these parameters, *s preset to a pointer that
+ * the call must overwrite (with NULL on every error). */
+static int create_rc(const char *name, uint64_t n, double r, int torus, uint64_t seed,
+                     smp_sampler **s)
 {
     struct smp_params p;
     smp_params_default(&p);
@@ -22,8 +25,14 @@ static struct set make(const char *name, uint64_t n, double r, int torus, uint64
     p.radius = r;
     p.torus = torus;
     p.seed = seed;
+    *s = (smp_sampler *)&p;         /* a pointer that must be overwritten */
+    return smp_sampler_create(name, &p, s);
+}
+
+static struct set make(const char *name, uint64_t n, double r, int torus, uint64_t seed)
+{
     struct set st;
-    st.rc = smp_sampler_create(name, &p, &st.s);
+    st.rc = create_rc(name, n, r, torus, seed, &st.s);
     if (st.rc != SMP_OK)
         fail_msg("%s n=%llu r=%g: %s", name, (unsigned long long)n, r, smp_strerror(st.rc));
     st.n = smp_sampler_count(st.s);
@@ -111,19 +120,6 @@ static void stops_at_n_with_the_distance_kept(void **state)
 
 /* SMP_EFULL: an error, *out NULL, nothing to free (under ASan a set kept
  * alive inside would show as a leak at exit). */
-static int create_rc(const char *name, uint64_t n, double r, int torus, uint64_t seed,
-                     smp_sampler **s)
-{
-    struct smp_params p;
-    smp_params_default(&p);
-    p.n = n;
-    p.radius = r;
-    p.torus = torus;
-    p.seed = seed;
-    *s = (smp_sampler *)&p;         /* a pointer that must be overwritten */
-    return smp_sampler_create(name, &p, s);
-}
-
 static void efull_when_n_cannot_fit(void **state)
 {
     (void)state;
