@@ -207,7 +207,7 @@ TEST_SLOW  := $(addprefix $(BUILD)/tests/,test_strat_bestcandidate test_discrepa
   test_stress_sequences test_recon test_spectrum)
 TEST_ORDER := $(filter $(TEST_BIN),$(TEST_SLOW)) $(filter-out $(TEST_SLOW),$(TEST_BIN))
 TEST_LOG   := $(TEST_BIN:=.log)
-CHECKS     := man-lint determinism install-check exported-symbols layout size
+CHECKS     := man-lint man-examples determinism install-check exported-symbols layout size
 CHECK_LOG  := $(CHECKS:%=$(BUILD)/tests/check-%.log)
 TEST_ENV    = SAMPLING_BIN=$(abspath $(BINDIR_B)) $(if $(filter 1,$(SANITIZE)),SAMPLING_SANITIZE=1)
 RUN_CHECK   = sh tests/run-one.sh check $(1) $@
@@ -220,6 +220,10 @@ $(BUILD)/tests/test_%.log: $(BUILD)/tests/test_% $(TOOL_BIN) FORCE
 
 $(BUILD)/tests/check-man-lint.log: FORCE
 	$(Q)$(call RUN_CHECK,man-lint) $(MAKE) --no-print-directory -s man-lint
+# Every EXAMPLES section of the man pages, run as written (C examples built
+# against this build's library, with its sanitizer flags).
+$(BUILD)/tests/check-man-examples.log: $(TOOL_BIN) $(LIBA) FORCE
+	$(Q)CC="$(CC) $(SANFLAGS)" $(call RUN_CHECK,man-examples) sh tests/man-examples.sh $(BINDIR_B) $(LIBA)
 $(BUILD)/tests/check-determinism.log: $(TOOL_BIN) FORCE
 	$(Q)$(if $(filter 1,$(SANITIZE) $(SEPARATE)),$(call RUN_CHECK,determinism) echo "determinism: skipped in this build",$(call RUN_CHECK,determinism) $(MAKE) --no-print-directory -s test-determinism)
 # (Skipped in the sanitized build: its shared library is not what is installed.)
