@@ -16,7 +16,7 @@ static const char usage_text[] =
 "usage: sampgen [-s SAMPLER] [-n N] [-d D] [-m SETS] [--seed S]\n"
 "               [--scramble none|shift|xor|owen|fastowen] [--start I] [-o FILE]\n"
 "               [--jitter A] [-r RADIUS] [--torus] [--max-attempts K] [-k K]\n"
-"               [-j THREADS] [-q] [--list] [-h|--help] [--version]\n"
+"               [-j|--jobs N] [-q|--quiet] [--list] [-h|--help] [--version]\n"
 "Writes N points of D dimensions, SETS times, as text on stdout or to FILE\n"
 "(.txt/.dat text, .f64 raw doubles, .bin UTK binary, .exr OpenEXR).\n"
 "Defaults: -s sobol -n 1024 -d 2 -m 1 --seed 1 --scramble none.  See sampgen(1).\n";
@@ -65,8 +65,8 @@ static void *fill_job_run(void *arg)
 static int fill_parallel(const smp_sampler *s, uint64_t start, size_t count, unsigned dims,
                          unsigned nthreads, size_t per, struct fill_job *jobs, double *buf)
 {
-    pthread_t tid[64];
-    int started[64] = {0};
+    pthread_t tid[CLI_MAX_JOBS];
+    int started[CLI_MAX_JOBS] = {0};
     unsigned used = 0;
     pthread_attr_t attr;   /* a small stack: a fill needs little, and many threads stay cheap */
     int have_attr = pthread_attr_init(&attr) == 0 && pthread_attr_setstacksize(&attr, 1 << 18) == 0;
@@ -130,8 +130,7 @@ int main(int argc, char **argv)
     opterr = 0;
     int c;
     unsigned nthreads = cli_default_jobs();
-    nthreads = nthreads > 64 ? 64 : nthreads;
-    int quiet = 0;
+    int quiet = 0, kflag = 0;
     while ((c = getopt_long(argc, argv, ":s:n:d:m:o:r:k:j:qh", longopts, NULL)) != -1) {
         switch (c) {
         case 's': name = optarg; break;
@@ -140,12 +139,8 @@ int main(int argc, char **argv)
         case 'm': sets = cli_opt_u64("-m", optarg); break;
         case 'o': out = optarg; break;
         case 'r': p.radius = cli_opt_double("-r", optarg); break;
-        case 'k': p.candidates = cli_opt_unsigned("-k", optarg); break;
-        case 'j':
-            nthreads = cli_opt_unsigned("-j", optarg);
-            if (nthreads < 1 || nthreads > 64)
-                cli_usage_error("-j: THREADS must be in 1..64");
-            break;
+        case 'k': p.candidates = cli_opt_unsigned("-k", optarg); kflag = 1; break;
+        case 'j': nthreads = cli_opt_jobs("-j", optarg); break;
         case 'q': quiet = 1; break;
         case OPT_SEED: p.seed = cli_opt_u64("--seed", optarg); break;
         case OPT_START: start = cli_opt_u64("--start", optarg); break;
@@ -187,9 +182,15 @@ int main(int argc, char **argv)
         cli_usage_error("--jitter: A must lie in [0,1]");
     if (p.radius < 0 || p.radius >= 0.5)
         cli_usage_error("-r: RADIUS must lie in [0, 0.5)");
+    if (p.candidates == 0 && kflag)
+        cli_usage_error("-k: K must be at least 1");
     int fmt = ps_format_of(out);
     if (fmt < 0)
         cli_usage_error("-o: '%s': unknown extension (.txt, .dat, .f64, .bin, .exr)", out);
+    /* A name "pts.d3.f64" with -d 2 would be a file its readers refuse. */
+    unsigned named = fmt == PS_F64 && out ? ps_f64_dims_from_name(out) : 0;
+    if (named && named != p.dims)
+        cli_usage_error("-o: '%s' names %u dimensions, -d says %u", out, named, p.dims);
 
     /* Needs-N samplers (Hammersley) see the whole range; sequences ignore n. */
     struct smp_params sp = p;
@@ -205,7 +206,7 @@ int main(int argc, char **argv)
      * inside the loop then leaves it reachable, not leaked. */
     static struct ps_writer *w;
     static double *buf;
-    static struct fill_job jobs[64];
+    static struct fill_job jobs[CLI_MAX_JOBS];
     static smp_sampler *s;
     w = ps_writer_open(fp, (enum ps_format)fmt, p.dims, p.n, (unsigned)sets, err, sizeof err);
     if (!w)
@@ -257,7 +258,9 @@ int main(int argc, char **argv)
      * so that every reader knows the dimension and the set size. */
     if (fmt == PS_F64 && out && strcmp(out, "-") != 0 &&
         ps_f64_write_sidecar(out, p.dims, p.n, (unsigned)sets, err, sizeof err)) {
-        remove(out);
+        char target[4096];   /* the data, not a link to it */
+        if (cli_output_target(out, target, sizeof target) == 1)
+            remove(target);
         cli_data_error("%s", err);
     }
     return 0;

@@ -18,12 +18,14 @@ static const char *progname = "sampling";
 /* Output files not yet committed: removed on every error exit. */
 #define MAX_OUTPUTS 8
 /* tmp is NULL for a device or pipe written in place. */
-static struct pending { FILE *fp; char *tmp; char *final; } pending[MAX_OUTPUTS];
+/* final: the file renamed into place (a link's target); shown: the name
+ * the user gave, for messages. */
+static struct pending { FILE *fp; char *tmp; char *final; char *shown; } pending[MAX_OUTPUTS];
 
 void cli_cleanup(void)
 {
     for (int k = 0; k < MAX_OUTPUTS; k++) {
-        if (!pending[k].final)
+        if (!pending[k].shown)
             continue;
         if (pending[k].fp)
             fclose(pending[k].fp);
@@ -33,6 +35,7 @@ void cli_cleanup(void)
         pending[k].tmp = NULL;   /* before the free: the signal handler reads it */
         free(tmp);
         free(pending[k].final);
+        free(pending[k].shown);
         pending[k] = (struct pending){0};
     }
 }
@@ -261,6 +264,67 @@ double cli_opt_double(const char *opt, const char *arg)
     return v;
 }
 
+/* Names that stand for an open descriptor or a process's view of one
+ * (/dev/stdout is a link to /proc/self/fd/1, itself a "magic" link to
+ * whatever fd 1 is): written in place, never renamed over -- a rename there
+ * would replace the system's /dev/stdout with a regular file, or a file the
+ * shell opened for `> f` with a new one the shell's descriptor never sees. */
+static int descriptor_name(const char *p)
+{
+    return !strcmp(p, "/dev/stdin") || !strcmp(p, "/dev/stdout") || !strcmp(p, "/dev/stderr") ||
+           !strncmp(p, "/dev/fd/", 8) || !strncmp(p, "/proc/", 6);
+}
+
+int cli_output_target(const char *path, char *target, size_t len)
+{
+    char cur[4096], link[4096];
+    if (strlen(path) >= sizeof cur) {
+        errno = ENAMETOOLONG;
+        return -1;
+    }
+    strcpy(cur, path);
+    /* Each symbolic link followed by hand (the kernel's limit is 40 hops),
+     * a relative target taken from the link's own directory, so that the
+     * temporary file and the rename happen beside the file finally written
+     * and the links stay links. */
+    for (int hops = 0;; hops++) {
+        if (descriptor_name(cur))
+            return 0;
+        struct stat st;
+        if (lstat(cur, &st) != 0)
+            break;   /* nothing there yet (a dangling link's target): created */
+        if (!S_ISLNK(st.st_mode)) {
+            if (!S_ISREG(st.st_mode))
+                return 0;   /* a device, FIFO or socket (/dev/null, /dev/full) */
+            break;
+        }
+        if (hops == 40) {
+            errno = ELOOP;
+            return -1;
+        }
+        ssize_t n = readlink(cur, link, sizeof link - 1);
+        if (n < 0)
+            return -1;
+        link[n] = '\0';
+        size_t dir = 0;
+        if (link[0] != '/') {
+            const char *slash = strrchr(cur, '/');
+            dir = slash ? (size_t)(slash - cur) + 1 : 0;
+        }
+        if (dir + (size_t)n >= sizeof cur) {
+            errno = ENAMETOOLONG;
+            return -1;
+        }
+        memcpy(cur + dir, link, (size_t)n + 1);
+    }
+    if (strlen(cur) >= len) {
+        errno = ENAMETOOLONG;
+        return -1;
+    }
+    strcpy(target, cur);
+    return 1;
+}
+
 FILE *cli_output_open(const char *path)
 {
     if (!path || strcmp(path, "-") == 0)
@@ -269,35 +333,45 @@ FILE *cli_output_open(const char *path)
         cli_usage_error("an empty output file name");
     int slot = -1;
     for (int k = 0; k < MAX_OUTPUTS && slot < 0; k++)
-        if (!pending[k].final)
+        if (!pending[k].shown)
             slot = k;
     if (slot < 0)
         cli_usage_error("too many output files");
-    struct stat st;
-    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
-        /* A device or a pipe (/dev/null, /dev/full, a FIFO) is written in
-         * place: renaming a file over it would replace the device. */
+    char *shown = strdup(path), *target = malloc(4096);
+    if (!shown || !target)
+        cli_data_error("out of memory");
+    int kind = cli_output_target(path, target, 4096);
+    if (kind < 0) {
+        free(target);
+        free(shown);
+        cli_data_error("'%s': cannot resolve: %s", path, strerror(errno));
+    }
+    if (kind == 0) {
+        /* A device, a pipe or a descriptor's name is written in place:
+         * renaming a file over it would replace it. */
+        free(target);
         FILE *fp = fopen(path, "wb");
-        if (!fp)
-            cli_data_error("%s: cannot open: %s", path, strerror(errno));
-        char *final = strdup(path);
-        if (!final)
-            cli_data_error("out of memory");
-        pending[slot] = (struct pending){fp, NULL, final};
+        if (!fp) {
+            int e = errno;
+            free(shown);
+            cli_data_error("'%s': cannot open: %s", path, strerror(e));
+        }
+        pending[slot] = (struct pending){fp, NULL, NULL, shown};
         return fp;
     }
-    size_t len = strlen(path);
-    char *tmp = malloc(len + 16), *final = strdup(path);
-    if (!tmp || !final)
+    size_t len = strlen(target);
+    char *tmp = malloc(len + 16);
+    if (!tmp)
         cli_data_error("out of memory");
     /* The temporary sits beside the target so that rename() is atomic. */
-    snprintf(tmp, len + 16, "%s.tmp.XXXXXX", path);
+    snprintf(tmp, len + 16, "%s.tmp.XXXXXX", target);
     int fd = mkstemp(tmp);
     if (fd < 0) {
         int e = errno;
         free(tmp);
-        free(final);
-        cli_data_error("%s: cannot create: %s", path, strerror(e));
+        free(target);
+        free(shown);
+        cli_data_error("'%s': cannot create: %s", path, strerror(e));
     }
     /* mkstemp makes the file 0600; give it the mode a plain fopen would. */
     mode_t mask = umask(0);
@@ -305,11 +379,12 @@ FILE *cli_output_open(const char *path)
     fchmod(fd, 0666 & ~mask);
     FILE *fp = fdopen(fd, "wb");
     if (!fp) {
+        int e = errno;
         close(fd);
         unlink(tmp);
-        cli_data_error("%s: %s", path, strerror(errno));
+        cli_data_error("'%s': %s", path, strerror(e));
     }
-    pending[slot] = (struct pending){fp, tmp, final};
+    pending[slot] = (struct pending){fp, tmp, target, shown};
     return fp;
 }
 
@@ -331,13 +406,14 @@ void cli_output_commit(FILE *fp)
             e = errno;
         }
         if (bad)
-            cli_data_error("%s: write error: %s", pending[k].final, strerror(e));
+            cli_data_error("'%s': write error: %s", pending[k].shown, strerror(e));
         if (pending[k].tmp && rename(pending[k].tmp, pending[k].final) != 0)
-            cli_data_error("%s: cannot rename into place: %s", pending[k].final, strerror(errno));
+            cli_data_error("'%s': cannot rename into place: %s", pending[k].shown, strerror(errno));
         char *tmp = pending[k].tmp;
         pending[k].tmp = NULL;   /* renamed: the signal handler must not see it */
         free(tmp);
         free(pending[k].final);
+        free(pending[k].shown);
         pending[k] = (struct pending){0};
         return;
     }

@@ -41,7 +41,14 @@ uint64_t cli_opt_u64(const char *opt, const char *arg);
 unsigned cli_opt_unsigned(const char *opt, const char *arg);
 double cli_opt_double(const char *opt, const char *arg);
 
-/* An output file written to a temporary beside it and renamed into place by
+/* Where an output named path is written: 1 with target set to the regular
+ * file finally written (every symbolic link followed; it need not exist
+ * yet), written through a temporary beside it and renamed; 0 for a device,
+ * FIFO, /dev/std*, /dev/fd/N or /proc/... name, written in place; -1 with
+ * errno when the links cannot be followed. */
+int cli_output_target(const char *path, char *target, size_t len);
+
+/* An output file written to a temporary beside it (beside a link's target) and renamed into place by
  * cli_output_commit().  "-" or NULL is stdout.  On any error exit (cli_*_error)
  * every uncommitted temporary is removed, so no partial file is ever left. */
 FILE *cli_output_open(const char *path);

@@ -5,7 +5,7 @@
  * .f64: raw little-endian doubles, point-major, no header.  The dimension
  *   comes from the name ("pts.d3.f64": 3), else from a sidecar file
  *   "pts.f64.dims" holding "D" or "D N" (N points per set: the file is then
- *   cut into sets of N points), else opts->dims, else 2.  A size that is not
+ *   cut into sets of N points), else opts->dims, else an error.  A size that is not
  *   a whole number of points (or sets) is an error.
  * .bin: UTK's binary sets: uint32 magic 0x214B5455 ("UTK!"), one byte type
  *   (0 int32, 1 int64, 2 uint32, 3 uint64, 4 float32, 5 float64), three zero
@@ -110,8 +110,7 @@ static uint64_t load_le(const unsigned char *p, int bytes)
 
 /* ---- .f64 ---- */
 
-/* D from a name ending ".dD.f64", or 0. */
-static unsigned dims_from_name(const char *path)
+unsigned ps_f64_dims_from_name(const char *path)
 {
     size_t len = strlen(path);
     if (len < 4)
@@ -125,22 +124,39 @@ static unsigned dims_from_name(const char *path)
     return d > 0 && d <= 1u << 20 ? (unsigned)d : 0;
 }
 
-/* "D" or "D N" from path.dims; 0 when there is none, -1 when it is bad. */
+/* "D" or "D N" from path.dims (or, when path is a symbolic link, from the
+ * target's: sampgen writes it beside the file finally written); 0 when
+ * there is none, -1 when it is bad or exists and cannot be read -- a
+ * sidecar ignored would read 4-D points as twice as many 2-D ones. */
 static int read_sidecar(const char *path, unsigned *d, size_t *per, char *err, size_t errlen)
 {
-    char side[4096], text[64] = "";
+    char side[4200], text[64] = "", real[4096];
     snprintf(side, sizeof side, "%s.dims", path);
     FILE *fp = fopen(side, "r");
-    if (!fp)
+    if (!fp && errno == ENOENT && cli_output_target(path, real, sizeof real) == 1 &&
+        strcmp(real, path)) {
+        snprintf(side, sizeof side, "%s.dims", real);
+        fp = fopen(side, "r");
+    }
+    if (!fp && errno == ENOENT)
         return 0;
+    if (!fp) {
+        ps_seterr(err, errlen, "'%s': cannot read: %s", side, strerror(errno));
+        return -1;
+    }
     size_t got = fread(text, 1, sizeof text - 1, fp);
+    int bad = ferror(fp);
     fclose(fp);
+    if (bad) {
+        ps_seterr(err, errlen, "'%s': read error", side);
+        return -1;
+    }
     text[got] = '\0';
     unsigned long long dd = 0, nn = 0;
     char extra = 0;
     int k = sscanf(text, "%llu %llu %c", &dd, &nn, &extra);
     if (k < 1 || k > 2 || dd == 0 || dd > 1u << 20 || (k == 2 && nn == 0)) {
-        ps_seterr(err, errlen, "%s: expected \"DIMENSIONS [POINTS_PER_SET]\"", side);
+        ps_seterr(err, errlen, "'%s': expected \"DIMENSIONS [POINTS_PER_SET]\"", side);
         return -1;
     }
     *d = (unsigned)dd;
@@ -151,18 +167,24 @@ static int read_sidecar(const char *path, unsigned *d, size_t *per, char *err, s
 static int f64_layout(const char *path, const struct ps_read_opts *opts, unsigned *d,
                       size_t *per, char *err, size_t errlen)
 {
-    unsigned named = dims_from_name(path);
+    unsigned named = ps_f64_dims_from_name(path);
     *per = 0;
     *d = 0;
     int side = read_sidecar(path, d, per, err, errlen);
     if (side < 0)
         return -1;
     if (named && side && named != *d) {
-        ps_seterr(err, errlen, "%s: the name says %u dimensions, %s.dims says %u", path, named, path, *d);
+        ps_seterr(err, errlen, "'%s': the name says %u dimensions, its .dims file says %u", path, named, *d);
         return -1;
     }
     if (!*d)
-        *d = named ? named : opts && opts->dims ? opts->dims : 2;
+        *d = named ? named : opts && opts->dims ? opts->dims : 0;
+    if (!*d) {
+        /* no guess: 2 would read 1024 4-D points as 2048 2-D ones */
+        ps_seterr(err, errlen, "'%s': no dimension known: name it NAME.dD.f64 or give "
+                  "NAME.f64.dims holding D", path);
+        return -1;
+    }
     return 0;
 }
 

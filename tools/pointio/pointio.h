@@ -12,8 +12,9 @@
  *  .f64  raw little-endian doubles, point-major, no header; one set unless
  *        a sidecar says otherwise.  Dimension: "NAME.dD.f64" names it, else
  *        the sidecar "NAME.f64.dims" holding "D" or "D N" (N points per set),
- *        else opts->dims, else 2.  The writer writes neither: name the file
- *        or write the sidecar.
+ *        else opts->dims, else an error (a sidecar that exists and cannot be
+ *        read is one too).  The writer writes neither: name the file or
+ *        write the sidecar (ps_f64_write_sidecar).
  *  .bin  UTK: uint32 magic 0x214B5455 "UTK!", uint8 type (0 int32, 1 int64,
  *        2 uint32, 3 uint64, 4 float32, 5 float64), 3 zero bytes, uint32
  *        sets, points per set, dimensions; values set after set, point-major,
@@ -50,7 +51,7 @@ struct ps_list {
 
 /* What a reader may be told and must check. */
 struct ps_read_opts {
-    unsigned dims;    /* .f64 only: coordinates per point when no sidecar says (0: 2) */
+    unsigned dims;    /* .f64 only: coordinates per point when neither name nor sidecar says (0: an error) */
     double lo, hi;    /* every coordinate must lie in [lo, hi] ... */
     int hi_open;      /* ... or in [lo, hi) when set */
     int check_range;  /* apply lo/hi at all */
@@ -77,6 +78,9 @@ int ps_writer_end_set(struct ps_writer *w);
 /* Finishes the file (flushes what a format buffers) and frees w; the caller
  * then commits fp.  0 on success, -1 with err on failure. */
 int ps_writer_close(struct ps_writer *w, char *err, size_t errlen);
+
+/* D from a name ending ".dD.f64", or 0. */
+unsigned ps_f64_dims_from_name(const char *path);
 
 /* Writes the .f64 sidecar PATH.dims ("D" for one set, "D N" for sets of N
  * points) that lets ps_read know a .f64 file's layout; written to a

@@ -10,11 +10,13 @@
 #include "pointio/pointio_impl.h"
 #include "common/format_double.h"
 #include "exr/exrio.h"
+#include "common/cli.h"
 
 #include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 enum { TEXT_BUF = 1 << 20, EXR_MAX_BYTES_LOG2 = 34 };
@@ -233,13 +235,36 @@ int ps_writer_close(struct ps_writer *w, char *err, size_t errlen)
 int ps_f64_write_sidecar(const char *path, unsigned dims, uint64_t points_per_set,
                          unsigned sets, char *err, size_t errlen)
 {
-    char side[4096], tmpname[4200];
-    snprintf(side, sizeof side, "%s.dims", path);
+    /* Beside the file finally written (a link's target: ps_read looks
+     * there too), and none for a device or a descriptor (/dev/null,
+     * /dev/stdout): "/dev/null.dims" is no place for it. */
+    char target[4096], side[4200], tmpname[4300];
+    int kind = cli_output_target(path, target, sizeof target);
+    if (kind < 0) {
+        ps_seterr(err, errlen, "'%s': %s", path, strerror(errno));
+        return -1;
+    }
+    if (kind == 0)
+        return 0;
+    snprintf(side, sizeof side, "%s.dims", target);
     snprintf(tmpname, sizeof tmpname, "%s.XXXXXX", side);
+    /* The data file's mode (it follows the umask); mkstemp's 0600 would
+     * leave a sidecar other users cannot read beside a file they can. */
+    struct stat st;
+    mode_t mode = 0;
+    if (stat(target, &st) == 0)
+        mode = st.st_mode & 0777;
+    else {
+        mode_t mask = umask(0);
+        umask(mask);
+        mode = 0666 & ~mask;
+    }
     int fd = mkstemp(tmpname);
+    if (fd >= 0)
+        fchmod(fd, mode);
     FILE *fp = fd < 0 ? NULL : fdopen(fd, "w");
     if (!fp) {
-        ps_seterr(err, errlen, "%s: %s", side, strerror(errno));
+        ps_seterr(err, errlen, "'%s': %s", side, strerror(errno));
         if (fd >= 0)
             close(fd), remove(tmpname);
         return -1;
@@ -250,7 +275,7 @@ int ps_f64_write_sidecar(const char *path, unsigned dims, uint64_t points_per_se
         fprintf(fp, "%u\n", dims);
     int bad = ferror(fp) | fclose(fp);
     if (bad || rename(tmpname, side)) {
-        ps_seterr(err, errlen, "%s: %s", side, bad ? "write error" : strerror(errno));
+        ps_seterr(err, errlen, "'%s': %s", side, bad ? "write error" : strerror(errno));
         remove(tmpname);
         return -1;
     }
