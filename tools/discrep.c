@@ -19,7 +19,8 @@
 
 static const char usage_text[] =
 "usage: discrep [-m MEASURE[,MEASURE...]|all] [--squared] [--torus]\n"
-"               [--time-limit SEC] [-j N] [-q] [-h|--help] [--version] [FILE...]\n"
+"               [--time-limit SEC] [-j|--jobs N] [-q|--quiet] [-h|--help] [--version]\n"
+"               [FILE...]\n"
 "Prints 'MEASURE VALUE' for every point set of the FILEs (standard input when\n"
 "none) and every MEASURE, in input order.  Measures: star extreme l2star cd wd\n"
 "md sd gl2 ul2 diaphony mindist nmindist meandist (default: star,l2star).\n"
@@ -238,6 +239,22 @@ static void geometric_measure(const struct measure *m, const struct ps_set *s,
     else cli_data_error("nmindist: defined for 2-D sets only (this one has %u)", s->d);
 }
 
+/* Every chosen measure against the set, before any is computed: a
+ * measure that cannot apply is refused at once, not after the star
+ * discrepancy has spent its time limit. */
+static void check_measures(const struct ps_set *s, const struct options *o)
+{
+    for (int c = 0; o->chosen[c] >= 0; c++) {
+        const struct measure *m = &measures[o->chosen[c]];
+        if (m->kind == M_EXTREME && s->d > 2)
+            cli_data_error("extreme: exact for d = 1 and 2 only (this set has %u)", s->d);
+        if (m->kind == M_NMINDIST && s->d != 2)
+            cli_data_error("nmindist: defined for 2-D sets only (this one has %u)", s->d);
+        if ((m->kind == M_MINDIST || m->kind == M_NMINDIST || m->kind == M_MEANDIST) && s->n < 2)
+            cli_data_error("%s: needs at least 2 points", m->name);
+    }
+}
+
 static void measure_set(const struct ps_set *s, const struct options *o)
 {
     int progress = !o->quiet && isatty(2);
@@ -298,12 +315,6 @@ static void parse_measures(const char *arg, struct options *o)
     o->chosen[k] = -1;
 }
 
-static unsigned default_jobs(void)
-{
-    long c = sysconf(_SC_NPROCESSORS_ONLN);
-    return c > 0 ? (unsigned)c : 1;
-}
-
 enum { OPT_SQUARED = 256, OPT_TORUS, OPT_TIME, OPT_VERSION };
 
 static void parse_options(int argc, char **argv, struct options *o)
@@ -311,20 +322,15 @@ static void parse_options(int argc, char **argv, struct options *o)
     static const struct option longopts[] = {
         {"measure", required_argument, 0, 'm'}, {"squared", no_argument, 0, OPT_SQUARED},
         {"torus", no_argument, 0, OPT_TORUS}, {"time-limit", required_argument, 0, OPT_TIME},
-        {"jobs", required_argument, 0, 'j'}, {"quiet", no_argument, 0, 'q'},
-        {"help", no_argument, 0, 'h'}, {"version", no_argument, 0, OPT_VERSION}, {0, 0, 0, 0}};
+        CLI_COMMON_LONGOPTS, {"version", no_argument, 0, OPT_VERSION}, {0, 0, 0, 0}};
     parse_measures("star,l2star", o);
-    o->jobs = default_jobs();
+    o->jobs = cli_default_jobs();
     opterr = 0;
     int c;
     while ((c = getopt_long(argc, argv, ":m:j:qh", longopts, NULL)) != -1) {
         switch (c) {
         case 'm': parse_measures(optarg, o); break;
-        case 'j':
-            o->jobs = cli_opt_unsigned("-j", optarg);
-            if (o->jobs == 0 || o->jobs > 1024)
-                cli_usage_error("-j: N must be in 1..1024");
-            break;
+        case 'j': o->jobs = cli_opt_jobs("-j", optarg); break;
         case 'q': o->quiet = 1; break;
         case OPT_SQUARED: o->squared = 1; break;
         case OPT_TORUS: o->torus = 1; break;
@@ -335,8 +341,7 @@ static void parse_options(int argc, char **argv, struct options *o)
             break;
         case 'h': fputs(usage_text, stdout); exit(0);
         case OPT_VERSION: printf("discrep (libsampling) %s\n", SMP_VERSION); exit(0);
-        case ':': cli_usage_error("option '%s' needs a value (see discrep --help)", argv[optind - 1]);
-        default: cli_usage_error("unknown option '%s' (see discrep --help)", argv[optind - 1]);
+        default: cli_bad_option(c, argv, optind);
         }
     }
 }
@@ -353,19 +358,21 @@ int main(int argc, char **argv)
     struct ps_read_opts ro = {.lo = 0.0, .hi = 1.0, .hi_open = 0, .check_range = 1};
     for (int f = 0; f < nfiles; f++) {
         if (ps_format_of(files[f]) < 0)
-            cli_usage_error("%s: unknown extension (.txt, .dat, .pts, .f64, .bin, .exr)", files[f]);
+            cli_usage_error("'%s': unknown extension (.txt, .dat, .pts, .f64, .bin, .exr)", files[f]);
+        cli_stdin_notice(files[f], "points");
         struct ps_list list = {0};
         char err[512];
         if (ps_read(files[f], &ro, &list, err, sizeof err) != 0)
             cli_data_error("%s", err);
         if (list.count == 0)
-            cli_data_error("%s: no points (an empty point set)",
-                           strcmp(files[f], "-") ? files[f] : "<stdin>");
+            cli_data_error("%s: no points (an empty point set)", cli_input_name(files[f]));
         for (size_t k = 0; k < list.count; k++) {
             if (list.sets[k].n == 0 || list.sets[k].d == 0)
-                cli_data_error("%s: set %zu is empty", files[f], k + 1);
-            measure_set(&list.sets[k], &o);
+                cli_data_error("%s: set %zu is empty", cli_input_name(files[f]), k + 1);
+            check_measures(&list.sets[k], &o);
         }
+        for (size_t k = 0; k < list.count; k++)
+            measure_set(&list.sets[k], &o);
         ps_list_free(&list);
     }
     return 0;

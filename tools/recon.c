@@ -1,5 +1,6 @@
 /* recon: reconstruct an image of a scene from samples, with its error. */
 #include <getopt.h>
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -24,8 +25,8 @@
 static const char usage_text[] =
 "usage: recon [--scene NAME[:k=v,...]] [-r WxH] [-f FILTER[:k=v,...]]\n"
 "             [--sampler S --spp K [--seed S] [--adaptive TOL]] [--values]\n"
-"             [--fis] [--table TOL | --exact] [-o OUT.exr|OUT.png] [--ref FILE | --ref-spp K]\n"
-"             [--stats] [-j N] [-q] [-h|--help] [--version] [FILE]\n"
+"             [--fis] [--table TOL | --exact] [-o OUT.exr|OUT.png|-] [--ref FILE | --ref-spp K]\n"
+"             [--stats] [-j|--jobs N] [-q|--quiet] [-h|--help] [--version] [FILE]\n"
 "Reconstructs a WxH image from sample points (FILE, '-' or stdin: the first\n"
 "two coordinates in [0,1) on the image plane) or from samples made with\n"
 "--sampler, of a scene, or of the values the points carry (--values:\n"
@@ -41,6 +42,7 @@ struct options {
     unsigned spp, ref_spp, jobs;
     uint64_t seed;
     double adaptive, table;
+    int table_set, ref_spp_set;   /* given: 0 is then out of range, not "the default" */
     int exact;            /* --exact: the kernels evaluated directly, no table */
 };
 
@@ -71,9 +73,8 @@ static void parse_options(int argc, char **argv, struct options *o)
         {"ref", required_argument, 0, OPT_REF}, {"ref-spp", required_argument, 0, OPT_REFSPP},
         {"stats", no_argument, 0, OPT_STATS}, {"fis", no_argument, 0, OPT_FIS},
         {"table", required_argument, 0, OPT_TABLE}, {"exact", no_argument, 0, OPT_EXACT},
-        {"filter", required_argument, 0, 'f'},
-        {"jobs", required_argument, 0, 'j'}, {"quiet", no_argument, 0, 'q'},
-        {"help", no_argument, 0, 'h'}, {"version", no_argument, 0, OPT_VERSION}, {0, 0, 0, 0}};
+        {"filter", required_argument, 0, 'f'}, {"output", required_argument, 0, 'o'},
+        CLI_COMMON_LONGOPTS, {"version", no_argument, 0, OPT_VERSION}, {0, 0, 0, 0}};
     opterr = 0;
     int c;
     while ((c = getopt_long(argc, argv, ":r:f:o:j:qh", longopts, NULL)) != -1) {
@@ -92,19 +93,18 @@ static void parse_options(int argc, char **argv, struct options *o)
         case OPT_ADAPTIVE: o->adaptive = cli_opt_double("--adaptive", optarg); break;
         case OPT_VALUES: o->values = 1; break;
         case OPT_REF: o->ref = optarg; break;
-        case OPT_REFSPP: o->ref_spp = cli_opt_unsigned("--ref-spp", optarg); break;
+        case OPT_REFSPP: o->ref_spp = cli_opt_unsigned("--ref-spp", optarg); o->ref_spp_set = 1; break;
         case OPT_STATS: o->stats = 1; break;
         case OPT_FIS: o->fis = 1; break;
-        case OPT_TABLE: o->table = cli_opt_double("--table", optarg); break;
+        case OPT_TABLE: o->table = cli_opt_double("--table", optarg); o->table_set = 1; break;
         case OPT_EXACT: o->exact = 1; break;
-        case ':': cli_usage_error("option %s needs a value", argv[optind - 1]);
-        default: cli_usage_error("unknown option %s", argv[optind - 1]);
+        default: cli_bad_option(c, argv, optind);
         }
     }
     if (optind < argc)
         o->input = argv[optind++];
     if (optind < argc)
-        cli_usage_error("unexpected argument '%s'", argv[optind]);
+        cli_usage_error("unexpected argument '%s' (see recon --help)", argv[optind]);
 }
 
 static void check_options(const struct options *o)
@@ -121,18 +121,25 @@ static void check_options(const struct options *o)
         cli_usage_error("--fis needs --sampler (samples made per pixel)");
     if (o->ref && o->ref_spp)
         cli_usage_error("--ref and --ref-spp exclude each other");
-    if (o->ref_spp > 1u << 16)
-        cli_usage_error("--ref-spp %u: at most 65536", o->ref_spp);
-    if (o->table < 0.0 || !isfinite(o->table))
-        cli_usage_error("--table %g: expected a positive tolerance", o->table);
+    if (o->ref_spp_set && (o->ref_spp < 1 || o->ref_spp > 1u << 16))
+        cli_usage_error("--ref-spp %u: K must be in 1..65536", o->ref_spp);
+    if (o->table_set && !(o->table > 0.0))
+        cli_usage_error("--table %g: TOL must be a positive tolerance", o->table);
     if (o->exact && o->table > 0.0)
         cli_usage_error("--table and --exact exclude each other");
-    if (o->out) {
+    if (o->out && strcmp(o->out, "-")) {
         char ext[16];
         cli_extension(o->out, ext, sizeof ext);
         if (strcmp(ext, "exr") && strcmp(ext, "png"))
-            cli_usage_error("-o %s: the output is .exr or .png", o->out);
+            cli_usage_error("-o '%s': the output is .exr or .png (or - for EXR on standard output)", o->out);
     }
+    /* -o -: the image as EXR on standard output (the binary interchange
+     * spectrum --image - reads), never onto a terminal */
+    cli_binary_stdout("-o", o->out, "a binary EXR image");
+    if (o->out && !strcmp(o->out, "-") && o->stats)
+        cli_usage_error("-o - and --stats would share standard output");
+    if (o->out && !strcmp(o->out, "-") && (o->ref || o->ref_spp))
+        cli_usage_error("-o - and --ref/--ref-spp would share standard output (where rmse and psnr are printed)");
     if (!o->out && !o->ref && !o->ref_spp && !o->stats)
         cli_usage_error("nothing to do: give -o, --ref, --ref-spp or --stats");
 }
@@ -150,7 +157,11 @@ static void read_points(const struct options *o, struct ps_list *list)
 {
     char err[512];
     struct ps_read_opts ro = { .lo = 0.0, .hi = 1.0, .hi_open = 1, .check_range = 1,
-                               .range_coords = o->values ? 2 : 0 };
+                               .range_coords = o->values ? 2 : 0,
+                               /* the image is floats (EXR FLOAT channels): a
+                                * larger value would come out as inf, silently */
+                               .rest_max = o->values ? FLT_MAX : 0 };
+    cli_stdin_notice(o->input, "sample points");
     if (ps_read(o->input ? o->input : "-", &ro, list, err, sizeof err))
         cli_data_error("%s", err);
 }
@@ -159,7 +170,7 @@ static void read_points(const struct options *o, struct ps_list *list)
 static uint64_t check_points(const struct options *o, const struct ps_list *list,
                              const struct scene *sc, int c)
 {
-    const char *path = o->input ? o->input : "-";
+    const char *path = cli_input_name(o->input);
     uint64_t n = 0;
     unsigned need = o->values ? 2 + (unsigned)c : sc->kind->dims;
     for (size_t s = 0; s < list->count; s++) {
@@ -227,7 +238,7 @@ static int value_channels(const struct options *o, const struct ps_list *list)
     int c = list->count ? (int)list->sets[0].d - 2 : 1;
     if (c != 1 && c != 3 && c != 4)
         cli_data_error("%s: --values points carry 1, 3 or 4 values after x y, not %d",
-                       o->input ? o->input : "-", c);
+                       cli_input_name(o->input), c);
     return c;
 }
 
@@ -361,6 +372,15 @@ static void setup(struct run *r)
     char err[512];
     if (filter_from_spec(r->o.filter, &r->filter, err, sizeof err))
         cli_usage_error("%s", err);
+    /* The image is sum w v / sum w: a kernel whose integral is 0 (cosc,
+     * the derivative-like one) makes the denominator a difference of
+     * nearly equal sums, pixels of 10^4 for a scene in [0,1].  Any family
+     * and parameters: the 2-D integral against the kernel's own scale
+     * (its support's area). */
+    double area = 4 * smp_filter_radius(r->filter) * smp_filter_radius(r->filter);
+    if (!(fabs(smp_filter_integral2(r->filter)) > 1e-9 * area))
+        cli_usage_error("-f '%s': the filter integrates to 0, so it cannot normalise a "
+                        "reconstruction (spectrum --filter shows it)", r->o.filter);
     /* The default is the table of DEFAULT_TABLE_TOL (recon(1)), cosc's an
      * odd one; should a table fail, the kernel evaluated as with --exact. */
     if (r->o.table == 0.0 && !r->o.exact) {

@@ -122,11 +122,11 @@ int main(int argc, char **argv)
     static const struct option longopts[] = {
         {"sampler", required_argument, 0, 's'}, {"seed", required_argument, 0, OPT_SEED},
         {"scramble", required_argument, 0, OPT_SCRAMBLE}, {"start", required_argument, 0, OPT_START},
-        {"list", no_argument, 0, OPT_LIST}, {"help", no_argument, 0, 'h'},
+        {"list", no_argument, 0, OPT_LIST},
         {"version", no_argument, 0, OPT_VERSION}, {"jitter", required_argument, 0, OPT_JITTER},
         {"radius", required_argument, 0, 'r'}, {"torus", no_argument, 0, OPT_TORUS},
-        {"max-attempts", required_argument, 0, OPT_MAXATT}, {"jobs", required_argument, 0, 'j'},
-        {"quiet", no_argument, 0, 'q'}, {0, 0, 0, 0}};
+        {"max-attempts", required_argument, 0, OPT_MAXATT}, {"output", required_argument, 0, 'o'},
+        CLI_COMMON_LONGOPTS, {0, 0, 0, 0}};
     opterr = 0;
     int c;
     unsigned nthreads = cli_default_jobs();
@@ -157,8 +157,7 @@ int main(int argc, char **argv)
         case OPT_LIST: list_samplers(); return 0;
         case 'h': fputs(usage_text, stdout); return 0;
         case OPT_VERSION: printf("sampgen (libsampling) %s\n", SMP_VERSION); return 0;
-        case ':': cli_usage_error("option '%s' needs a value (see sampgen --help)", argv[optind - 1]);
-        default: cli_usage_error("unknown option '%s' (see sampgen --help)", argv[optind - 1]);
+        default: cli_bad_option(c, argv, optind);
         }
     }
     if (optind < argc)

@@ -19,13 +19,15 @@
 #include "pointio/pointio.h"
 
 static const char usage_text[] =
-"usage: spectrum [-r RES] [--fmax F] [--dims I[,J[,K]]] [--nodc] [-o OUT.exr|OUT.png]\n"
-"                [--radial FILE|-] [--anisotropy] [--normalize] [--tol T] [-j THREADS]\n"
-"                [--image IMG] [--filter NAME[:k=v,...]] [FILE...]\n"
+"usage: spectrum [-r RES] [--fmax F] [--dims I[,J[,K]]] [--nodc] [-o OUT.exr|OUT.png|-]\n"
+"                [--radial FILE|-] [--anisotropy] [--normalize] [--tol T] [--wrap]\n"
+"                [-j|--jobs N] [-q|--quiet] [-h|--help] [--version]\n"
+"                [--image IMG|-] [--filter NAME[:k=v,...]] [FILE...]\n"
 "The power spectrum (periodogram) of the point sets in FILE... (all sets of all\n"
 "files averaged; standard input when none), of the image IMG, or the frequency\n"
 "response of a reconstruction filter (as recon -f takes it): -o writes the\n"
-"2-D spectrum with DC in the centre (.exr raw power, .png tone mapped),\n"
+"2-D spectrum with DC in the centre (.exr raw power, .png tone mapped, - EXR\n"
+"on standard output), coordinates in [0,1) (--wrap: any, taken modulo 1),\n"
 "--radial the columns 'frequency power [anisotropy_dB]'.  Default -r: about\n"
 "10 N^(1/dims) frequencies across; default output: --radial -.  See spectrum(1).\n";
 
@@ -34,7 +36,8 @@ struct opts {
     unsigned res;           /* 0: from N */
     double fmax;            /* 0: res/2 at step 1 */
     unsigned dims[3], ndims;/* ndims 0: from the data */
-    int nodc, anisotropy, normalize, quiet;
+    int nodc, anisotropy, normalize, quiet, wrap;
+    int res_set, fmax_set, tol_set;   /* given: 0 is then out of range, not "the default" */
     double tol;             /* > 0: NUFFT */
     unsigned threads;
     const char *out, *radial, *image, *filter;
@@ -72,7 +75,7 @@ static int image_ext(const char *path)
 }
 
 enum { OPT_FMAX = 256, OPT_DIMS, OPT_NODC, OPT_RADIAL, OPT_ANISO, OPT_IMAGE, OPT_FILTER,
-       OPT_VERSION, OPT_NORMALIZE, OPT_TOL };
+       OPT_VERSION, OPT_NORMALIZE, OPT_TOL, OPT_WRAP };
 
 static void parse_args(int argc, char **argv, struct opts *o)
 {
@@ -83,46 +86,49 @@ static void parse_args(int argc, char **argv, struct opts *o)
         {"anisotropy", no_argument, 0, OPT_ANISO}, {"image", required_argument, 0, OPT_IMAGE},
         {"filter", required_argument, 0, OPT_FILTER}, {"normalize", no_argument, 0, OPT_NORMALIZE},
         {"tol", required_argument, 0, OPT_TOL}, {"threads", required_argument, 0, 'j'},
-        {"jobs", required_argument, 0, 'j'},
-        {"quiet", no_argument, 0, 'q'}, {"help", no_argument, 0, 'h'},
-        {"version", no_argument, 0, OPT_VERSION}, {0, 0, 0, 0}};
+        {"wrap", no_argument, 0, OPT_WRAP},
+        CLI_COMMON_LONGOPTS, {"version", no_argument, 0, OPT_VERSION}, {0, 0, 0, 0}};
     opterr = 0;
     int c;
     while ((c = getopt_long(argc, argv, ":r:o:j:qh", longopts, NULL)) != -1) {
         switch (c) {
-        case 'r': o->res = cli_opt_unsigned("-r", optarg); break;
+        case 'r': o->res = cli_opt_unsigned("-r", optarg); o->res_set = 1; break;
         case 'o': o->out = optarg; break;
-        case 'j': o->threads = cli_opt_unsigned("-j", optarg); break;
+        case 'j': o->threads = cli_opt_jobs("-j", optarg); break;
         case 'q': o->quiet = 1; break;
-        case OPT_FMAX: o->fmax = cli_opt_double("--fmax", optarg); break;
+        case OPT_FMAX: o->fmax = cli_opt_double("--fmax", optarg); o->fmax_set = 1; break;
+        case OPT_WRAP: o->wrap = 1; break;
         case OPT_DIMS: parse_dims(optarg, o); break;
         case OPT_NODC: o->nodc = 1; break;
         case OPT_RADIAL: o->radial = optarg; break;
         case OPT_ANISO: o->anisotropy = 1; break;
         case OPT_IMAGE: o->image = optarg; break;
         case OPT_NORMALIZE: o->normalize = 1; break;
-        case OPT_TOL: o->tol = cli_opt_double("--tol", optarg); break;
+        case OPT_TOL: o->tol = cli_opt_double("--tol", optarg); o->tol_set = 1; break;
         case OPT_FILTER: o->filter = optarg; break;
         case 'h': fputs(usage_text, stdout); exit(0);
         case OPT_VERSION: printf("spectrum (libsampling) %s\n", SMP_VERSION); exit(0);
-        case ':': cli_usage_error("option '%s' needs a value (see spectrum --help)", argv[optind - 1]);
-        default: cli_usage_error("unknown option '%s' (see spectrum --help)", argv[optind - 1]);
+        default: cli_bad_option(c, argv, optind);
         }
     }
 }
 
 static void check_args(const struct opts *o, int nfiles)
 {
-    if (o->res && (o->res < 2 || o->res > 16384))
+    if (o->res_set && (o->res < 2 || o->res > 16384))
         cli_usage_error("-r: RES must lie in 2..16384");
-    if (o->fmax && !(o->fmax > 0 && o->fmax <= 8192))
+    if (o->fmax_set && !(o->fmax > 0 && o->fmax <= 8192))
         cli_usage_error("--fmax: F must lie in (0, 8192]");
-    if (o->tol && !(o->tol >= 1e-13 && o->tol <= 1e-2))
+    if (o->tol_set && !(o->tol >= 1e-13 && o->tol <= 1e-2))
         cli_usage_error("--tol: T must lie in [1e-13, 1e-2]");
-    if (o->threads > 256)
-        cli_usage_error("-j: at most 256 threads");
-    if (o->out && !image_ext(o->out))
-        cli_usage_error("-o: '%s': the spectrum is written as .exr or .png", o->out);
+    if (o->out && strcmp(o->out, "-") && !image_ext(o->out))
+        cli_usage_error("-o: '%s': the spectrum is written as .exr or .png (or - for EXR on standard output)", o->out);
+    /* -o -: EXR on standard output, never onto a terminal */
+    cli_binary_stdout("-o", o->out, "a binary EXR image");
+    if (o->out && o->radial && !strcmp(o->out, "-") && !strcmp(o->radial, "-"))
+        cli_usage_error("-o - and --radial - would share standard output");
+    if (o->wrap && (o->image || o->filter))
+        cli_usage_error("--wrap applies to point sets, not to --image or --filter");
     if (o->image && nfiles)
         cli_usage_error("--image takes no point-set files");
     if (o->filter && (o->image || nfiles))
@@ -151,21 +157,45 @@ static void check_dims(const struct ps_list *list, size_t from, const char *name
                            list->sets[s].d, list->sets[0].d);
 }
 
-static void read_sets(int nfiles, char **files, struct ps_list *list)
+/* --wrap: every coordinate onto the torus [0,1), x - floor(x); a tiny
+ * negative x (-1e-20) rounds to 1, which is 0 there. */
+static void wrap_sets(struct ps_list *list, size_t from)
+{
+    for (size_t s = from; s < list->count; s++)
+        for (size_t i = 0; i < list->sets[s].n * list->sets[s].d; i++) {
+            double *v = &list->sets[s].x[i];
+            *v -= floor(*v);
+            if (*v >= 1.0)
+                *v = 0.0;
+        }
+}
+
+static void read_sets(const struct opts *o, int nfiles, char **files, struct ps_list *list)
 {
     char err[512];
-    struct ps_read_opts ro = {0};
+    /* [0,1), as recon takes them: the spectrum is that of the set on the
+     * torus, where a point at 1 is one at 0; --wrap takes any coordinate
+     * modulo 1 instead of refusing it (discrep(1) and recon(1) refuse) */
+    struct ps_read_opts ro = {.lo = 0.0, .hi = 1.0, .hi_open = 1, .check_range = !o->wrap};
+    if (nfiles == 0)
+        cli_stdin_notice("-", "points");
     if (nfiles == 0 && ps_read("-", &ro, list, err, sizeof err))
         cli_data_error("%s", err);
+    if (o->wrap)
+        wrap_sets(list, 0);
     if (nfiles == 0)
         check_dims(list, 0, "<stdin>");
     for (int k = 0; k < nfiles; k++) {
         if (ps_format_of(files[k]) < 0)
             cli_usage_error("%s: unknown point-set extension (.txt, .dat, .f64, .bin, .exr)", files[k]);
         size_t had = list->count;
+        if (strcmp(files[k], "-") == 0)
+            cli_stdin_notice("-", "points");
         if (ps_read(files[k], &ro, list, err, sizeof err))
             cli_data_error("%s", err);
-        check_dims(list, had, files[k]);
+        if (o->wrap)
+            wrap_sets(list, had);
+        check_dims(list, had, cli_input_name(files[k]));
     }
     if (list->count == 0)
         cli_data_error("%s: no points", nfiles ? files[nfiles - 1] : "<stdin>");
@@ -277,7 +307,7 @@ static int run_threads(const struct ps_list *list, const struct opts *o, struct 
 static void point_spectrum(struct opts *o, int nfiles, char **files, struct spectrum *sp)
 {
     struct ps_list list = {0};
-    read_sets(nfiles, files, &list);
+    read_sets(o, nfiles, files, &list);
     choose_window(o, &list, sp);
     size_t cells = 1;
     for (unsigned j = 0; j < sp->dim; j++)
@@ -332,6 +362,7 @@ static void image_spectrum(const struct opts *o, struct spectrum *sp)
 {
     struct image im = {0};
     char err[512];
+    cli_stdin_notice(o->image, "an image");
     if (image_read(o->image, &im, err, sizeof err))
         cli_data_error("%s", err);
     size_t total = (size_t)im.w * (size_t)im.h;
@@ -437,7 +468,7 @@ static FILE *write_picture(const struct opts *o, const struct spectrum *sp)
     if (image_alloc(&im, (int)sp->w, (int)sp->h, 1))
         cli_data_error("%s: out of memory", o->out);
     char ext[16];
-    int png = !strcmp(cli_extension(o->out, ext, sizeof ext), "png");
+    int png = strcmp(o->out, "-") && !strcmp(cli_extension(o->out, ext, sizeof ext), "png");
     /* images: power relative to its mean away from DC, so mid grey is the
      * average (point sets are already in those units: white noise is 1) */
     double scale = 1;

@@ -98,19 +98,54 @@ void cli_set_line_open(int open)
     line_open = open;
 }
 
+/* The length of the well-formed UTF-8 sequence at p (RFC 3629: no
+ * overlong forms, no surrogates, at most U+10FFFF), or 0. */
+static int utf8_length(const unsigned char *p)
+{
+    int n = p[0] >= 0xf0 && p[0] <= 0xf4 ? 4 : p[0] >= 0xe0 ? 3 : p[0] >= 0xc2 && p[0] < 0xe0 ? 2 : 0;
+    if (p[0] >= 0xf5)
+        n = 0;
+    for (int k = 1; k < n; k++)
+        if ((p[k] & 0xc0) != 0x80)
+            return 0;
+    if ((n == 3 && p[0] == 0xe0 && p[1] < 0xa0) || (n == 3 && p[0] == 0xed && p[1] >= 0xa0) ||
+        (n == 4 && p[0] == 0xf0 && p[1] < 0x90) || (n == 4 && p[0] == 0xf4 && p[1] >= 0x90))
+        return 0;
+    return n;
+}
+
+/* One line whatever a file name or a file's bytes hold (a PNG read as
+ * text echoes its signature): control bytes and bytes that are not
+ * UTF-8 written as \xNN, so nothing reaches the terminal raw. */
+static void escape_line(const char *in, char *out)
+{
+    const unsigned char *p = (const unsigned char *)in;
+    while (*p) {
+        int n = *p >= 0x80 ? utf8_length(p) : 1;
+        if (*p < 0x20 || *p == 0x7f || n == 0) {
+            sprintf(out, "\\x%02x", *p);
+            out += strlen(out);
+            p++;
+            continue;
+        }
+        memcpy(out, p, (size_t)n);
+        out += n;
+        p += n;
+    }
+    *out = '\0';
+}
+
 static void vsay(const char *fmt, va_list ap)
 {
     /* Compose first so the line reaches stderr in one write. */
-    char line[1024];
+    char line[1024], safe[4 * sizeof line];
     int len = snprintf(line, sizeof line, "%s: ", progname);
     vsnprintf(line + len, sizeof line - (size_t)len, fmt, ap);
-    for (char *p = line; *p; p++)   /* one line, whatever a file name holds */
-        if ((unsigned char)*p < 0x20 || *p == 0x7f)
-            *p = '?';
+    escape_line(line, safe);
     if (line_open)
         fputs("\r\033[K", stderr);
     line_open = 0;
-    fprintf(stderr, "%s\n", line);
+    fprintf(stderr, "%s\n", safe);
 }
 
 void cli_usage_error(const char *fmt, ...)
@@ -447,4 +482,29 @@ const char *cli_extension(const char *path, char *buf, size_t len)
         buf[k++] = (char)tolower((unsigned char)*dot);
     buf[k] = '\0';
     return buf;
+}
+
+void cli_bad_option(int c, char **argv, int optind_now)
+{
+    const char *opt = optind_now > 0 ? argv[optind_now - 1] : "?";
+    if (c == ':')
+        cli_usage_error("option '%s' needs a value (see %s --help)", opt, progname);
+    cli_usage_error("unknown option '%s' (see %s --help)", opt, progname);
+}
+
+const char *cli_input_name(const char *path)
+{
+    return !path || strcmp(path, "-") == 0 ? "<stdin>" : path;
+}
+
+void cli_stdin_notice(const char *path, const char *what)
+{
+    if ((!path || strcmp(path, "-") == 0) && isatty(0))
+        cli_note("reading %s from standard input (end with Ctrl-D; see %s --help)", what, progname);
+}
+
+void cli_binary_stdout(const char *opt, const char *path, const char *format)
+{
+    if (path && strcmp(path, "-") == 0 && isatty(1))
+        cli_usage_error("%s -: will not write %s to a terminal (redirect or pipe it)", opt, format);
 }

@@ -61,6 +61,30 @@ void cli_output_commit(FILE *fp);
  * once, not after filling the disk).  Devices, pipes and stdout pass. */
 void cli_check_space(FILE *fp, const char *path, double bytes);
 
+/* ---- What the four tools share on their command lines (the COMMON
+ * OPTIONS section of every man page says the same) ---------------------- */
+
+/* -j/--jobs N, -q/--quiet, -h/--help in getopt_long's table. */
+#define CLI_COMMON_LONGOPTS \
+    {"jobs", required_argument, 0, 'j'}, {"quiet", no_argument, 0, 'q'}, \
+    {"help", no_argument, 0, 'h'}
+
+/* The messages for getopt_long's ':' (a value missing) and '?' (unknown):
+ * the option quoted and escaped, and a hint at --help. */
+_Noreturn void cli_bad_option(int c, char **argv, int optind_now);
+
+/* "-" as the messages name it: "<stdin>", else the path itself. */
+const char *cli_input_name(const char *path);
+
+/* Before reading path ("-" is standard input): when that is a terminal, a
+ * one-line notice that the tool now reads it, so that it does not seem to
+ * hang. */
+void cli_stdin_notice(const char *path, const char *what);
+
+/* -o - of a binary format (an EXR image): refused with a usage error when
+ * standard output is a terminal, as gzip refuses. */
+void cli_binary_stdout(const char *opt, const char *path, const char *format);
+
 /* The extension of a path, lower-case, without the dot ("" if none). */
 const char *cli_extension(const char *path, char *buf, size_t len);
 

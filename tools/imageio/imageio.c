@@ -352,11 +352,29 @@ int image_read(const char *path, struct image *im, char *err, size_t errlen)
         snprintf(err, errlen, "an empty file name");
         return -1;
     }
+    if (strcmp(path, "-") == 0) {
+        /* Standard input has no name to tell the format: its first byte
+         * does (PNG's signature starts 0x89, EXR's magic 20000630 is
+         * 76 2f 31 01 little-endian); one byte of push-back is all C
+         * guarantees, and all this needs. */
+        int b = getc(stdin);
+        if (b == EOF) {
+            snprintf(err, errlen, "<stdin>: %s", ferror(stdin) ? strerror(errno) : "no image (empty input)");
+            return -1;
+        }
+        ungetc(b, stdin);
+        if (b == 0x76)
+            return read_exr(path, im, err, errlen);
+        if (b == 0x89)
+            return read_png(path, im, err, errlen);
+        snprintf(err, errlen, "<stdin>: not an EXR or PNG image");
+        return -1;
+    }
     if (is_exr(path))
         return read_exr(path, im, err, errlen);
     if (is_png(path))
         return read_png(path, im, err, errlen);
-    snprintf(err, errlen, "%s: not an image name (.exr or .png)", path);
+    snprintf(err, errlen, "'%s': not an image name (.exr or .png)", path);
     return -1;
 }
 
@@ -366,8 +384,17 @@ int image_write(FILE *fp, const char *path, const struct image *im, char *err, s
         snprintf(err, errlen, "%s: cannot write an image of %d channels", path, im->c);
         return -1;
     }
-    if (is_exr(path))
-        return write_exr(fp, path, im, err, errlen);
+    int to_stdout = strcmp(path, "-") == 0;   /* EXR, the binary interchange */
+    if (to_stdout || is_exr(path)) {
+        /* FLOAT channels: a value beyond the float range would be inf */
+        for (size_t i = 0; i < (size_t)im->w * im->h * im->c; i++)
+            if (!isfinite(im->px[i])) {
+                snprintf(err, errlen, "%s: pixel %zu is not finite (a value beyond the float range)",
+                         to_stdout ? "<stdout>" : path, i / (size_t)im->c);
+                return -1;
+            }
+        return write_exr(fp, to_stdout ? "<stdout>" : path, im, err, errlen);
+    }
     if (is_png(path))
         return write_png(fp, path, im, err, errlen);
     snprintf(err, errlen, "%s: not an image name (.exr or .png)", path);

@@ -59,7 +59,7 @@ static int check_values(const struct ps_list *list, size_t first, const char *na
             if (isfinite(v))
                 ps_seterr(err, errlen, "%s: set %zu, point %zu, coordinate %zu: %s is outside %s",
                           name, k - first, i / s->d, i % s->d, num,
-                          ps_range_text(opts, range, sizeof range));
+                          ps_range_text(opts, i % s->d, range, sizeof range));
             else
                 ps_seterr(err, errlen, "%s: set %zu, point %zu, coordinate %zu: %s is not finite",
                           name, k - first, i / s->d, i % s->d, num);

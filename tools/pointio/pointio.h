@@ -56,6 +56,7 @@ struct ps_read_opts {
     int hi_open;      /* ... or in [lo, hi) when set */
     int check_range;  /* apply lo/hi at all */
     unsigned range_coords; /* ... to the first range_coords coordinates only (0: all) */
+    double rest_max;  /* > 0: the coordinates past range_coords must have |v| <= rest_max */
 };
 
 /* Appends the sets of one file ("-" = stdin) to list.  On failure returns -1

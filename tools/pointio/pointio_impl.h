@@ -20,7 +20,7 @@ int ps_push_set(struct ps_list *list, struct ps_set s);
 /* 1 when v passes opts' range check (always when opts asks none). */
 int ps_in_range(const struct ps_read_opts *opts, size_t coord, double v);
 /* "[0, 1)" for messages. */
-const char *ps_range_text(const struct ps_read_opts *opts, char *buf, size_t len);
+const char *ps_range_text(const struct ps_read_opts *opts, size_t coord, char *buf, size_t len);
 /* The text reader. */
 int ps_read_text(FILE *fp, const char *name, const struct ps_read_opts *opts,
                  struct ps_list *list, char *err, size_t errlen);

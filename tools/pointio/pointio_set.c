@@ -7,6 +7,7 @@
 
 #include <stdarg.h>
 #include <stdio.h>
+#include <math.h>
 #include <stdlib.h>
 
 void ps_seterr(char *err, size_t len, const char *fmt, ...)
@@ -38,16 +39,29 @@ int ps_push_set(struct ps_list *list, struct ps_set s)
     return 0;
 }
 
+/* The coordinates past range_coords (the values recon --values carries). */
+static int past_range(const struct ps_read_opts *opts, size_t coord)
+{
+    return opts->range_coords && coord >= opts->range_coords;
+}
+
 int ps_in_range(const struct ps_read_opts *opts, size_t coord, double v)
 {
-    if (!opts || !opts->check_range || (opts->range_coords && coord >= opts->range_coords))
+    if (opts && opts->rest_max > 0 && past_range(opts, coord))
+        return fabs(v) <= opts->rest_max;
+    if (!opts || !opts->check_range || past_range(opts, coord))
         return 1;
     return v >= opts->lo && (opts->hi_open ? v < opts->hi : v <= opts->hi);
 }
 
-const char *ps_range_text(const struct ps_read_opts *opts, char *buf, size_t len)
+const char *ps_range_text(const struct ps_read_opts *opts, size_t coord, char *buf, size_t len)
 {
     char lo[32], hi[32];
+    if (opts->rest_max > 0 && past_range(opts, coord)) {
+        ps_format_double(opts->rest_max, hi);
+        snprintf(buf, len, "[-%s, %s]", hi, hi);
+        return buf;
+    }
     ps_format_double(opts->lo, lo);
     ps_format_double(opts->hi, hi);
     snprintf(buf, len, "[%s, %s%c", lo, hi, opts->hi_open ? ')' : ']');

@@ -195,7 +195,7 @@ static int parse_token(struct text_reader *r, char *t, size_t n, size_t col)
         return fail_at(r, "is out of the range of doubles", t, n);
     if (!ps_in_range(r->opts, col, v)) {
         char range[80], msg[120];
-        snprintf(msg, sizeof msg, "is outside %s", ps_range_text(r->opts, range, sizeof range));
+        snprintf(msg, sizeof msg, "is outside %s", ps_range_text(r->opts, col, range, sizeof range));
         return fail_at(r, msg, t, n);
     }
     return append(r, v);
