@@ -414,8 +414,8 @@ CROSS_DEB_PKGS := qemu-user $(foreach a,$(CROSS_ARCHS),gcc-$(cross_triple_$(a)) 
 # and badinput ones) or test the tools' parts (which need OpenEXR and libpng,
 # not installed for the cross targets); test_discrepancy_star links the one
 # part it uses, tools/common/star_cost.c (plain C).
-CROSS_SKIP := badinput_images badinput_outputs badinput_points badinput_sizes \
-  discrep_cli recon_cli sampgen_cli spectrum_cli strat_cli \
+CROSS_SKIP := badinput_images badinput_links badinput_outputs badinput_points badinput_sizes \
+  discrep_cli recon_cli sampgen_cli spectrum_cli strat_cli tools_cli \
   format_double fuzz_regress imageio pointio recon
 # Per architecture: the tests that do not compile there, printed with the
 # reason by tests/cross/summary.sh.  Their references are __float128 (GCC has
