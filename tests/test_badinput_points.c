@@ -73,22 +73,27 @@ static void text_numbers(void **state)
     all_accept(bi_write("tiny.txt", "0.1 1e-400\n0.5 0.25\n-1e-400 0.75\n", 0));
 }
 
-/* Outside [0,1]: discrep and recon refuse it; a periodogram is defined for
- * any real coordinates (spectrum(1) reads them as they are). */
+/* Outside [0,1]: discrep, recon and spectrum refuse it (spectrum --wrap
+ * takes it modulo 1: the COMMON OPTIONS of the man pages). */
 static void text_out_of_range(void **state)
 {
     (void)state;
     const char *f = bi_write("oor.txt", "0.1 0.2\n0.3 1.5\n", 0);
     bi_fails(1, command(DISCREP, f), "oor.txt:2:", (char *)NULL);
     bi_fails(1, command(RECON, f), "oor.txt:2:", (char *)NULL);
-    bi_succeeds(command(SPECTRUM, f));
+    bi_fails(1, command(SPECTRUM, f), "oor.txt:2:", "[0, 1)", (char *)NULL);
+    char cmd[2048];
+    snprintf(cmd, sizeof cmd, "spectrum -r 8 --wrap '%s'", f);
+    bi_succeeds(cmd);
     const char *g = bi_write("neg.txt", "0.1 0.2\n-0.3 0.5\n", 0);
     bi_fails(1, command(DISCREP, g), "neg.txt:2:", (char *)NULL);
     bi_fails(1, command(RECON, g), "neg.txt:2:", (char *)NULL);
+    bi_fails(1, command(SPECTRUM, g), "neg.txt:2:", (char *)NULL);
     /* 1 itself: in discrep's closed [0,1], outside recon's image plane [0,1) */
     const char *h = bi_write("one.txt", "0.1 0.2\n1 0.5\n", 0);
     bi_succeeds(command(DISCREP, h));
     bi_fails(1, command(RECON, h), "one.txt:2:", (char *)NULL);
+    bi_fails(1, command(SPECTRUM, h), "one.txt:2:", (char *)NULL);
 }
 
 /* recon --values: positions x y in [0,1), checked at their line; the
@@ -159,11 +164,13 @@ static void binary_garbage(void **state)
     static const char *const names[] = {"garbage.txt", "garbage.bin", "garbage.exr"};
     for (int k = 0; k < 3; k++)
         all_refuse(bi_write(names[k], buf, sizeof buf), NULL);
-    /* as .f64, the bytes are 1024 finite doubles: out of range for discrep
-     * and recon; spectrum takes any finite coordinates (spectrum(1)) */
+    /* as .f64 (2-D, its sidecar says), the bytes are 1024 finite doubles:
+     * out of range for all three */
     const char *f = bi_write("garbage.f64", buf, sizeof buf);
+    bi_write("garbage.f64.dims", "2\n", 0);
     bi_fails(1, command(DISCREP, f), "garbage.f64", "outside", (char *)NULL);
     bi_fails(1, command(RECON, f), "garbage.f64", "outside", (char *)NULL);
+    bi_fails(1, command(SPECTRUM, f), "garbage.f64", "outside", (char *)NULL);
     garbage(buf, sizeof buf, 12345, 1);   /* no NUL byte: the tokens themselves are refused */
     all_refuse(bi_write("garbage2.txt", buf, sizeof buf), "garbage2.txt:1:");
     memcpy(buf, "0.5 0.5\n0.25 0.75\n", 18);
@@ -239,11 +246,13 @@ static void raw_f64(void **state)
 {
     (void)state;
     double v[6] = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6};
-    all_accept(bi_write("good.f64", v, sizeof v));
-    all_refuse(bi_write("empty.f64", "", 0), "no points");
-    all_refuse(bi_write("odd.f64", v, 40), "not a whole number of points");
+    /* 2-D by the name (no sidecar and no .dD: an error, test_badinput_links) */
+    all_accept(bi_write("good.d2.f64", v, sizeof v));
+    all_refuse(bi_write("empty.d2.f64", "", 0), "no points");
+    all_refuse(bi_write("odd.d2.f64", v, 40), "not a whole number of points");
+    all_refuse(bi_write("nodim.f64", v, sizeof v), "no dimension");
     v[3] = -1.0 / 0.0;
-    all_refuse(bi_write("inf.f64", v, sizeof v), "not finite");
+    all_refuse(bi_write("inf.d2.f64", v, sizeof v), "not finite");
     v[3] = 0.4;
     bi_write("sc.f64", v, sizeof v);
     bi_write("sc.f64.dims", "two\n", 0);

@@ -351,11 +351,9 @@ static void f64_dimension_conventions(void **state)
     read_ok(path, NULL, &list);
     assert_sets(&list, x, 3, 4, 1);
     ps_list_free(&list);
-    /* no name, no sidecar: opts->dims, else 2 */
+    /* no name, no sidecar: opts->dims, else an error (no guess of 2) */
     put_file(tmp("b.f64"), x, sizeof x);
-    read_ok(path, NULL, &list);
-    assert_sets(&list, x, 2, 6, 1);
-    ps_list_free(&list);
+    read_fails(path, NULL, "b.f64: no dimension known");
     struct ps_read_opts o4 = {.dims = 4};
     read_ok(path, &o4, &list);
     assert_sets(&list, x, 4, 3, 1);
@@ -378,10 +376,10 @@ static void f64_dimension_conventions(void **state)
     /* sizes that are no whole number of points */
     put_file(tmp("c.d5.f64"), x, sizeof x);
     read_fails(path, NULL, "c.d5.f64: 96 bytes, 5 dimensions: not a whole number of points");
-    put_file(tmp("c.f64"), x, 20);
+    put_file(tmp("c.d2.f64"), x, 20);
     read_fails(path, NULL, "not a whole number of points");
-    put_file(tmp("e.f64"), x, 0);
-    read_fails(path, NULL, "e.f64: 0 bytes, 2 dimensions: no points");
+    put_file(tmp("e.d2.f64"), x, 0);
+    read_fails(path, NULL, "e.d2.f64: 0 bytes, 2 dimensions: no points");
 }
 
 /* A UTK .bin written here byte by byte: header, then values of the type. */

@@ -379,7 +379,7 @@ FILE *cli_output_open(const char *path)
     if (kind < 0) {
         free(target);
         free(shown);
-        cli_data_error("'%s': cannot resolve: %s", path, strerror(errno));
+        cli_data_error("%s: cannot resolve: %s", path, strerror(errno));
     }
     if (kind == 0) {
         /* A device, a pipe or a descriptor's name is written in place:
@@ -389,7 +389,7 @@ FILE *cli_output_open(const char *path)
         if (!fp) {
             int e = errno;
             free(shown);
-            cli_data_error("'%s': cannot open: %s", path, strerror(e));
+            cli_data_error("%s: cannot open: %s", path, strerror(e));
         }
         pending[slot] = (struct pending){fp, NULL, NULL, shown};
         return fp;
@@ -406,7 +406,7 @@ FILE *cli_output_open(const char *path)
         free(tmp);
         free(target);
         free(shown);
-        cli_data_error("'%s': cannot create: %s", path, strerror(e));
+        cli_data_error("%s: cannot create: %s", path, strerror(e));
     }
     /* mkstemp makes the file 0600; give it the mode a plain fopen would. */
     mode_t mask = umask(0);
@@ -417,7 +417,7 @@ FILE *cli_output_open(const char *path)
         int e = errno;
         close(fd);
         unlink(tmp);
-        cli_data_error("'%s': %s", path, strerror(e));
+        cli_data_error("%s: %s", path, strerror(e));
     }
     pending[slot] = (struct pending){fp, tmp, target, shown};
     return fp;
@@ -441,9 +441,9 @@ void cli_output_commit(FILE *fp)
             e = errno;
         }
         if (bad)
-            cli_data_error("'%s': write error: %s", pending[k].shown, strerror(e));
+            cli_data_error("%s: write error: %s", pending[k].shown, strerror(e));
         if (pending[k].tmp && rename(pending[k].tmp, pending[k].final) != 0)
-            cli_data_error("'%s': cannot rename into place: %s", pending[k].shown, strerror(errno));
+            cli_data_error("%s: cannot rename into place: %s", pending[k].shown, strerror(errno));
         char *tmp = pending[k].tmp;
         pending[k].tmp = NULL;   /* renamed: the signal handler must not see it */
         free(tmp);

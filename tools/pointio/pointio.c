@@ -141,14 +141,14 @@ static int read_sidecar(const char *path, unsigned *d, size_t *per, char *err, s
     if (!fp && errno == ENOENT)
         return 0;
     if (!fp) {
-        ps_seterr(err, errlen, "'%s': cannot read: %s", side, strerror(errno));
+        ps_seterr(err, errlen, "%s: cannot read: %s", side, strerror(errno));
         return -1;
     }
     size_t got = fread(text, 1, sizeof text - 1, fp);
     int bad = ferror(fp);
     fclose(fp);
     if (bad) {
-        ps_seterr(err, errlen, "'%s': read error", side);
+        ps_seterr(err, errlen, "%s: read error", side);
         return -1;
     }
     text[got] = '\0';
@@ -156,7 +156,7 @@ static int read_sidecar(const char *path, unsigned *d, size_t *per, char *err, s
     char extra = 0;
     int k = sscanf(text, "%llu %llu %c", &dd, &nn, &extra);
     if (k < 1 || k > 2 || dd == 0 || dd > 1u << 20 || (k == 2 && nn == 0)) {
-        ps_seterr(err, errlen, "'%s': expected \"DIMENSIONS [POINTS_PER_SET]\"", side);
+        ps_seterr(err, errlen, "%s: expected \"DIMENSIONS [POINTS_PER_SET]\"", side);
         return -1;
     }
     *d = (unsigned)dd;
@@ -174,14 +174,14 @@ static int f64_layout(const char *path, const struct ps_read_opts *opts, unsigne
     if (side < 0)
         return -1;
     if (named && side && named != *d) {
-        ps_seterr(err, errlen, "'%s': the name says %u dimensions, its .dims file says %u", path, named, *d);
+        ps_seterr(err, errlen, "%s: the name says %u dimensions, its .dims file says %u", path, named, *d);
         return -1;
     }
     if (!*d)
         *d = named ? named : opts && opts->dims ? opts->dims : 0;
     if (!*d) {
         /* no guess: 2 would read 1024 4-D points as 2048 2-D ones */
-        ps_seterr(err, errlen, "'%s': no dimension known: name it NAME.dD.f64 or give "
+        ps_seterr(err, errlen, "%s: no dimension known: name it NAME.dD.f64 or give "
                   "NAME.f64.dims holding D", path);
         return -1;
     }
@@ -194,8 +194,13 @@ static int read_f64(const char *path, const struct ps_read_opts *opts, struct ps
     unsigned d;
     size_t per, len;
     unsigned char *data;
-    if (f64_layout(path, opts, &d, &per, err, errlen) || io_slurp_path(path, &data, &len, err, errlen))
+    /* the file first: a missing one is "No such file", not "no dimension" */
+    if (io_slurp_path(path, &data, &len, err, errlen))
         return -1;
+    if (f64_layout(path, opts, &d, &per, err, errlen)) {
+        free(data);
+        return -1;
+    }
     size_t n = len / 8 / d;
     const char *why = len == 0 ? "no points"
                     : len % (8 * (size_t)d) ? "not a whole number of points"

@@ -241,7 +241,7 @@ int ps_f64_write_sidecar(const char *path, unsigned dims, uint64_t points_per_se
     char target[4096], side[4200], tmpname[4300];
     int kind = cli_output_target(path, target, sizeof target);
     if (kind < 0) {
-        ps_seterr(err, errlen, "'%s': %s", path, strerror(errno));
+        ps_seterr(err, errlen, "%s: %s", path, strerror(errno));
         return -1;
     }
     if (kind == 0)
@@ -264,7 +264,7 @@ int ps_f64_write_sidecar(const char *path, unsigned dims, uint64_t points_per_se
         fchmod(fd, mode);
     FILE *fp = fd < 0 ? NULL : fdopen(fd, "w");
     if (!fp) {
-        ps_seterr(err, errlen, "'%s': %s", side, strerror(errno));
+        ps_seterr(err, errlen, "%s: %s", side, strerror(errno));
         if (fd >= 0)
             close(fd), remove(tmpname);
         return -1;
@@ -275,7 +275,7 @@ int ps_f64_write_sidecar(const char *path, unsigned dims, uint64_t points_per_se
         fprintf(fp, "%u\n", dims);
     int bad = ferror(fp) | fclose(fp);
     if (bad || rename(tmpname, side)) {
-        ps_seterr(err, errlen, "'%s': %s", side, bad ? "write error" : strerror(errno));
+        ps_seterr(err, errlen, "%s: %s", side, bad ? "write error" : strerror(errno));
         remove(tmpname);
         return -1;
     }
