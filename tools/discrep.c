@@ -358,7 +358,7 @@ int main(int argc, char **argv)
     struct ps_read_opts ro = {.lo = 0.0, .hi = 1.0, .hi_open = 0, .check_range = 1};
     for (int f = 0; f < nfiles; f++) {
         if (ps_format_of(files[f]) < 0)
-            cli_usage_error("'%s': unknown extension (.txt, .dat, .pts, .f64, .bin, .exr)", files[f]);
+            cli_usage_error("%s: unknown extension (.txt, .dat, .pts, .f64, .bin, .exr)", files[f]);
         cli_stdin_notice(files[f], "points");
         struct ps_list list = {0};
         char err[512];
