@@ -99,6 +99,8 @@ static void option_ranges(void **state)
         {"recon -r 0x8 --sampler sobol --spp 1 --stats", "-r"},
         {"recon -r 8x8 --sampler sobol --spp 1 --adaptive -1 --stats", "--adaptive"},
         {"sampgen -s bestcandidate -k 0", "-k"},
+        {"sampgen -s poisson --max-attempts 0", "--max-attempts"},
+        {"recon -r 8x8 --sampler sobol --spp 1 --adaptive 0 --stats", "--adaptive"},
         {"sampgen -n 0", "-n"},
         {"sampgen -d 0", "-d"},
         {"sampgen -m 0", "-m"},

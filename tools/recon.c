@@ -90,7 +90,11 @@ static void parse_options(int argc, char **argv, struct options *o)
         case OPT_SAMPLER: o->sampler = optarg; break;
         case OPT_SPP: o->spp = cli_opt_unsigned("--spp", optarg); break;
         case OPT_SEED: o->seed = cli_opt_u64("--seed", optarg); break;
-        case OPT_ADAPTIVE: o->adaptive = cli_opt_double("--adaptive", optarg); break;
+        case OPT_ADAPTIVE:
+            o->adaptive = cli_opt_double("--adaptive", optarg);
+            if (!(o->adaptive > 0))   /* 0 would be a uniform run, silently */
+                cli_usage_error("--adaptive %s: TOL must be a positive tolerance", optarg);
+            break;
         case OPT_VALUES: o->values = 1; break;
         case OPT_REF: o->ref = optarg; break;
         case OPT_REFSPP: o->ref_spp = cli_opt_unsigned("--ref-spp", optarg); o->ref_spp_set = 1; break;

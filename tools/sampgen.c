@@ -146,7 +146,11 @@ int main(int argc, char **argv)
         case OPT_START: start = cli_opt_u64("--start", optarg); break;
         case OPT_JITTER: p.jitter = cli_opt_double("--jitter", optarg); break;
         case OPT_TORUS: p.torus = 1; break;
-        case OPT_MAXATT: p.max_attempts = cli_opt_unsigned("--max-attempts", optarg); break;
+        case OPT_MAXATT:
+            p.max_attempts = cli_opt_unsigned("--max-attempts", optarg);
+            if (p.max_attempts == 0)   /* 0 is the library's "default", not a count */
+                cli_usage_error("--max-attempts: K must be at least 1");
+            break;
         case OPT_SCRAMBLE: {
             int s = smp_scramble_from_name(optarg);
             if (s < 0)
