@@ -193,7 +193,10 @@ $(BUILD)/tests/%.o: tests/%.c
 
 $(BUILD)/tests/test_%: $(BUILD)/tests/test_%.o $(TEST_SUPPORT_OBJ) $(ALL_PARTS_A) $(LIBA)
 	$(say) LD $@
-	$(Q)$(CC) $(ALL_CFLAGS) $(LDFLAGS) $^ $(CMOCKA_LIBS) $(TOOL_LIBS) -o $@
+	$(Q)$(CC) $(ALL_CFLAGS) $(LDFLAGS) $(TEST_LDFLAGS_$*) $^ $(CMOCKA_LIBS) $(TOOL_LIBS) -o $@
+# The allocation-failure harness: every allocator call of the objects linked
+# (the library's) goes through the test's wrappers (tests/test_alloc_fail.c).
+TEST_LDFLAGS_alloc_fail := -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=aligned_alloc,--wrap=posix_memalign,--wrap=free
 
 # Tests: every cmocka binary and every check is a target of its own, a log
 # in $(BUILD)/tests (tests/run-one.sh: the output and the exit status, never

@@ -765,7 +765,12 @@ static int zerotwo_init(smp_sampler *s)
     s->state = zt;
     while ((UINT64_C(1) << zt->block_bits) < s->params.n)
         zt->block_bits++;
+    /* the Sobol' state is made in a copy of s whose state starts empty: a
+     * copy still holding zt would hand zt back as the Sobol' state when
+     * sobol_state_new fails before setting it (zerotwo_fini then freed zt
+     * as a sobol_state, past its end, and again as itself) */
     smp_sampler tmp = *s;
+    tmp.state = NULL;
     int rc = sobol_state_new(&tmp, s->params.dims, zerotwo_dim);
     zt->sobol = tmp.state;
     return rc;

@@ -57,7 +57,7 @@ int smpi_dg_init(struct disk_grid *dg, double r, int torus)
     dg->cellxy = malloc(cells * 2 * sizeof *dg->cellxy);
     if (!dg->pts || !dg->cellxy) {
         smpi_dg_free(dg);
-        return -1;
+        return -2;   /* out of memory, not a grid too large: SMP_ENOMEM */
     }
     for (size_t k = 0; k < cells; k++)
         dg->cellxy[2 * k] = dg->cellxy[2 * k + 1] = DG_EMPTY;
@@ -361,8 +361,9 @@ static int disk_set_run(smp_sampler *s, const struct smpi_disk_set *kind, double
 {
     const struct smp_params *p = &s->params;
     struct disk_grid dg;
-    if (smpi_dg_init(&dg, r, p->torus))
-        return SMP_ERANGE;
+    int bad = smpi_dg_init(&dg, r, p->torus);
+    if (bad)
+        return bad == -2 ? SMP_ENOMEM : SMP_ERANGE;
     struct smpi_pcg32 rng;
     smpi_pcg32_seed(&rng, p->seed, kind->stream);
     if (kind->place(&dg, &rng, p)) {

@@ -32,7 +32,7 @@ struct disk_grid {
     uint64_t count;
 };
 
-/* 0, or -1 on allocation failure (or a grid too large). */
+/* 0; -1 for a grid too large, -2 on allocation failure. */
 int smpi_dg_init(struct disk_grid *dg, double r, int torus);
 void smpi_dg_free(struct disk_grid *dg);
 
