@@ -39,9 +39,14 @@ const char *smp_version(void);
 enum smp_status {
     SMP_OK = 0,
     SMP_EINVAL,     /* an argument is out of its documented range */
-    SMP_ENOMEM,     /* an allocation failed */
+    SMP_ENOMEM,     /* an allocation failed: always this code, whatever the
+                     * size asked (a creation that needs more memory than
+                     * there is is SMP_ENOMEM, never SMP_ERANGE) */
     SMP_ENOTSUP,    /* the sampler does not take this option (e.g. a scramble) */
-    SMP_ERANGE,     /* a size or index beyond the sampler's limits */
+    SMP_ERANGE,     /* a size or index beyond the sampler's documented limits
+                     * (max_n, max_dims, a grid too fine for its index type):
+                     * decided from the arguments alone, the same on every
+                     * machine, never because memory ran out */
     SMP_EFULL       /* a whole-set sampler could not place all N points (an
                      * error: no sampler is returned, see smp_sampler_create) */
 };
@@ -142,11 +147,22 @@ const struct smp_sampler_info *smp_sampler_get_info(const smp_sampler *s);
 /* Points available: the N generated for whole sets, max_n for sequences. */
 uint64_t smp_sampler_count(const smp_sampler *s);
 
-/* Random access: coordinate dim of point i.  Thread-safe on a const sampler. */
+/* Random access: coordinate dim of point i.  Thread-safe on a const sampler.
+ * A total function into [0,1): every i and every dim give a value.
+ *  - dim >= the dimensions asked (p.dims) is padding, as pbrt-v4's samplers
+ *    pad: an independent uniform value, the "random" sampler's value (i, dim)
+ *    for the sampler's seed (the same for every family).  A renderer that asks
+ *    for more dimensions than it made the sampler with gets independent
+ *    values, never a read past the sampler's tables nor a constant.
+ *  - i >= smp_sampler_count(s) is past the set: still a value in [0,1), but
+ *    no point of it (needs-N samplers wrap modulo N, whole sets give 0,
+ *    Hammersley's first coordinate stays below 1); smp_sampler_fill() refuses
+ *    such ranges with SMP_ERANGE.  See smp_sampler(3). */
 double smp_sampler_value(const smp_sampler *s, uint64_t i, unsigned dim);
 
 /* The fast path: points start .. start+count-1, all dimensions, point-major,
- * into the caller's buffer of count * dims doubles. */
+ * into the caller's buffer of count * dims doubles.  SMP_ERANGE (nothing
+ * written) unless the range lies inside [0, smp_sampler_count(s)). */
 int smp_sampler_fill(const smp_sampler *s, uint64_t start, uint64_t count, double *out);
 
 #if defined(__GNUC__)

@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/hash.h"
 #include "core/sampler_impl.h"
 
 const char *smp_strerror(int status)
@@ -108,8 +109,19 @@ uint64_t smp_sampler_count(const smp_sampler *s)
     return s->count;
 }
 
+/* A coordinate past the sampler's dimensions (dim >= dims) is padding, as
+ * pbrt-v4's samplers pad a path that asks for more dimensions than they
+ * provide: an independent uniform value, the random sampler's value (i, dim)
+ * for the same seed (lib/stratified/random.c: the top 53 bits of
+ * hash3(seed, dim, i)).  It is decided here, before the family is asked,
+ * because the families hold tables for their dims only (jitter, nrooks and
+ * cmj read past them, grid read an array left unset).  A value, not an
+ * error code, keeps smp_sampler_value() a total function into [0,1), the
+ * documented promise; smp_sampler(3) says so. */
 double smp_sampler_value(const smp_sampler *s, uint64_t i, unsigned dim)
 {
+    if (dim >= s->params.dims)
+        return smpi_unit_from_bits(smpi_hash3(s->params.seed, dim, i));
     return s->family->value(s, i, dim);
 }
 
