@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include "sampling.h"
@@ -112,6 +113,28 @@ static _Noreturn void full_error(const char *name, const struct smp_params *p)
                    name, (unsigned long long)p->n);
 }
 
+/* The library ran out of memory making the set (SMP_ENOMEM: a data error,
+ * exit 1, never a limit): what it was asked for, what the points alone take,
+ * and what there was -- the address space left under ulimit -v, or the
+ * memory the system reports available. */
+static _Noreturn void memory_error(const struct smp_sampler_info *info, const struct smp_params *p)
+{
+    double points = 8.0 * (double)p->n * (double)p->dims, mib = 1024.0 * 1024.0;
+    char have[96] = "";
+    struct rlimit rl;
+    long page = sysconf(_SC_PAGESIZE);
+    if (getrlimit(RLIMIT_AS, &rl) == 0 && rl.rlim_cur != RLIM_INFINITY) {
+        snprintf(have, sizeof have, ", under ulimit -v %.1f MiB", (double)rl.rlim_cur / mib);
+    } else {
+        long avail = sysconf(_SC_AVPHYS_PAGES);
+        if (avail > 0 && page > 0)
+            snprintf(have, sizeof have, ", %.1f MiB free", (double)avail * (double)page / mib);
+    }
+    cli_data_error("%s -n %llu -d %u: out of memory: an allocation failed making the set "
+                   "(its points alone take %.1f MiB%s)", info->name, (unsigned long long)p->n,
+                   p->dims, points / mib, have);
+}
+
 int main(int argc, char **argv)
 {
     cli_init(argv[0]);
@@ -183,6 +206,12 @@ int main(int argc, char **argv)
                         (unsigned long long)info->max_n);
     if (start && info->kind == SMP_KIND_WHOLE_SET)
         cli_usage_error("--start: %s is a whole set, not a sequence", info->name);
+    /* A sampler that needs N makes another set for another N: points from
+     * --start I would not join the ones of -n I (smp_sampler(3)). */
+    if (start && info->needs_n)
+        cli_usage_error("--start: %s builds its set for N, so ranges made apart do not join; "
+                        "make the %llu points at once with -n", info->name,
+                        (unsigned long long)(start + p.n));
     if (!(p.jitter >= 0 && p.jitter <= 1))
         cli_usage_error("--jitter: A must lie in [0,1]");
     if (p.radius < 0 || p.radius >= 0.5)
@@ -223,6 +252,11 @@ int main(int argc, char **argv)
     static struct cli_progress pr;
     cli_progress_start(&pr, quiet || ((!out || !strcmp(out, "-")) && isatty(1)), info->name);
     double total = (double)p.n * (double)sets;
+    /* A whole set keeps its points: refused before the work when they alone
+     * do not fit (the rest, the library's SMP_ENOMEM tells: memory_error) */
+    if (info->kind == SMP_KIND_WHOLE_SET)
+        cli_check_memory(8.0 * (double)sp.n * (double)sp.dims, "%s -n %llu", info->name,
+                         (unsigned long long)sp.n);
     for (uint64_t m = 0; m < sets; m++) {
         sp.seed = p.seed + m;
         if (info->kind == SMP_KIND_WHOLE_SET)
@@ -232,7 +266,7 @@ int main(int argc, char **argv)
         if (rc == SMP_EFULL)
             full_error(info->name, &sp);
         if (rc == SMP_ENOMEM)
-            cli_data_error("%s: %s", info->name, smp_strerror(rc));
+            memory_error(info, &sp);
         if (rc != SMP_OK)
             cli_usage_error("%s: %s", info->name, smp_strerror(rc));
         for (uint64_t i = 0; i < p.n; i += chunk) {
