@@ -84,8 +84,13 @@ static void beyond_memory(void **state)
     bi_fails(1, cmd, "-r 16384", "of memory", (char *)NULL);
     snprintf(cmd, sizeof cmd, "ulimit -v 400000; spectrum --filter box -r 16384 -o '%s'", bi_path("out.png"));
     bi_fails(1, cmd, "-r 16384", "of memory", (char *)NULL);
-    /* a whole set the library cannot hold: its own refusal, still one line */
-    bi_fails(1, "ulimit -v 200000; sampgen -s bestcandidate -n 16000000", "out of memory", (char *)NULL);
+    /* a whole set whose points alone do not fit: refused before the work
+     * ("needs N of memory, M available"); one the library cannot finish:
+     * its SMP_ENOMEM, "out of memory", both one line, exit 1 */
+    bi_fails(1, "ulimit -v 200000; sampgen -s bestcandidate -n 16000000", "bestcandidate -n 16000000",
+             "of memory", (char *)NULL);
+    bi_fails(1, "ulimit -v 200000; sampgen -s bridson -n 3000000", "bridson -n 3000000",
+             "out of memory", (char *)NULL);
 }
 
 /* discrep on a .bin whose header claims 2^32 - 1 points of 2^32 - 1
