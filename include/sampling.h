@@ -100,6 +100,8 @@ struct smp_params {
     int torus;                 /* toroidal distance for Poisson-disk samplers */
     unsigned max_attempts;     /* dart-throwing attempts (0 = the sampler's default) */
     unsigned candidates;       /* best-candidate factor k (0 = default 10) */
+    const double *alpha;       /* kronecker: dims generators in (0,1), read at
+                                * creation only; NULL = Roberts' R_d */
 };
 void smp_params_default(struct smp_params *p);
 
@@ -129,10 +131,11 @@ void smp_sampler_free(smp_sampler *s);
  * (smp_family_info(&smp_family_sobol)->max_dims); see libsampling(3), SIZE. */
 struct smp_family;
 extern const struct smp_family smp_family_vdc, smp_family_halton, smp_family_halton_zaremba,
-    smp_family_hammersley, smp_family_hammersley_zaremba, smp_family_sobol, smp_family_zerotwo;
+    smp_family_hammersley, smp_family_hammersley_zaremba, smp_family_sobol, smp_family_zerotwo,
+    smp_family_kronecker;
 extern const struct smp_family smp_family_random, smp_family_grid, smp_family_jitter,
     smp_family_nrooks, smp_family_cmj, smp_family_hexjitter, smp_family_pmj02,
-    smp_family_poisson, smp_family_bridson, smp_family_bestcandidate;
+    smp_family_poisson, smp_family_bridson, smp_family_bestcandidate, smp_family_bcc;
 int smp_sampler_create_family(const struct smp_family *f, const struct smp_params *p,
                               smp_sampler **out);
 /* The family's registry entry (its name, max_dims, scrambles, ...). */
@@ -162,5 +165,6 @@ int smp_sampler_fill(const smp_sampler *s, uint64_t start, uint64_t count, doubl
 #include "sampling/filter.h"
 #include "sampling/spectrum.h"
 #include "sampling/discrepancy.h"
+#include "sampling/warp.h"
 
 #endif

@@ -16,6 +16,7 @@ static const char usage_text[] =
 "usage: sampgen [-s SAMPLER] [-n N] [-d D] [-m SETS] [--seed S]\n"
 "               [--scramble none|shift|xor|owen|fastowen] [--start I] [-o FILE]\n"
 "               [--jitter A] [-r RADIUS] [--torus] [--max-attempts K] [-k K]\n"
+"               [--alpha A1,A2,...] [--warp disk|triangle|sphere|hemisphere|cosine]\n"
 "               [-j THREADS] [-q] [--list] [-h|--help] [--version]\n"
 "Writes N points of D dimensions, SETS times, as text on stdout or to FILE\n"
 "(.txt/.dat text, .f64 raw doubles, .bin UTK binary, .exr OpenEXR).\n"
@@ -92,7 +93,29 @@ static int fill_parallel(const smp_sampler *s, uint64_t start, size_t count, uns
 }
 
 enum { OPT_SEED = 256, OPT_SCRAMBLE, OPT_START, OPT_LIST, OPT_VERSION, OPT_JITTER,
-       OPT_TORUS, OPT_MAXATT };
+       OPT_TORUS, OPT_MAXATT, OPT_ALPHA, OPT_WARP };
+
+/* --alpha: kronecker's generators, one a dimension, each in (0,1). */
+static double alpha_buf[1024];
+static unsigned alpha_count;
+static void parse_alpha(const char *arg)
+{
+    char tok[64];
+    for (const char *q = arg;; q++) {
+        size_t len = strcspn(q, ",");
+        if (alpha_count == 1024 || len == 0 || len >= sizeof tok)
+            cli_usage_error("--alpha: '%s' is not a list of up to 1024 numbers in (0,1)", arg);
+        memcpy(tok, q, len);
+        tok[len] = 0;
+        double v = cli_opt_double("--alpha", tok);
+        if (!(v > 0 && v < 1))
+            cli_usage_error("--alpha: %s does not lie in (0,1)", tok);
+        alpha_buf[alpha_count++] = v;
+        q += len;
+        if (!*q)
+            break;
+    }
+}
 
 /* Fewer than N fit (SMP_EFULL, no sampler): how many do, for the message,
  * from the set filled to maximal at the same radius and seed (n = 0) -- the
@@ -126,7 +149,9 @@ int main(int argc, char **argv)
         {"version", no_argument, 0, OPT_VERSION}, {"jitter", required_argument, 0, OPT_JITTER},
         {"radius", required_argument, 0, 'r'}, {"torus", no_argument, 0, OPT_TORUS},
         {"max-attempts", required_argument, 0, OPT_MAXATT}, {"jobs", required_argument, 0, 'j'},
-        {"quiet", no_argument, 0, 'q'}, {0, 0, 0, 0}};
+        {"quiet", no_argument, 0, 'q'}, {"alpha", required_argument, 0, OPT_ALPHA},
+        {"warp", required_argument, 0, OPT_WARP}, {0, 0, 0, 0}};
+    int warp = -1;
     opterr = 0;
     int c;
     unsigned nthreads = cli_default_jobs();
@@ -152,6 +177,11 @@ int main(int argc, char **argv)
         case OPT_JITTER: p.jitter = cli_opt_double("--jitter", optarg); break;
         case OPT_TORUS: p.torus = 1; break;
         case OPT_MAXATT: p.max_attempts = cli_opt_unsigned("--max-attempts", optarg); break;
+        case OPT_ALPHA: parse_alpha(optarg); p.alpha = alpha_buf; break;
+        case OPT_WARP:
+            if ((warp = smp_warp_from_name(optarg)) < 0)
+                cli_usage_error("--warp: unknown warp '%s' (disk, triangle, sphere, hemisphere, cosine)", optarg);
+            break;
         case OPT_SCRAMBLE: {
             int s = smp_scramble_from_name(optarg);
             if (s < 0)
@@ -183,6 +213,11 @@ int main(int argc, char **argv)
                         (unsigned long long)info->max_n);
     if (start && info->kind == SMP_KIND_WHOLE_SET)
         cli_usage_error("--start: %s is a whole set, not a sequence", info->name);
+    if (p.alpha && (strcmp(info->name, "kronecker") || alpha_count != p.dims))
+        cli_usage_error("--alpha: kronecker only, one generator a dimension (%u)", p.dims);
+    if (warp >= 0 && p.dims != 2)
+        cli_usage_error("--warp: needs a 2-D sampler (-d 2)");
+    unsigned odims = warp >= 0 ? smp_warp_dims((enum smp_warp)warp) : p.dims;
     if (!(p.jitter >= 0 && p.jitter <= 1))
         cli_usage_error("--jitter: A must lie in [0,1]");
     if (p.radius < 0 || p.radius >= 0.5)
@@ -199,15 +234,15 @@ int main(int argc, char **argv)
     /* the smallest the file can be: 8 bytes a value (.f64, .bin), 4 (.exr),
      * and in text a digit and a separator */
     static const double value_bytes[] = {[PS_TEXT] = 2, [PS_F64] = 8, [PS_BIN] = 8, [PS_EXR] = 4};
-    cli_check_space(fp, out, value_bytes[fmt] * (double)p.n * p.dims * (double)sets);
+    cli_check_space(fp, out, value_bytes[fmt] * (double)p.n * odims * (double)sets);
     char err[256];
     /* What lives until exit is held in file-scope statics: an error exit from
      * inside the loop then leaves it reachable, not leaked. */
     static struct ps_writer *w;
-    static double *buf;
+    static double *buf, *wbuf;
     static struct fill_job jobs[64];
     static smp_sampler *s;
-    w = ps_writer_open(fp, (enum ps_format)fmt, p.dims, p.n, (unsigned)sets, err, sizeof err);
+    w = ps_writer_open(fp, (enum ps_format)fmt, odims, p.n, (unsigned)sets, err, sizeof err);
     if (!w)
         cli_data_error("%s: %s", oname, err);
     /* Each thread fills a block of about 1 MiB of doubles, then the blocks are
@@ -215,7 +250,8 @@ int main(int argc, char **argv)
     size_t per = p.dims < 131072 ? 131072 / p.dims : 1;
     size_t chunk = per * nthreads;
     buf = malloc(chunk * p.dims * sizeof *buf);
-    if (!buf)
+    wbuf = warp >= 0 ? malloc(chunk * odims * sizeof *wbuf) : buf;
+    if (!buf || !wbuf)
         cli_data_error("out of memory");
     /* Progress: the points filled, and the seconds a whole set takes to
      * make (the library reports nothing meanwhile); not over points
@@ -240,7 +276,9 @@ int main(int argc, char **argv)
             rc = fill_parallel(s, start + i, cnt, p.dims, nthreads, per, jobs, buf);
             if (rc != SMP_OK)
                 cli_data_error("%s: %s", info->name, smp_strerror(rc));
-            if (ps_writer_points(w, buf, cnt))
+            for (size_t k = 0; warp >= 0 && k < cnt; k++)   /* the 2-D points warped */
+                smp_warp((enum smp_warp)warp, buf + 2 * k, wbuf + (size_t)odims * k);
+            if (ps_writer_points(w, wbuf, cnt))
                 cli_data_error("%s: write error: %s", oname, strerror(errno));
             cli_progress_update(&pr, ((double)m * (double)p.n + (double)(i + cnt)) / total);
         }
@@ -249,6 +287,8 @@ int main(int argc, char **argv)
             cli_data_error("%s: write error: %s", oname, strerror(errno));
     }
     cli_progress_done(&pr);
+    if (wbuf != buf)
+        free(wbuf);
     free(buf);
     if (ps_writer_close(w, err, sizeof err))
         cli_data_error("%s: %s", oname, err);
@@ -256,7 +296,7 @@ int main(int argc, char **argv)
     /* A .f64 file has no header: its layout goes beside it, in NAME.f64.dims,
      * so that every reader knows the dimension and the set size. */
     if (fmt == PS_F64 && out && strcmp(out, "-") != 0 &&
-        ps_f64_write_sidecar(out, p.dims, p.n, (unsigned)sets, err, sizeof err)) {
+        ps_f64_write_sidecar(out, odims, p.n, (unsigned)sets, err, sizeof err)) {
         remove(out);
         cli_data_error("%s", err);
     }

@@ -84,6 +84,12 @@ double smp_bits_to_unit(uint64_t bits);
 /* The Sobol' value of point i: smp_bits_to_unit(smp_sobol_bits(col, i)). */
 double smp_sobol_sample(const uint64_t col[SMP_SOBOL_COLUMNS], uint64_t i);
 
+/* phi_d, the unique positive root of x^(d+1) = x + 1 (phi_1 the golden
+ * ratio, phi_2 the plastic number), rounded to double: the kronecker
+ * sampler's default generators are alpha_j = phi_d^-(j+1) (Roberts' R_d).
+ * 0.0 for d = 0. */
+double smp_kronecker_phi(unsigned d);
+
 #if defined(__GNUC__)
 #pragma GCC visibility pop
 #endif

@@ -17,6 +17,7 @@ static const struct smp_family *const families[] = {
     &smp_family_hammersley_zaremba,
     &smp_family_sobol,
     &smp_family_zerotwo,
+    &smp_family_kronecker,
 #endif
 #ifndef SMP_NO_STRATIFIED
     /* stratified and blue-noise (smp_stratified(3)) */
@@ -26,6 +27,7 @@ static const struct smp_family *const families[] = {
     &smp_family_nrooks,
     &smp_family_cmj,
     &smp_family_hexjitter,
+    &smp_family_bcc,
     &smp_family_pmj02,
     &smp_family_poisson,
     &smp_family_bridson,
