@@ -15,8 +15,10 @@
  * zero, so always < 1, and a generator that is a double (0.3, say) gives
  * itself back exactly at i = 1.
  *
- * phi_d: Newton's iteration on f(x) = x^(d+1) - x - 1 from x = 2 (f is convex
- * on x > 0 and f(2) > 0, so the iterates decrease monotonically to the root),
+ * phi_d: Newton's iteration on f(x) = x^(d+1) - x - 1 from x0 = 3^(1/(d+1))
+ * nudged up (the root is below: the root is < 2, so root^(d+1) = root + 1 < 3;
+ * f is convex on x > 0 and f(x0) >= 0, so the iterates decrease
+ * monotonically to the root, quadratically once near it),
  * in double-double (core/elementary.h's exact products), so that alpha_j =
  * phi_d^-(j+1), built by repeated double-double division, rounds to the
  * double nearest the true value but for rare ties; only +, -, *, / and
@@ -65,8 +67,8 @@ static smpi_dd dd_pow(smpi_dd x, unsigned k)
 /* phi_d, the positive root of x^(d+1) = x + 1, in double-double. */
 static smpi_dd kron_phi(unsigned d)
 {
-    smpi_dd x = dd_from(2.0);
-    for (int it = 0; it < 200; it++) {
+    smpi_dd x = dd_from(smpi_rootn(3.0, d + 1) * (1 + 0x1p-40));
+    for (int it = 0; it < 100; it++) {
         smpi_dd xd = dd_pow(x, d);                       /* x^d */
         smpi_dd f = dd_sub(dd_sub(smpi_ddx_mul(xd, x), x), dd_from(1.0));
         smpi_dd fp = dd_sub(smpi_ddx_mul(dd_from((double)(d + 1)), xd), dd_from(1.0));
