@@ -22,11 +22,13 @@ static const char usage_text[] =
 "               [--time-limit SEC] [-j N] [-q] [-h|--help] [--version] [FILE...]\n"
 "Prints 'MEASURE VALUE' for every point set of the FILEs (standard input when\n"
 "none) and every MEASURE, in input order.  Measures: star extreme l2star cd wd\n"
-"md sd gl2 ul2 diaphony mindist nmindist meandist (default: star,l2star).\n"
+"md sd gl2 ul2 diaphony mindist nmindist meandist, and capstar for sets on\n"
+"the unit sphere ('capstar-bounds LOWER UPPER'; not in 'all') (default:\n"
+"star,l2star).\n"
 "When the exact star discrepancy would take too long, prints\n"
 "'star-bounds LOWER UPPER' instead.  See discrep(1).\n";
 
-enum measure_kind { M_STAR, M_EXTREME, M_L2, M_MINDIST, M_NMINDIST, M_MEANDIST };
+enum measure_kind { M_STAR, M_EXTREME, M_L2, M_MINDIST, M_NMINDIST, M_MEANDIST, M_CAPSTAR };
 struct measure { const char *name; enum measure_kind kind; int l2; };
 
 static const struct measure measures[] = {
@@ -36,6 +38,7 @@ static const struct measure measures[] = {
     {"gl2", M_L2, SMP_L2_GENERALIZED}, {"ul2", M_L2, SMP_L2_UNANCHORED},
     {"diaphony", M_L2, SMP_L2_DIAPHONY},
     {"mindist", M_MINDIST, 0}, {"nmindist", M_NMINDIST, 0}, {"meandist", M_MEANDIST, 0},
+    {"capstar", M_CAPSTAR, 0},
 };
 enum { MEASURE_COUNT = sizeof measures / sizeof measures[0] };
 
@@ -257,6 +260,21 @@ static void measure_set(const struct ps_set *s, const struct options *o)
             break;
         }
         case M_L2: l2_measure(m, s, o, progress); break;
+        case M_CAPSTAR: {   /* spherical cap discrepancy, bracketed (smp_discrepancy(3)) */
+            double lo, up;
+            if (s->d != 3)
+                cli_data_error("capstar: needs points on the sphere, 3-D (this set has %u)", s->d);
+            int rc = smp_cap_discrepancy(s->x, s->n, 0, &lo, &up);
+            if (rc == SMP_EINVAL)
+                cli_data_error("capstar: a point is off the unit sphere");
+            if (rc != SMP_OK)
+                cli_data_error("capstar: %s", smp_strerror(rc));
+            char a[32], b[32];
+            ps_format_double(lo, a);
+            ps_format_double(up, b);
+            printf("capstar-bounds %s %s\n", a, b);
+            break;
+        }
         default: geometric_measure(m, s, o, &nn); break;
         }
     }
@@ -268,7 +286,8 @@ static void parse_measures(const char *arg, struct options *o)
     size_t k = 0;
     if (strcmp(arg, "all") == 0) {
         for (int m = 0; m < MEASURE_COUNT; m++)
-            o->chosen[k++] = m;
+            if (measures[m].kind != M_CAPSTAR)   /* for sphere sets only: by name */
+                o->chosen[k++] = m;
         o->chosen[k] = -1;
         return;
     }
@@ -351,6 +370,11 @@ int main(int argc, char **argv)
     char **files = optind < argc ? argv + optind : stdin_only;
     int nfiles = optind < argc ? argc - optind : 1;
     struct ps_read_opts ro = {.lo = 0.0, .hi = 1.0, .hi_open = 0, .check_range = 1};
+    int sphere_only = 1;   /* capstar alone: sphere points, coordinates in [-1,1] */
+    for (int c = 0; o.chosen[c] >= 0; c++)
+        sphere_only &= measures[o.chosen[c]].kind == M_CAPSTAR;
+    if (sphere_only)
+        ro.lo = -1.0;
     for (int f = 0; f < nfiles; f++) {
         if (ps_format_of(files[f]) < 0)
             cli_usage_error("%s: unknown extension (.txt, .dat, .pts, .f64, .bin, .exr)", files[f]);

@@ -77,6 +77,17 @@ int smp_l2_discrepancy(enum smp_l2_kind kind, const double *x, size_t n, unsigne
  * d <= 2, l2star, gl2 and ul2 for any d. */
 int smp_l2_sweep_applies(enum smp_l2_kind kind, unsigned d);
 
+/* ---- Spherical cap discrepancy ------------------------------------------ */
+/* The cap discrepancy of n points on the unit sphere (x: n x 3, each within
+ * 1e-6 of unit length; normalised), sup over spherical caps C of
+ * |#(points in C)/n - area(C)/(4 pi)|, bracketed: *lower is attained by a cap
+ * (the exact sup over heights for the centres at the points and at a K x K
+ * grid on each cube face, projected), *upper = *lower + (pi/3) sqrt(2) / (2K)
+ * bounds D (every centre within (pi/3) sqrt(2)/K of the grid's).  K = 0: 48.
+ * O(K^2 n log n).  SMP_EINVAL (n = 0, K > 4096, a point off the sphere),
+ * SMP_ENOMEM.  See smp_discrepancy(3). */
+int smp_cap_discrepancy(const double *x, size_t n, unsigned k, double *lower, double *upper);
+
 /* ---- Star discrepancy ---------------------------------------------------- */
 /* The exact star discrepancy D*_N: the supremum over anchored boxes [0,q) and
  * [0,q] of |volume - fraction of points inside|.  d = 1: closed form after
