@@ -25,7 +25,7 @@ run() {
         d=$maxd
         [ "$d" -gt 3 ] && d=3
         "$b/sampgen" -s "$s" -n 300 -d "$d" --seed 7 -j "$j" >"$o/$s.txt" 2>&1
-        case $s in sobol|halton|zerotwo) ;; *) continue ;; esac
+        case $s in sobol|halton|zerotwo|kronecker) ;; *) continue ;; esac
         for r in $(echo "$scr" | tr , ' '); do
             for seed in 0 18446744073709551615; do
                 "$b/sampgen" -s "$s" -n 257 -d 5 --scramble "$r" --seed "$seed" -j "$j" \
@@ -36,6 +36,12 @@ run() {
             done
         done
     done <"$o/names"
+    # the warps (sin/cos in turns, the arctangent of their inverses' users)
+    # and the spherical cap discrepancy of a warped set
+    for w in disk triangle sphere hemisphere cosine; do
+        "$b/sampgen" -s sobol -n 300 --scramble owen --warp "$w" -j "$j" >"$o/warp-$w.txt" 2>&1
+    done
+    "$b/discrep" -m capstar "$o/warp-sphere.txt" >"$o/capstar.txt" 2>&1
     "$b/sampgen" -s sobol -n 256 -d 2 --scramble owen --seed 5 -o "$o/set2.txt" &&
     "$b/discrep" -m all -j "$j" "$o/set2.txt" >"$o/discrep.txt" 2>&1
     "$b/discrep" -m star,l2star,cd,wd,md,sd,gl2,ul2,diaphony,mindist,meandist -j "$j" \
