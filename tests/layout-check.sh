@@ -11,7 +11,7 @@
 #   - the object graph has a cycle (an object needing itself is no cycle);
 #   - a module needs a module that is not below it in the allowed order:
 #       library:  core < sequence < stratified < discrepancy < filter
-#                 < spectrum < registry
+#                 < spectrum < pixel < registry
 #       tools:    common < exr < pointio < imageio < scene < render
 #     the library as a whole below every tools part (a part may need any
 #     library module, the library no part).  A module's objects may need
@@ -32,7 +32,7 @@ B=${B%/}
 [ -d "$B/lib" ] || { echo "layout-check: $B/lib: no such directory (build first)"; exit 2; }
 NM=${NM:-nm}
 
-LIB_ORDER="core sequence stratified discrepancy filter spectrum registry"
+LIB_ORDER="core sequence stratified discrepancy filter spectrum pixel registry"
 TOOL_ORDER="common exr pointio imageio scene render"
 
 objs=$(find "$B/lib" -name '*.o' | sort; find "$B/tools" -mindepth 2 -maxdepth 2 -name '*.o' | sort)
