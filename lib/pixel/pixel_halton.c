@@ -7,7 +7,8 @@
  * idx = offset + i 2^j 3^k.  Inside the pixel the position is Phi_2(idx >> j),
  * Phi_3(idx / 3^k) (Phi_b(idx) b^k minus its integer part).  Dimension d >= 2
  * is Phi of the d-th prime.  Every value is Owen-scrambled (nested uniform
- * digit permutations, smp_owen_radical_inverse) by a hash of (key, dim). */
+ * digit permutations, smp_owen_radical_inverse): dimensions 0 and 1 by a
+ * hash of (key, pixel), the others by a hash of (key, dim). */
 #include "pixel/pixel_impl.h"
 
 /* x^-1 mod m for coprime x, m (extended Euclid). */
@@ -56,14 +57,14 @@ static uint64_t halton_bits(const smp_pixel_sampler *s, uint32_t px, uint32_t py
     uint64_t a = mirror(px % s->h_s2, 2, s->h_j), b = mirror(py % s->h_s3, 3, s->h_k);
     uint64_t off = (a * s->h_off2 + b * s->h_off3) % s->h_stride;
     uint64_t idx = off + (index % s->max_index) * s->h_stride;
-    uint64_t seed = smpi_mix64(key + dim);
     double v;
+    /* inside the pixel, a scramble keyed by the pixel too (see sobol) */
     if (dim == 0)
-        v = smp_owen_radical_inverse(2, idx >> s->h_j, seed);
+        v = smp_owen_radical_inverse(2, idx >> s->h_j, smpi_pixel_key(key, px, py));
     else if (dim == 1)
-        v = smp_owen_radical_inverse(3, idx / s->h_s3, seed);
+        v = smp_owen_radical_inverse(3, idx / s->h_s3, smpi_mix64(smpi_pixel_key(key, px, py)));
     else
-        v = smp_owen_radical_inverse(smp_prime(dim), idx, seed);
+        v = smp_owen_radical_inverse(smp_prime(dim), idx, smpi_mix64(key + dim));
     return (uint64_t)(v * 0x1p64);
 }
 

@@ -43,7 +43,8 @@ static inline uint64_t scramble(uint64_t v, uint64_t h)
  * block of 2^(2m) (a (0,2)-sequence).  Sample i of a pixel is the point of
  * block i in the pixel's cell: index (i << 2m) | d with d solving a 2m x 2m
  * linear system over GF(2) (the cell's top bits are linear in the index's
- * bits), inverted once here. */
+ * bits), inverted once here.  The later dimensions are the sequence's,
+ * Owen-scrambled over the whole image. */
 static int sobol_init(smp_pixel_sampler *s)
 {
     uint32_t side = s->p.width > s->p.height ? s->p.width : s->p.height;
@@ -103,9 +104,13 @@ static uint64_t sobol_bits(const smp_pixel_sampler *s, uint32_t px, uint32_t py,
     for (; t; t &= t - 1)
         d ^= s->inv[smpi_low_bit64(t)];
     uint64_t v = smpi_sobol_from_bytes(s->sob[dim], hi | d);
-    if (dim < 2)
-        v <<= m;   /* the position inside the pixel */
-    return scramble(v, smpi_mix64(key + dim));
+    if (dim >= 2)
+        return scramble(v, smpi_mix64(key + dim));
+    /* The position inside the pixel, scrambled by a tree keyed by the pixel:
+     * an Owen scramble of the image's sequence below the pixel level (the
+     * cells stay), without which neighbours' positions are nearly
+     * complementary (correlation -0.98 at one index). */
+    return scramble(v << m, smpi_mix64(smpi_pixel_key(key, px, py) + dim));
 }
 
 const struct smpi_pixel_backend smpi_pixel_sobol_be = {

@@ -123,7 +123,7 @@ const struct smpi_pixel_backend smpi_pixel_bestcandidate_be = {
 
 /* pmj02 (Christensen, Kensler, Kilpatrick 2018) through hashing rather than
  * per-pixel tables: one table of the library's pmj02 sequence, 2^m points
- * (m >= 10, 2^m >= spp), made at creation; pixel and pair choose a block
+ * (m >= 12, 2^m >= 4 spp, up to 2^20), made at creation; pixel and pair choose a block
  * offset c (index XOR c: the points of an aligned block of a (0,2) sequence,
  * a (0,k,2)-net at every 2^k prefix) and a digital shift (XOR of the
  * fraction, which keeps every elementary interval count).  The bits below the
@@ -131,8 +131,8 @@ const struct smpi_pixel_backend smpi_pixel_bestcandidate_be = {
  * its own offset and shift. */
 static int pmj02_init(smp_pixel_sampler *s)
 {
-    unsigned m = 10;
-    while (m < 20 && ((uint64_t)1 << m) < s->p.spp)
+    unsigned m = 12;
+    while (m < 20 && ((uint64_t)1 << m) < 4 * (uint64_t)s->p.spp)
         m++;
     struct smp_params q;
     smp_params_default(&q);
