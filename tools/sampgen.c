@@ -17,9 +17,94 @@ static const char usage_text[] =
 "               [--scramble none|shift|xor|owen|fastowen] [--start I] [-o FILE]\n"
 "               [--jitter A] [-r RADIUS] [--torus] [--max-attempts K] [-k K]\n"
 "               [-j THREADS] [-q] [--list] [-h|--help] [--version]\n"
+"       sampgen --pixel X,Y [--image WxH] [-s PIXELSAMPLER] [-n SPP] [-d D]\n"
+"               [--seed S] [--start I] [-o FILE]     (sampgen --list-pixel)\n"
 "Writes N points of D dimensions, SETS times, as text on stdout or to FILE\n"
 "(.txt/.dat text, .f64 raw doubles, .bin UTK binary, .exr OpenEXR).\n"
-"Defaults: -s sobol -n 1024 -d 2 -m 1 --seed 1 --scramble none.  See sampgen(1).\n";
+"Defaults: -s sobol -n 1024 -d 2 -m 1 --seed 1 --scramble none.  See sampgen(1).\n"
+"--pixel: samples I .. I+SPP-1 of pixel (X,Y) of a WxH image (default\n"
+"(X+1)x(Y+1)) from a pixel sampler (smp_pixel(3)), in [0,1) of the pixel.\n";
+
+static void list_pixel_samplers(void)
+{
+    printf("%-14s %-11s %-10s %s\n", "name", "progressive", "blue-noise", "description");
+    for (size_t k = 0; k < smp_pixel_list_count(); k++) {
+        const struct smp_pixel_info *in = smp_pixel_list_at(k);
+        printf("%-14s %-11s %-10s %s\n", in->name, in->progressive ? "yes" : "no",
+               in->blue_noise ? "yes" : "no", in->summary);
+    }
+}
+
+/* "X,Y" or "WxH": two numbers of 32 bits and their separator. */
+static void parse_pair(const char *opt, const char *arg, char sep, uint32_t v[2])
+{
+    char *end;
+    errno = 0;
+    unsigned long long a = strtoull(arg, &end, 10), b = 0;
+    int ok = end != arg && *end == sep && arg[0] != '-';
+    if (ok) {
+        const char *q = end + 1;
+        b = strtoull(q, &end, 10);
+        ok = end != q && !*end && *q != '-' && !errno && a <= 0xffffffffu && b <= 0xffffffffu;
+    }
+    if (!ok)
+        cli_usage_error("%s: expected two numbers as %s, not '%s'", opt,
+                        sep == ',' ? "X,Y" : "WxH", arg);
+    v[0] = (uint32_t)a, v[1] = (uint32_t)b;
+}
+
+/* --pixel: one pixel's samples, point-major, through the same writers. */
+static int pixel_main(const char *name, const uint32_t at[2], const uint32_t size[2],
+                      const struct smp_params *q, uint64_t start, const char *out)
+{
+    if (!smp_pixel_find(name))
+        cli_usage_error("-s: unknown pixel sampler '%s' (see sampgen --list-pixel)", name);
+    if (q->n == 0 || q->n > 0xffffffffu) cli_usage_error("-n: SPP must be in 1..4294967295");
+    if (q->dims == 0) cli_usage_error("-d: D must be at least 1");
+    if (at[0] >= size[0] || at[1] >= size[1])
+        cli_usage_error("--pixel %u,%u: outside the %ux%u image", at[0], at[1], size[0], size[1]);
+    struct smp_pixel_params pp;
+    smp_pixel_params_default(&pp);
+    pp.width = size[0], pp.height = size[1], pp.spp = (uint32_t)q->n, pp.dims = q->dims;
+    pp.seed = q->seed;
+    static smp_pixel_sampler *s;
+    int rc = smp_pixel_sampler_create(name, &pp, &s);
+    if (rc == SMP_ENOMEM)
+        cli_data_error("%s: %s", name, smp_strerror(rc));
+    if (rc != SMP_OK)
+        cli_usage_error("%s: %s", name, smp_strerror(rc));
+    if (start > UINT64_MAX - q->n)
+        cli_usage_error("--start: I + SPP beyond 2^64");
+    int fmt = ps_format_of(out);
+    if (fmt < 0)
+        cli_usage_error("-o: '%s': unknown extension (.txt, .dat, .f64, .bin, .exr)", out);
+    const char *oname = out && strcmp(out, "-") ? out : "standard output";
+    FILE *fp = cli_output_open(out);
+    char err[256];
+    static struct ps_writer *w;
+    static double *row;
+    w = ps_writer_open(fp, (enum ps_format)fmt, q->dims, q->n, 1, err, sizeof err);
+    row = malloc(q->dims * sizeof *row);
+    if (!w || !row)
+        cli_data_error("%s: %s", oname, w ? "out of memory" : err);
+    for (uint64_t i = 0; i < q->n; i++) {
+        for (unsigned d = 0; d < q->dims; d++)
+            row[d] = smp_pixel_sample(s, at[0], at[1], start + i, d);
+        if (ps_writer_points(w, row, 1))
+            cli_data_error("%s: write error: %s", oname, strerror(errno));
+    }
+    free(row);
+    smp_pixel_sampler_free(s);
+    if (ps_writer_close(w, err, sizeof err))
+        cli_data_error("%s: %s", oname, err);
+    cli_output_commit(fp);
+    if (fmt == PS_F64 && out && strcmp(out, "-") != 0 &&
+        ps_f64_write_sidecar(out, q->dims, q->n, 1, err, sizeof err)) {
+        remove(out);
+        cli_data_error("%s", err);
+    }
+    return 0;
+}
 
 static void list_samplers(void)
 {
@@ -92,7 +177,7 @@ static int fill_parallel(const smp_sampler *s, uint64_t start, size_t count, uns
 }
 
 enum { OPT_SEED = 256, OPT_SCRAMBLE, OPT_START, OPT_LIST, OPT_VERSION, OPT_JITTER,
-       OPT_TORUS, OPT_MAXATT };
+       OPT_TORUS, OPT_MAXATT, OPT_PIXEL, OPT_IMAGE, OPT_LIST_PIXEL };
 
 /* Fewer than N fit (SMP_EFULL, no sampler): how many do, for the message,
  * from the set filled to maximal at the same radius and seed (n = 0) -- the
@@ -126,7 +211,11 @@ int main(int argc, char **argv)
         {"version", no_argument, 0, OPT_VERSION}, {"jitter", required_argument, 0, OPT_JITTER},
         {"radius", required_argument, 0, 'r'}, {"torus", no_argument, 0, OPT_TORUS},
         {"max-attempts", required_argument, 0, OPT_MAXATT}, {"jobs", required_argument, 0, 'j'},
-        {"quiet", no_argument, 0, 'q'}, {0, 0, 0, 0}};
+        {"quiet", no_argument, 0, 'q'}, {"pixel", required_argument, 0, OPT_PIXEL},
+        {"image", required_argument, 0, OPT_IMAGE}, {"list-pixel", no_argument, 0, OPT_LIST_PIXEL},
+        {0, 0, 0, 0}};
+    uint32_t at[2] = { 0, 0 }, size[2] = { 0, 0 };
+    int pixel = 0;
     opterr = 0;
     int c;
     unsigned nthreads = cli_default_jobs();
@@ -160,6 +249,9 @@ int main(int argc, char **argv)
             break;
         }
         case OPT_LIST: list_samplers(); return 0;
+        case OPT_LIST_PIXEL: list_pixel_samplers(); return 0;
+        case OPT_PIXEL: parse_pair("--pixel", optarg, ',', at); pixel = 1; break;
+        case OPT_IMAGE: parse_pair("--image", optarg, 'x', size); break;
         case 'h': fputs(usage_text, stdout); return 0;
         case OPT_VERSION: printf("sampgen (libsampling) %s\n", SMP_VERSION); return 0;
         case ':': cli_usage_error("option '%s' needs a value (see sampgen --help)", argv[optind - 1]);
@@ -168,6 +260,18 @@ int main(int argc, char **argv)
     }
     if (optind < argc)
         cli_usage_error("unexpected argument '%s' (see sampgen --help)", argv[optind]);
+    if (size[0] && !pixel)
+        cli_usage_error("--image goes with --pixel");
+    if (pixel) {
+        if (size[0] == 0 && size[1] == 0)
+            size[0] = at[0] + 1, size[1] = at[1] + 1;
+        if (size[0] == 0 || size[1] == 0 || size[0] < at[0] + 1u || at[0] == UINT32_MAX ||
+            at[1] == UINT32_MAX)
+            cli_usage_error("--pixel %u,%u: outside the image", at[0], at[1]);
+        if (sets != 1 || p.scramble != SMP_SCRAMBLE_NONE || p.radius != 0 || p.torus)
+            cli_usage_error("--pixel takes -s, -n, -d, --seed, --start, --image and -o only");
+        return pixel_main(name, at, size, &p, start, out);
+    }
     const struct smp_sampler_info *info = smp_sampler_find(name);
     if (!info)
         cli_usage_error("-s: unknown sampler '%s' (see sampgen --list)", name);
