@@ -12,7 +12,6 @@
 #include "render/film.h"
 #include "common/filter_spec.h"
 #include "imageio/imageio.h"
-#include "render/pixel_sampler.h"
 #include "pointio/pointio.h"
 #include "render/render.h"
 #include "scene/scene.h"
@@ -115,6 +114,11 @@ static void check_options(const struct options *o)
         cli_usage_error("--sampler needs --spp K, 1..1048576");
     if (!o->sampler && (o->spp || o->adaptive != 0.0))
         cli_usage_error("--spp and --adaptive go with --sampler");
+    if (o->sampler && !smp_pixel_find(o->sampler))
+        cli_usage_error("--sampler %s: unknown pixel sampler (see sampgen --list-pixel)", o->sampler);
+    if (o->sampler && o->adaptive > 0.0 && !smp_pixel_find(o->sampler)->progressive)
+        cli_usage_error("--adaptive: %s is not progressive (its samples come as one pattern)",
+                        o->sampler);
     if (o->adaptive < 0.0 || !isfinite(o->adaptive))
         cli_usage_error("--adaptive %g: expected a positive tolerance", o->adaptive);
     if (o->fis && !o->sampler)
@@ -282,14 +286,18 @@ static uint64_t render_main(struct run *r, struct image *im, int adaptive, unsig
     cli_progress_start(&pr, r->o.quiet, "rows");
     uint64_t n;
     if (r->o.sampler) {
-        char err[512];
-        int usage;
-        struct pixel_sampler ps;
-        if (pixel_sampler_init(&ps, r->o.sampler, r->scene.kind->dims, spp, r->o.seed, &usage, err, sizeof err)) {
-            if (usage)
-                cli_usage_error("%s", err);
-            cli_data_error("%s", err);
-        }
+        /* the pixel sampler (smp_pixel(3)) for the image, the scene's
+         * dimensions and the budget: spp, or adaptive's most */
+        struct smp_pixel_params pp;
+        smp_pixel_params_default(&pp);
+        pp.width = (uint32_t)r->o.w, pp.height = (uint32_t)r->o.h, pp.spp = spp;
+        pp.dims = r->scene.kind->dims, pp.seed = r->o.seed;
+        smp_pixel_sampler *ps = NULL;
+        int rc = smp_pixel_sampler_create(r->o.sampler, &pp, &ps);
+        if (rc == SMP_ENOMEM)
+            cli_data_error("--sampler %s: %s", r->o.sampler, smp_strerror(rc));
+        if (rc != SMP_OK)
+            cli_usage_error("--sampler %s: %s", r->o.sampler, smp_strerror(rc));
         smp_filter_sampler *fis = NULL;
         if (r->o.fis && smp_filter_sampler_create(r->filter, 0, &fis) != SMP_OK)
             cli_data_error("out of memory for the filter sampler");
@@ -299,7 +307,7 @@ static uint64_t render_main(struct run *r, struct image *im, int adaptive, unsig
          * mitchell, catmull-rom and lanczos): it is kept for fewer, for
          * points input and for --fis (signed weights, one pixel each). */
         fm.robust = r->o.fis || spp < 4;
-        struct render rd = { .scene = &r->scene, .ps = &ps, .fis = fis, .spp = spp,
+        struct render rd = { .scene = &r->scene, .ps = ps, .dims = pp.dims, .fis = fis, .spp = spp,
                              .tol = r->o.adaptive, .jobs = r->o.jobs, .progress = progress_cb,
                              .progress_ctx = &pr };
         if (adaptive)
@@ -310,7 +318,7 @@ static uint64_t render_main(struct run *r, struct image *im, int adaptive, unsig
         if (n == UINT64_MAX)
             cli_data_error("out of memory for the threads");
         smp_filter_sampler_free(fis);
-        pixel_sampler_free(&ps);
+        smp_pixel_sampler_free(ps);
     } else {
         n = splat_points(&r->o, &r->points, &r->scene, &fm, &pr);
     }

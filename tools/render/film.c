@@ -21,6 +21,7 @@ int film_init(struct film *fm, int w, int h, int c, const smp_filter *f,
     fm->r = smp_filter_radius(f);
     fm->neg = smp_filter_has_negative_lobes(f);
     fm->robust = 1;
+    fm->wscale = 1.0;
     fm->ylo = 0;
     fm->yhi = h;
     fm->nmax = (int)ceil(2.0 * fm->r) + 2;
@@ -153,7 +154,7 @@ void film_splat(struct film *fm, double x, double y, const double *v)
     if (fm->radial) {
         for (int j = y0; j <= y1; j++)
             for (int i = x0; i <= x1; i++) {
-                double w = smp_filter_eval2(fm->f, i + 0.5 - x, j + 0.5 - y);
+                double w = smp_filter_eval2(fm->f, i + 0.5 - x, j + 0.5 - y) * fm->wscale;
                 if (w != 0.0)
                     film_add(fm, i, j, w, v);
             }
@@ -176,7 +177,7 @@ void film_splat(struct film *fm, double x, double y, const double *v)
         double val = v[0];
         const double *wx = fm->wx - x0;
         for (int j = y0; j <= y1; j++) {
-            double wy = fm->wy[j - y0], *a = fm->acc + 4 * ((size_t)j * fm->w);
+            double wy = fm->wy[j - y0] * fm->wscale, *a = fm->acc + 4 * ((size_t)j * fm->w);
             if (fm->robust)
                 for (int i = x0; i <= x1; i++) {
                     /* One multiply-add per sum, in a shape the vectoriser
@@ -199,7 +200,7 @@ void film_splat(struct film *fm, double x, double y, const double *v)
     }
     for (int j = y0; j <= y1; j++)
         for (int i = x0; i <= x1; i++)
-            film_add(fm, i, j, fm->wy[j - y0] * fm->wx[i - x0], v);
+            film_add(fm, i, j, fm->wy[j - y0] * fm->wscale * fm->wx[i - x0], v);
 }
 
 /* ---- Pixel tiles.  A sample at x in [px, px + 1] reaches the pixels

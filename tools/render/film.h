@@ -25,6 +25,8 @@ struct film {
     double *tvd;                          /* tiles: the table as (v[i], v[i+1] - v[i]) */
     int ylo, yhi;                         /* the rows this film adds to: [ylo, yhi) */
     int band;                             /* a band of another film: owns wx, wy only */
+    double wscale;                        /* film_splat's weights times this (1 by
+                                           * default; adaptive sampling's 1/n) */
 };
 
 /* f and tab (NULL: none) must outlive the film. */

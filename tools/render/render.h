@@ -8,12 +8,12 @@
 #include <stdint.h>
 
 #include "render/film.h"
-#include "render/pixel_sampler.h"
 #include "scene/scene.h"
 
 struct render {
     const struct scene *scene;
-    const struct pixel_sampler *ps;
+    const smp_pixel_sampler *ps;     /* the pixel samples (smp_pixel(3)) */
+    unsigned dims;                   /* the scene's */
     const smp_filter_sampler *fis;   /* filter importance sampling, or NULL */
     unsigned spp;                    /* per pixel (the most, when adaptive; the reference's k) */
     double tol;                      /* adaptive: stop when the error estimate is below */
@@ -31,7 +31,13 @@ struct render {
 void render_uniform(struct render *r, struct film *fm);
 /* From min(4, spp) samples per pixel, doubling while the standard error of
  * the pixel's mean (with a floor from the range of its values, as pbrt-v2's
- * contrast test) exceeds tol, up to spp. */
+ * contrast test) exceeds tol, up to spp; a progressive pixel sampler's
+ * prefixes.  Each pixel's samples are splatted with weights divided by
+ * their number, so that every pixel brings its mean with the same weight
+ * to the reconstruction: a filter wider than a pixel then mixes the
+ * neighbours' means, not their sample densities (with plain splatting a
+ * pixel of 4 samples beside one of 64 takes its value mostly from the 64,
+ * which is why adaptive sampling lost to uniform with mitchell). */
 void render_adaptive(struct render *r, struct film *fm);
 /* The reference: the exact pixel average where the filter is the unit box
  * and the scene has one; otherwise k = r->spp samples per pixel on a
