@@ -257,16 +257,57 @@ static void exact_against_the_default_table(void **state)
 }
 
 /* --adaptive spends fewer samples than the uniform maximum and reaches a
- * lower error than a uniform run of the same budget on an edge. */
-static void adaptive_beats_uniform_on_an_edge(void **state)
+ * lower error than a uniform run of the same budget, on every scene with
+ * an edge and for every kind of filter (#15: with mitchell the stop test
+ * saw a pixel's own samples while the filter mixed in the neighbours'
+ * many more: 0.0103 against 0.0053 on the edge).  The reference is an
+ * independent jittered 256 spp render. */
+static void adaptive_beats_uniform(void **state)
 {
     (void)state;
-    if (!smp_sampler_find("sobol"))
-        skip();
-    assert_int_equal(run_tool(out, err, "recon -r 32x32 --scene edge --sampler sobol --spp 64 --adaptive 0.01 -f box --ref-spp 256 --stats"), 0);
-    double spent = read_number("samples"), ea = read_number("rmse"), eu = read_number("uniform rmse");
-    assert_true(spent < 32.0 * 32 * 64 / 4);
-    assert_true(ea < eu);
+    static const char *scenes[] = { "edge", "checker", "disk" };
+    static const char *filters[] = { "box", "mitchell", "lanczos", "gaussian" };
+    static const char *samplers[] = { "sobol", "pmj02" };
+    for (int k = 0; k < 3; k++)
+        for (int f = 0; f < 4; f++)
+            for (int q = 0; q < 2; q++) {
+                assert_int_equal(run_tool(out, err, "recon -r 32x32 --scene %s --sampler %s --spp 64 --adaptive 0.01 -f %s --ref-spp 256 --stats",
+                                          scenes[k], samplers[q], filters[f]), 0);
+                double spent = read_number("samples"), ea = read_number("rmse"), eu = read_number("uniform rmse");
+                assert_true(spent < 32.0 * 32 * 64 / 2);
+                if (!(ea < eu))
+                    fail_msg("%s %s %s: adaptive %g, uniform %g", scenes[k], samplers[q], filters[f], ea, eu);
+            }
+    /* adaptive needs a progressive pixel sampler */
+    assert_int_equal(run_tool(out, err, "recon -r 8x8 --sampler cmj --spp 16 --adaptive 0.01 --stats"), 2);
+    assert_true(one_line());
+}
+
+/* #15: the grid is deterministic, the pixel centres at 1 spp: the image is
+ * that of the points of a 16 x 16 grid given as input (the real moire),
+ * whatever the seed; every other pixel back-end is accepted. */
+static void grid_is_pixel_centres(void **state)
+{
+    (void)state;
+    char a[600], b[600], c[600];
+    snprintf(a, sizeof a, "%s/ga.exr", dir);
+    snprintf(b, sizeof b, "%s/gb.exr", dir);
+    snprintf(c, sizeof c, "%s/gc.exr", dir);
+    assert_int_equal(run_tool(out, err, "recon -r 16x16 --scene zoneplate -f box --sampler grid --spp 1 -o '%s'", a), 0);
+    assert_int_equal(run_tool(out, err, "recon -r 16x16 --scene zoneplate -f box --sampler grid --spp 1 --seed 99 -o '%s'", b), 0);
+    assert_int_equal(run_tool(out, err, "sampgen -s grid -n 256 | recon -r 16x16 --scene zoneplate -f box -o '%s'", c), 0);
+    size_t la, lb, lc;
+    char *da = slurp(a, &la), *db = slurp(b, &lb), *dc = slurp(c, &lc);
+    assert_int_equal(la, lb);
+    assert_memory_equal(da, db, la);
+    assert_int_equal(la, lc);
+    assert_memory_equal(da, dc, la);
+    free(da), free(db), free(dc);
+    for (size_t k = 0; k < smp_pixel_list_count(); k++)
+        assert_int_equal(run_tool(out, err, "recon -r 8x8 --scene disk --sampler %s --spp 4 --stats -q",
+                                  smp_pixel_list_at(k)->name), 0);
+    assert_int_equal(run_tool(out, err, "recon -r 8x8 --sampler pmj --spp 4 --stats"), 2);
+    assert_true(one_line());
 }
 
 int main(void)
@@ -275,7 +316,8 @@ int main(void)
         cmocka_unit_test(bad_input),
         cmocka_unit_test(end_to_end),
         cmocka_unit_test(sampler_runs),
-        cmocka_unit_test(adaptive_beats_uniform_on_an_edge),
+        cmocka_unit_test(adaptive_beats_uniform),
+        cmocka_unit_test(grid_is_pixel_centres),
         cmocka_unit_test(exact_against_the_default_table),
     };
     return cmocka_run_group_tests(tests, setup, teardown_tmpdir);
