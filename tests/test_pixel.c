@@ -346,6 +346,41 @@ static void errors(void **state)
     assert_null(smp_pixel_find("pmj"));
 }
 
+/* sampgen --pixel: the grid's centres as text, the library's values for
+ * another back-end (read back exactly), usage errors with status 2. */
+static void sampgen_pixel(void **state)
+{
+    (void)state;
+    const char *dir = make_tmpdir();
+    char out[600], err[600];
+    snprintf(out, sizeof out, "%s/out", dir);
+    snprintf(err, sizeof err, "%s/err", dir);
+    assert_int_equal(run_tool(out, err, "sampgen --pixel 2,1 --image 4x4 -s grid -n 4 -d 2"), 0);
+    FILE *f = fopen(out, "r");
+    double x, y;
+    double want[4][2] = { { 0.25, 0.25 }, { 0.75, 0.25 }, { 0.25, 0.75 }, { 0.75, 0.75 } };
+    for (int k = 0; k < 4; k++) {
+        assert_int_equal(fscanf(f, "%lf %lf", &x, &y), 2);
+        assert_double_eq(x, want[k][0]);
+        assert_double_eq(y, want[k][1]);
+    }
+    fclose(f);
+    assert_int_equal(run_tool(out, err, "sampgen --pixel 5,6 --image 9x9 -s pmj02 -n 8 -d 3 --seed 4 --start 3"), 0);
+    smp_pixel_sampler *s = make("pmj02", 9, 9, 8, 3, 4);
+    f = fopen(out, "r");
+    for (uint64_t i = 0; i < 8; i++)
+        for (unsigned d = 0; d < 3; d++) {
+            assert_int_equal(fscanf(f, "%lf", &x), 1);
+            assert_double_eq(x, smp_pixel_sample(s, 5, 6, 3 + i, d));
+        }
+    fclose(f);
+    smp_pixel_sampler_free(s);
+    assert_int_equal(run_tool(out, err, "sampgen --pixel 9,1 --image 4x4 -s grid"), 2);
+    assert_int_equal(run_tool(out, err, "sampgen --pixel 1,1 -s nosuch"), 2);
+    assert_int_equal(run_tool(out, err, "sampgen --pixel x -s grid"), 2);
+    cleanup_tmpdir();
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -359,6 +394,7 @@ int main(void)
         cmocka_unit_test(domain_tree),
         cmocka_unit_test(camera_sample),
         cmocka_unit_test(errors),
+        cmocka_unit_test(sampgen_pixel),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

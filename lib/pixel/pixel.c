@@ -107,8 +107,11 @@ uint64_t smpi_pixel_independent(const smp_pixel_sampler *s, uint32_t px, uint32_
 static inline uint64_t bits_of(const smp_pixel_sampler *s, uint32_t px, uint32_t py,
                                uint64_t index, unsigned dim, uint64_t key)
 {
-    px %= s->p.width;
-    py %= s->p.height;
+    /* a division only for a pixel outside the image (predicted away) */
+    if (px >= s->p.width)
+        px %= s->p.width;
+    if (py >= s->p.height)
+        py %= s->p.height;
     if (dim >= s->p.dims)
         return smpi_pixel_independent(s, px, py, index, dim, key);
     return s->be->bits(s, px, py, index, dim, key);
