@@ -84,6 +84,23 @@ double smp_bits_to_unit(uint64_t bits);
 /* The Sobol' value of point i: smp_bits_to_unit(smp_sobol_bits(col, i)). */
 double smp_sobol_sample(const uint64_t col[SMP_SOBOL_COLUMNS], uint64_t i);
 
+/* Rank-1 lattices (the "lattice" sampler; smp_sequence(3), LATTICE).
+ * Generating vectors by the fast component-by-component construction of
+ * Nuyens and Cools (2006) for n = 2^m points, minimising the weighted P_2
+ * (the squared worst-case error in the weighted Korobov space, alpha = 2)
+ * with product weights gamma[0 .. d-1] (each > 0): z[0 .. d-1] odd, < n.
+ * n a power of two up to 2^26; SMP_EINVAL otherwise, SMP_ENOMEM. */
+int smp_lattice_cbc(uint64_t n, unsigned d, const double *gamma, uint32_t *z);
+/* The same for an embedded (extensible) lattice: z < 2^m_hi whose residues
+ * mod 2^m are good rules for every m_lo <= m <= m_hi <= 26 (Cools, Kuo and
+ * Nuyens 2006: each component minimises the worst ratio of its error to the
+ * best error of that size). */
+int smp_lattice_cbc_embedded(unsigned m_lo, unsigned m_hi, unsigned d, const double *gamma,
+                             uint32_t *z);
+/* *e2 = the weighted P_2 of the rule {i z / n}, i < n (n <= 2^32), by the
+ * direct O(n d) sum of its closed form. */
+int smp_lattice_p2(uint64_t n, unsigned d, const uint32_t *z, const double *gamma, double *e2);
+
 #if defined(__GNUC__)
 #pragma GCC visibility pop
 #endif
