@@ -80,6 +80,31 @@ static void per_pixel_nets(void **state)
     nets_of("zsobol", 8, 8, 32, 5, 2, 1);
 }
 
+/* lattice, latticebn: every 2^k prefix of a pixel is a shifted rank-1
+ * lattice of odd components: in each dimension one sample per stratum. */
+static void lattice_strata(void **state)
+{
+    (void)state;
+    const char *names[] = { "lattice", "latticebn" };
+    for (int q = 0; q < 2; q++) {
+        smp_pixel_sampler *s = make(names[q], 70, 70, 1024, 8, 2);
+        char seen[1024];
+        for (uint32_t px = 0; px < 70; px += 23)
+            for (unsigned d = 0; d < 8; d++)
+                for (unsigned k = 0; k <= 10; k++) {
+                    memset(seen, 0, sizeof seen);
+                    uint64_t n = (uint64_t)1 << k;
+                    for (uint64_t i = 0; i < n; i++)
+                        seen[(uint64_t)ldexp(smp_pixel_sample(s, px, px / 2, i, d), (int)k)]++;
+                    for (uint64_t c = 0; c < n; c++)
+                        if (seen[c] != 1)
+                            fail_msg("%s: pixel %u dim %u 2^%u: stratum %u has %d", names[q], px, d,
+                                     k, (unsigned)c, seen[c]);
+                }
+        smp_pixel_sampler_free(s);
+    }
+}
+
 /* A back-end's values broken (e.g. the index offset not XORed) fail here. */
 static void stratified_strata_hit_once(void **state)
 {
@@ -386,6 +411,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(per_pixel_nets),
         cmocka_unit_test(stratified_strata_hit_once),
+        cmocka_unit_test(lattice_strata),
         cmocka_unit_test(grid_is_the_centres),
         cmocka_unit_test(halton_digit_strata),
         cmocka_unit_test(values_in_unit_interval),

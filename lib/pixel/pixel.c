@@ -11,7 +11,8 @@ static const struct smpi_pixel_backend *const backends[] = {
     &smpi_pixel_independent_be, &smpi_pixel_stratified_be, &smpi_pixel_grid_be,
     &smpi_pixel_halton_be,      &smpi_pixel_sobol_be,      &smpi_pixel_paddedsobol_be,
     &smpi_pixel_zsobol_be,      &smpi_pixel_sobolbn_be,    &smpi_pixel_pmj02_be,
-    &smpi_pixel_pmj02bn_be,     &smpi_pixel_cmj_be,        &smpi_pixel_bestcandidate_be,
+    &smpi_pixel_pmj02bn_be,     &smpi_pixel_lattice_be,    &smpi_pixel_latticebn_be,
+    &smpi_pixel_cmj_be,         &smpi_pixel_bestcandidate_be,
 };
 enum { NBACKENDS = sizeof backends / sizeof backends[0] };
 

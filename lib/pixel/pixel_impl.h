@@ -81,6 +81,6 @@ void smpi_pixel_factor(uint32_t spp, uint32_t *nx, uint32_t *ny);
 extern const struct smpi_pixel_backend smpi_pixel_independent_be, smpi_pixel_stratified_be,
     smpi_pixel_grid_be, smpi_pixel_cmj_be, smpi_pixel_bestcandidate_be, smpi_pixel_pmj02_be,
     smpi_pixel_pmj02bn_be, smpi_pixel_halton_be, smpi_pixel_sobol_be, smpi_pixel_paddedsobol_be,
-    smpi_pixel_sobolbn_be, smpi_pixel_zsobol_be;
+    smpi_pixel_sobolbn_be, smpi_pixel_zsobol_be, smpi_pixel_lattice_be, smpi_pixel_latticebn_be;
 
 #endif
