@@ -44,16 +44,6 @@ const struct smp_pixel_info *smp_pixel_find(const char *name)
     return b ? &b->info : NULL;
 }
 
-void smpi_pixel_factor(uint32_t spp, uint32_t *nx, uint32_t *ny)
-{
-    uint32_t y = 1;
-    for (uint32_t d = 1; (uint64_t)d * d <= spp; d++)
-        if (spp % d == 0)
-            y = d;
-    *ny = y;
-    *nx = spp / y;
-}
-
 void smp_pixel_sampler_free(smp_pixel_sampler *s)
 {
     if (!s)
@@ -96,13 +86,6 @@ const struct smp_pixel_info *smp_pixel_sampler_get_info(const smp_pixel_sampler 
 }
 
 uint64_t smp_pixel_sampler_max_index(const smp_pixel_sampler *s) { return s ? s->max_index : 0; }
-
-uint64_t smpi_pixel_independent(const smp_pixel_sampler *s, uint32_t px, uint32_t py,
-                                uint64_t index, unsigned dim, uint64_t key)
-{
-    (void)s;
-    return smpi_hash3(smpi_pixel_key(key, px, py), index, dim);
-}
 
 /* The back-end's fraction; past dims, independent values (as pbrt pads). */
 static inline uint64_t bits_of(const smp_pixel_sampler *s, uint32_t px, uint32_t py,

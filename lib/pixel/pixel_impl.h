@@ -71,12 +71,27 @@ static inline uint64_t smpi_sobol_from_bytes(const smpi_sobol_bytes t, uint64_t 
 }
 int smpi_sobol_bytes_init(smp_pixel_sampler *s, unsigned n);
 
-/* A uniform 64-bit fraction of a hash, for dimensions past p.dims. */
-uint64_t smpi_pixel_independent(const smp_pixel_sampler *s, uint32_t px, uint32_t py,
-                                uint64_t index, unsigned dim, uint64_t key);
+/* A uniform 64-bit fraction of a hash, for dimensions past p.dims.  (Here,
+ * inline, and not in pixel.c: the back-ends' objects use it and pixel.c
+ * names the back-ends, which would make a cycle of objects.) */
+static inline uint64_t smpi_pixel_independent(const smp_pixel_sampler *s, uint32_t px,
+                                              uint32_t py, uint64_t index, unsigned dim,
+                                              uint64_t key)
+{
+    (void)s;
+    return smpi_hash3(smpi_pixel_key(key, px, py), index, dim);
+}
 
 /* The most balanced factorisation spp = nx ny, nx >= ny. */
-void smpi_pixel_factor(uint32_t spp, uint32_t *nx, uint32_t *ny);
+static inline void smpi_pixel_factor(uint32_t spp, uint32_t *nx, uint32_t *ny)
+{
+    uint32_t y = 1;
+    for (uint32_t d = 1; (uint64_t)d * d <= spp; d++)
+        if (spp % d == 0)
+            y = d;
+    *ny = y;
+    *nx = spp / y;
+}
 
 extern const struct smpi_pixel_backend smpi_pixel_independent_be, smpi_pixel_stratified_be,
     smpi_pixel_grid_be, smpi_pixel_cmj_be, smpi_pixel_bestcandidate_be, smpi_pixel_pmj02_be,
