@@ -56,6 +56,7 @@ enum smp_scramble {
     SMP_SCRAMBLE_XOR,       /* random digital shift (base 2) / digit permutations (base b) */
     SMP_SCRAMBLE_OWEN,      /* exact nested uniform scrambling, any base */
     SMP_SCRAMBLE_FASTOWEN,  /* hash-based nested scrambling, base 2 (Laine-Karras/Burley) */
+    SMP_SCRAMBLE_BAKER,     /* a shift, then the baker's (tent) transform (lattices; Hickernell 2002) */
     SMP_SCRAMBLE_COUNT
 };
 #define SMP_SCRAMBLE_BIT(s) (1u << (s))
@@ -129,7 +130,8 @@ void smp_sampler_free(smp_sampler *s);
  * (smp_family_info(&smp_family_sobol)->max_dims); see libsampling(3), SIZE. */
 struct smp_family;
 extern const struct smp_family smp_family_vdc, smp_family_halton, smp_family_halton_zaremba,
-    smp_family_hammersley, smp_family_hammersley_zaremba, smp_family_sobol, smp_family_zerotwo;
+    smp_family_hammersley, smp_family_hammersley_zaremba, smp_family_sobol, smp_family_zerotwo,
+    smp_family_lattice;
 extern const struct smp_family smp_family_random, smp_family_grid, smp_family_jitter,
     smp_family_nrooks, smp_family_cmj, smp_family_hexjitter, smp_family_pmj02,
     smp_family_poisson, smp_family_bridson, smp_family_bestcandidate;

@@ -83,7 +83,8 @@ static void family_handles_are_the_registry(void **state)
     const struct smp_family *const handles[] = {
         &smp_family_vdc, &smp_family_halton, &smp_family_halton_zaremba,
         &smp_family_hammersley, &smp_family_hammersley_zaremba, &smp_family_sobol,
-        &smp_family_zerotwo, &smp_family_random, &smp_family_grid, &smp_family_jitter,
+        &smp_family_zerotwo, &smp_family_lattice, &smp_family_random, &smp_family_grid,
+        &smp_family_jitter,
         &smp_family_nrooks, &smp_family_cmj, &smp_family_hexjitter, &smp_family_pmj02,
         &smp_family_poisson, &smp_family_bridson, &smp_family_bestcandidate,
     };

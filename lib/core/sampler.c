@@ -20,7 +20,7 @@ const char *smp_strerror(int status)
 }
 
 static const char *const scramble_names[SMP_SCRAMBLE_COUNT] = {
-    "none", "shift", "xor", "owen", "fastowen"
+    "none", "shift", "xor", "owen", "fastowen", "baker"
 };
 
 const char *smp_scramble_name(enum smp_scramble s)

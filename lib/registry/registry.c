@@ -17,6 +17,7 @@ static const struct smp_family *const families[] = {
     &smp_family_hammersley_zaremba,
     &smp_family_sobol,
     &smp_family_zerotwo,
+    &smp_family_lattice,
 #endif
 #ifndef SMP_NO_STRATIFIED
     /* stratified and blue-noise (smp_stratified(3)) */
