@@ -71,7 +71,7 @@ a=$("$OUT/sobol" 1024 64) && b=$("$OUT/sobol1024" 1024 64) && [ -n "$a" ] && [ "
 [ $? -eq 3 ] || no "sobol in 1025 dimensions from the switched library: not SMP_ERANGE"
 "$OUT/sobol" 1025 1 >/dev/null || no "sobol in 1025 dimensions from the full library failed"
 # ... and a registry of the sequence families only, in the full order
-"$OUT/list" | head -n 7 >"$OUT/list-seq"
+"$OUT/list" | head -n 8 >"$OUT/list-seq"   # vdc .. zerotwo, lattice
 "$OUT/list-small" | cmp -s - "$OUT/list-seq" || no "the switched registry is not the sequence families"
 [ "$("$OUT/list" | wc -l)" -gt 7 ] || no "the full registry lists only $("$OUT/list" | wc -l) families"
 nm "$SMALL/libsampling.a" | grep -q 'smp_family_poisson' && no "the switched library holds stratified code"

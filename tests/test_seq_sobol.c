@@ -82,6 +82,8 @@ static void nets_under_every_scramble(void **state)
     for (int s = 0; s < SMP_SCRAMBLE_COUNT; s++) {
         if (s == SMP_SCRAMBLE_SHIFT)
             continue;   /* a shift mod 1 is not a digital scramble: no net */
+        if (!(smp_sampler_find("sobol")->scrambles & SMP_SCRAMBLE_BIT(s)))
+            continue;   /* baker: lattices only */
         smp_sampler *smp = make_sampler("sobol", 2, 0, (enum smp_scramble)s, 11);
         for (unsigned m = 1; m <= M; m++) {
             /* the first 2^m points, and the aligned block after them */
@@ -304,6 +306,8 @@ static void extremes_fill_and_seeds(void **state)
                                        UINT64_MAX - 101 };
     double buf[100 * 4];
     for (int s = 0; s < SMP_SCRAMBLE_COUNT; s++) {
+        if (!(smp_sampler_find("sobol")->scrambles & SMP_SCRAMBLE_BIT(s)))
+            continue;   /* baker: lattices only */
         smp_sampler *a = make_sampler("sobol", 4, 0, (enum smp_scramble)s, 3);
         smp_sampler *b = make_sampler("sobol", 4, 0, (enum smp_scramble)s, 3);
         smp_sampler *c = make_sampler("sobol", 4, 0, (enum smp_scramble)s, 4);

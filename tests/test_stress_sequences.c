@@ -174,6 +174,8 @@ static void sobol_blocks_near_the_top_are_nets(void **state)
     double *buf = malloc(NET_N * D * sizeof *buf);
     for (int sc = 0; sc < SMP_SCRAMBLE_COUNT; sc++)
         for (size_t k = 0; k < NSEEDS; k++) {
+            if (!(smp_sampler_find("sobol")->scrambles & SMP_SCRAMBLE_BIT(sc)))
+                continue;   /* baker: lattices only */
             smp_sampler *s = make_sampler("sobol", D, 0, sc, seeds[k]);
             for (size_t t = 0; t < NSTARTS; t++) {
                 read_block(s, net_starts[t], NET_M, D, buf);
@@ -358,6 +360,8 @@ static void sobol_all_21201_dimensions(void **state)
     double *buf = malloc((size_t)NS * D * sizeof *buf);
     for (int sc = 0; sc < SMP_SCRAMBLE_COUNT; sc++)
         for (size_t k = 0; k < NSEEDS; k++) {
+            if (!(smp_sampler_find("sobol")->scrambles & SMP_SCRAMBLE_BIT(sc)))
+                continue;   /* baker: lattices only */
             s = make_sampler("sobol", D, 0, sc, seeds[k]);
             assert_int_equal(smp_sampler_fill(s, (UINT64_C(1) << 63) + NS, NS, buf), SMP_OK);
             for (unsigned j = 0; j < D; j++)
