@@ -11,7 +11,8 @@ static const struct smpi_pixel_backend *const backends[] = {
     &smpi_pixel_independent_be, &smpi_pixel_stratified_be, &smpi_pixel_grid_be,
     &smpi_pixel_halton_be,      &smpi_pixel_sobol_be,      &smpi_pixel_paddedsobol_be,
     &smpi_pixel_zsobol_be,      &smpi_pixel_sobolbn_be,    &smpi_pixel_pmj02_be,
-    &smpi_pixel_pmj02bn_be,     &smpi_pixel_cmj_be,        &smpi_pixel_bestcandidate_be,
+    &smpi_pixel_pmj02bn_be,     &smpi_pixel_lattice_be,    &smpi_pixel_latticebn_be,
+    &smpi_pixel_cmj_be,         &smpi_pixel_bestcandidate_be,
 };
 enum { NBACKENDS = sizeof backends / sizeof backends[0] };
 
@@ -41,16 +42,6 @@ const struct smp_pixel_info *smp_pixel_find(const char *name)
 {
     const struct smpi_pixel_backend *b = find(name);
     return b ? &b->info : NULL;
-}
-
-void smpi_pixel_factor(uint32_t spp, uint32_t *nx, uint32_t *ny)
-{
-    uint32_t y = 1;
-    for (uint32_t d = 1; (uint64_t)d * d <= spp; d++)
-        if (spp % d == 0)
-            y = d;
-    *ny = y;
-    *nx = spp / y;
 }
 
 void smp_pixel_sampler_free(smp_pixel_sampler *s)
@@ -95,13 +86,6 @@ const struct smp_pixel_info *smp_pixel_sampler_get_info(const smp_pixel_sampler 
 }
 
 uint64_t smp_pixel_sampler_max_index(const smp_pixel_sampler *s) { return s ? s->max_index : 0; }
-
-uint64_t smpi_pixel_independent(const smp_pixel_sampler *s, uint32_t px, uint32_t py,
-                                uint64_t index, unsigned dim, uint64_t key)
-{
-    (void)s;
-    return smpi_hash3(smpi_pixel_key(key, px, py), index, dim);
-}
 
 /* The back-end's fraction; past dims, independent values (as pbrt pads). */
 static inline uint64_t bits_of(const smp_pixel_sampler *s, uint32_t px, uint32_t py,
