@@ -31,7 +31,7 @@ ours=$("$B" "$SPP" "$DIMS")
     echo "## pixel-draw: draw cost per sample dimension, ours and OpenQMC's"
     echo
     echo "Command: \`make bench ONLY=pixel_draw\` (bench/bench_pixel_draw.sh: \`bench_pixel_draw $SPP $DIMS\` and"
-    echo "\`bench/openqmc_peer/target/release/openqmc_peer S $SPP $DIMS 7\` for S = sobol, pmj, lattice), $(date -u '+%Y-%m-%d %H:%M UTC'),"
+    echo "\`bench/openqmc_peer/target/release/openqmc_peer S $SPP $DIMS 7\` for S = sobol, pmj, lattice, sobolbn, pmjbn, latticebn), $(date -u '+%Y-%m-%d %H:%M UTC'),"
     echo "commit $(git rev-parse --short HEAD 2>/dev/null || echo '?'), $(nproc) cores, load $(cut -d' ' -f1 /proc/loadavg) at the start."
     echo "A 16 x 16 tile, $SPP samples a pixel, $DIMS dimensions a sample, every value summed (so none is"
     echo "optimised away); ns per dimension, both the median of 7 runs in process CPU time (spread)."
@@ -43,7 +43,7 @@ ours=$("$B" "$SPP" "$DIMS")
     echo "|---|---|---|"
     echo "$ours" | awk -F'\t' 'NR > 1 { printf "| ours: %s | %s | %s |\n", $1, $2, $3 }'
     if [ $peer_ok = 1 ]; then
-        for s in sobol pmj lattice; do
+        for s in sobol pmj lattice sobolbn pmjbn latticebn; do
             "$peer" $s "$SPP" "$DIMS" 7 | awk '{ printf "| OpenQMC %s | %s | %s |\n", $1, $2, $3 }'
         done
     else
@@ -54,19 +54,20 @@ ours=$("$B" "$SPP" "$DIMS")
 # Ratios ours / OpenQMC for the matching pairs.
 if [ $peer_ok = 1 ]; then
     awk -F'|' '
-        /ours: value sobol owen/ { so = $3 } /ours: value sobol fastowen/ { sf = $3 }
-        /ours: value pmj02/ { pm = $3 } /ours: value lattice/ { la = $3 }
-        /ours: pixel sobol /{ ps = $3 } /ours: pixel pmj02 /{ pp = $3 } /ours: pixel lattice /{ pl = $3 }
-        /OpenQMC sobol/ { os = $3 } /OpenQMC pmj/ { op = $3 } /OpenQMC lattice/ { ol = $3 }
+        function num(x) { gsub(/ /, "", x); return x }
+        $2 ~ /^ ours: / { n = $2; sub(/^ ours: /, "", n); sub(/ +$/, "", n); ours[n] = num($3) }
+        $2 ~ /^ OpenQMC / { n = $2; sub(/^ OpenQMC /, "", n); sub(/ +$/, "", n); peer[n] = num($3) }
         END {
-            print "Ratios, ours / OpenQMC (ns a dimension):"; print ""
+            print "Ratios, ours / OpenQMC (ns a dimension; above 1: ours is slower):"; print ""
             print "| ours | OpenQMC | ratio |"; print "|---|---|---|"
-            r("value sobol owen", so, "sobol", os); r("value sobol fastowen", sf, "sobol", os)
-            r("value pmj02", pm, "pmj", op); r("value lattice shift", la, "lattice", ol)
-            r("pixel sobol", ps, "sobol", os); r("pixel pmj02", pp, "pmj", op); r("pixel lattice", pl, "lattice", ol)
+            r("value sobol owen", "sobol"); r("value sobol fastowen", "sobol")
+            r("value pmj02", "pmj"); r("value lattice shift", "lattice")
+            r("pixel sobol", "sobol"); r("pixel paddedsobol", "sobol"); r("pixel sobolbn", "sobolbn")
+            r("pixel pmj02", "pmj"); r("pixel pmj02bn", "pmjbn")
+            r("pixel lattice", "lattice"); r("pixel latticebn", "latticebn")
         }
-        function r(a, x, b, y) { if (x + 0 > 0 && y + 0 > 0) printf "| %s | %s | %.1fx |\n", a, b, x / y }
-    ' "$md.tmp" >> "$md.tmp2"
+        function r(a, b) { if (ours[a] + 0 > 0 && peer[b] + 0 > 0) printf "| %s | %s | %.1fx |\n", a, b, ours[a] / peer[b] }
+    ' "$md.tmp" > "$md.tmp2"
     cat "$md.tmp2" >> "$md.tmp"; echo >> "$md.tmp"; rm -f "$md.tmp2"
 fi
 mv "$md.tmp" "$md"

@@ -1,10 +1,14 @@
 //! Draw cost of OpenQMC's samplers per sample dimension: for every pixel of
 //! a W x W tile and every sample index, DIMS / 4 domains of 4 dimensions
 //! (new_domain(k).draw_sample::<4>()), the way a renderer draws them.
-//! Usage: openqmc_peer SAMPLER(sobol|pmj|lattice) SPP DIMS REPEATS
+//! Usage: openqmc_peer SAMPLER SPP DIMS REPEATS, SAMPLER one of sobol, pmj,
+//! lattice and their blue-noise variants sobolbn, pmjbn, latticebn.
 //! Prints "SAMPLER ns_per_dimension spread checksum": the median of REPEATS
 //! runs in process CPU time, the spread (max - min) / median ('!' above 25%).
-use openqmc::{LatticeSampler, PmjSampler, Sampler, SamplerImpl, SobolSampler};
+use openqmc::{
+    LatticeBnSampler, LatticeSampler, PmjBnSampler, PmjSampler, Sampler, SamplerImpl, SobolBnSampler,
+    SobolSampler,
+};
 use std::hint::black_box;
 
 /// Process CPU time in seconds (CLOCK_PROCESS_CPUTIME_ID, as ours): on a
@@ -53,7 +57,7 @@ fn time<T: SamplerImpl>(spp: i32, dims: i32, repeats: u32) -> (f64, f64, u32) {
 fn main() {
     let a: Vec<String> = std::env::args().collect();
     if a.len() != 5 {
-        eprintln!("usage: openqmc_peer sobol|pmj|lattice SPP DIMS REPEATS");
+        eprintln!("usage: openqmc_peer sobol|pmj|lattice|sobolbn|pmjbn|latticebn SPP DIMS REPEATS");
         std::process::exit(2);
     }
     let spp: i32 = a[2].parse().expect("SPP");
@@ -63,6 +67,9 @@ fn main() {
         "sobol" => time::<<SobolSampler as Wrap>::Imp>(spp, dims, reps),
         "pmj" => time::<<PmjSampler as Wrap>::Imp>(spp, dims, reps),
         "lattice" => time::<<LatticeSampler as Wrap>::Imp>(spp, dims, reps),
+        "sobolbn" => time::<<SobolBnSampler as Wrap>::Imp>(spp, dims, reps),
+        "pmjbn" => time::<<PmjBnSampler as Wrap>::Imp>(spp, dims, reps),
+        "latticebn" => time::<<LatticeBnSampler as Wrap>::Imp>(spp, dims, reps),
         _ => {
             eprintln!("openqmc_peer: unknown sampler {}", a[1]);
             std::process::exit(2);
