@@ -68,19 +68,20 @@ static void bench_sequence(const char *label, const char *name, enum smp_scrambl
 #endif
 
 #ifdef HAVE_PIXEL
-static double time_pixel(const smp_pixel_sampler *s, unsigned spp, unsigned dims)
+static double time_pixel(const smp_pixel_sampler *s, unsigned spp, unsigned dims, unsigned max_dims)
 {
     double t0 = bench_cpu(), acc = 0.0;
     for (uint32_t y = 0; y < TILE; y++)
         for (uint32_t x = 0; x < TILE; x++)
             for (unsigned i = 0; i < spp; i++)
                 for (unsigned j = 0; j < dims; j++)
-                    acc += smp_pixel_sample(s, x, y, i, j);
+                    acc += smp_pixel_sample(s, x, y, i, j % max_dims);
     sink = acc;
     return bench_cpu() - t0;
 }
 
-/* Every pixel back-end: smp_pixel_sample(s, x, y, i, dim). */
+/* Every pixel back-end: smp_pixel_sample(s, x, y, i, dim); a back-end that
+ * takes fewer dimensions (lattice: 128) is made with 128 and drawn mod 128. */
 static void bench_pixel(unsigned spp, unsigned dims)
 {
     for (size_t k = 0; k < smp_pixel_list_count(); k++) {
@@ -94,14 +95,20 @@ static void bench_pixel(unsigned spp, unsigned dims)
         char label[64];
         snprintf(label, sizeof label, "pixel %s", in->name);
         smp_pixel_sampler *s;
-        if (smp_pixel_sampler_create(in->name, &p, &s) != SMP_OK) {
+        if (smp_pixel_sampler_create(in->name, &p, &s) != SMP_OK && dims > 128) {
+            p.dims = 128;
+            snprintf(label, sizeof label, "pixel %s (128 dims, mod 128)", in->name);
+            if (smp_pixel_sampler_create(in->name, &p, &s) != SMP_OK)
+                s = NULL;
+        }
+        if (!s) {
             printf("%s\tn/a\t-\n", label);
             continue;
         }
         double t[RUNS];
-        time_pixel(s, spp, dims);
+        time_pixel(s, spp, dims, p.dims);
         for (int r = 0; r < RUNS; r++)
-            t[r] = time_pixel(s, spp, dims);
+            t[r] = time_pixel(s, spp, dims, p.dims);
         row(label, t, spp, dims);
         smp_pixel_sampler_free(s);
     }

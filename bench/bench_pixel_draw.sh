@@ -36,7 +36,8 @@ ours=$("$B" "$SPP" "$DIMS")
     echo "A 16 x 16 tile, $SPP samples a pixel, $DIMS dimensions a sample, every value summed (so none is"
     echo "optimised away); ns per dimension, both the median of 7 runs in process CPU time (spread)."
     echo "Ours through smp_sampler_value: one global sequence, index = pixel * SPP + sample (lattice: 128"
-    echo "dimensions, taken mod 128). OpenQMC (openqmc-rs 0.2.4, target-cpu=native): for each sample,"
+    echo "dimensions, taken mod 128). Pixel back-ends through smp_pixel_sample(s, x, y, sample, dim) (the"
+    echo "lattice ones take 128 dimensions: drawn mod 128). OpenQMC (openqmc-rs 0.2.4, target-cpu=native): for each sample,"
     echo "DIMS / 4 domains new_domain(k).draw_sample::<4>()."
     echo
     echo "| draw | ns/dim | spread |"
@@ -65,6 +66,7 @@ if [ $peer_ok = 1 ]; then
             r("pixel sobol", "sobol"); r("pixel paddedsobol", "sobol"); r("pixel sobolbn", "sobolbn")
             r("pixel pmj02", "pmj"); r("pixel pmj02bn", "pmjbn")
             r("pixel lattice", "lattice"); r("pixel latticebn", "latticebn")
+            r("pixel lattice (128 dims, mod 128)", "lattice"); r("pixel latticebn (128 dims, mod 128)", "latticebn")
         }
         function r(a, b) { if (ours[a] + 0 > 0 && peer[b] + 0 > 0) printf "| %s | %s | %.1fx |\n", a, b, ours[a] / peer[b] }
     ' "$md.tmp" > "$md.tmp2"
