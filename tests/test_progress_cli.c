@@ -5,6 +5,7 @@
 #include "check.h"
 
 #include <stdio.h>
+#include <sys/stat.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -131,7 +132,7 @@ static void recon_jobs(void **state)
         "-r 40x150 --sampler pmj02 --spp 16 -f mitchell --table 1e-6",
         "-r 40x150 --sampler sobol --spp 32 --adaptive 0.02 -f gaussian:shape=radial",
         "-r 40x150 --sampler halton --spp 8 --fis -f catmull-rom",
-        "-r 40x150 --sampler random --spp 1 -f mitchell --ref-spp 9 --stats",
+        "-r 40x150 --sampler independent --spp 1 -f mitchell --ref-spp 9 --stats",
         "-r 40x150 -f gaussian PTS",
     };
     char pts[600], a[600], b[600], ta[600], tb[600], args[1200];
@@ -144,6 +145,10 @@ static void recon_jobs(void **state)
         snprintf(a, sizeof a, "%s/j1.exr", dir);
         snprintf(ta, sizeof ta, "%s/j1.txt", dir);
         assert_int_equal(run_tool(ta, NULL, "recon -j 1 %s -o '%s' | { grep -v -e time -e samples/s || :; }", args, a), 0);
+        /* the pipe hides recon's status: the image must be there */
+        struct stat st;
+        if (stat(a, &st) != 0 || st.st_size == 0)
+            fail_msg("recon %s: wrote no image", args);
         for (int j = 2; j <= 3; j++) {
             snprintf(b, sizeof b, "%s/j%d.exr", dir, j);
             snprintf(tb, sizeof tb, "%s/j%d.txt", dir, j);
