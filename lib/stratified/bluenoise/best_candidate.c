@@ -57,6 +57,7 @@
 
 #include "stratified/bluenoise/best_candidate.h"
 #include "stratified/bluenoise/delaunay_torus.h"
+#include "stratified/bluenoise/nd_disk.h"
 #include "core/hash.h"
 #include "stratified/strata.h"
 #include "stratified/bluenoise/whole_set.h"
@@ -818,10 +819,13 @@ int smpi_best_candidate(uint64_t n, uint64_t k, uint64_t seed, const struct smpi
 static int bc_init(smp_sampler *s)
 {
     uint64_t n = s->params.n, k = s->params.candidates ? s->params.candidates : 10;
-    if (s->params.dims != 2)
+    unsigned d = s->params.dims;
+    if (d == 1 || d > SMPI_ND_MAX_DIMS)
         return SMP_EINVAL;
-    double *xy = malloc(2 * n * sizeof *xy);
-    int rc = xy ? smpi_best_candidate(n, k, s->params.seed, &smpi_bc_default_tuning, xy) : SMP_ENOMEM;
+    double *xy = malloc(d * n * sizeof *xy);
+    int rc = !xy ? SMP_ENOMEM
+           : d == 2 ? smpi_best_candidate(n, k, s->params.seed, &smpi_bc_default_tuning, xy)
+                    : smpi_nd_best_candidate(d, n, k, s->params.seed, xy);
     if (rc != SMP_OK) {
         free(xy);
         return rc;
@@ -832,7 +836,7 @@ static int bc_init(smp_sampler *s)
 
 const struct smp_family smp_family_bestcandidate = {
     .info = { "bestcandidate", NULL, "Mitchell's best candidate, k*i candidates, toroidal (tiles)",
-              SMP_KIND_WHOLE_SET, 2, 1, 1, SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE),
+              SMP_KIND_WHOLE_SET, SMPI_ND_MAX_DIMS, 1, 1, SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE),
               (uint64_t)1 << 24 },
     .init = bc_init,
     .value = whole_set_value,

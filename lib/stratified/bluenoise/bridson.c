@@ -20,6 +20,7 @@
 
 #include "core/elementary.h"
 #include "stratified/bluenoise/disk_grid.h"
+#include "stratified/bluenoise/nd_disk.h"
 #include "stratified/strata.h"
 #include "stratified/bluenoise/whole_set.h"
 
@@ -147,12 +148,14 @@ static int bridson_place(struct disk_grid *dg, struct smpi_pcg32 *rng, const str
 static int bridson_init(smp_sampler *s)
 {
     static const struct smpi_disk_set kind = { bridson_place, 0x62726964u, 0.615, 0.97 };
+    if (s->params.dims >= SMPI_ND_MIN_DIMS)
+        return smpi_nd_disk_init(s, 1);
     return smpi_disk_set_init(s, &kind);
 }
 
 const struct smp_family smp_family_bridson = {
     .info = { "bridson", NULL, "Poisson disk, Bridson's O(N) algorithm, maximal",
-              SMP_KIND_WHOLE_SET, 2, 1, 0, SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE),
+              SMP_KIND_WHOLE_SET, SMPI_ND_MAX_DIMS, 1, 0, SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE),
               (uint64_t)1 << 26 },
     .init = bridson_init,
     .value = whole_set_value,

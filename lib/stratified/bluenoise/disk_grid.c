@@ -37,8 +37,10 @@ int smpi_dg_init(struct disk_grid *dg, double r, int torus)
 {
     /* g cells of side 1/g <= sqrt(2) r: at most one point per cell. */
     double gd = ceil(1.0 / (1.4142135623730950488 * r));
+    dg->pts = NULL;
+    dg->cellxy = NULL;
     if (!(gd >= 1 && gd <= 46000))
-        return -1;
+        return -2;
     dg->g = (uint32_t)gd;
     dg->stride = dg->g + 2 * DG_PAD;
     dg->r = r;
@@ -46,7 +48,7 @@ int smpi_dg_init(struct disk_grid *dg, double r, int torus)
     dg->cell = 1.0 / dg->g;
     dg->reach = (int)ceil(2 * r * dg->g);
     if (dg->reach > DG_PAD)
-        return -1;
+        return -2;
     dg->noff = sorted_offsets(dg, dg->min_d2, dg->off);
     for (int k = 0; k < dg->noff; k++)
         dg->delta[k] = (int64_t)dg->off[k][1] * dg->stride + dg->off[k][0];
@@ -361,8 +363,11 @@ static int disk_set_run(smp_sampler *s, const struct smpi_disk_set *kind, double
 {
     const struct smp_params *p = &s->params;
     struct disk_grid dg;
-    if (smpi_dg_init(&dg, r, p->torus))
-        return SMP_ERANGE;
+    /* a grid past its index limit is the limit error, decided before any
+     * allocation; an allocation that fails is SMP_ENOMEM (issue #15) */
+    int init = smpi_dg_init(&dg, r, p->torus);
+    if (init)
+        return init == -2 ? SMP_ERANGE : SMP_ENOMEM;
     struct smpi_pcg32 rng;
     smpi_pcg32_seed(&rng, p->seed, kind->stream);
     if (kind->place(&dg, &rng, p)) {

@@ -32,7 +32,9 @@ struct disk_grid {
     uint64_t count;
 };
 
-/* 0, or -1 on allocation failure (or a grid too large). */
+/* 0, -1 on allocation failure (nothing left allocated), or -2 for a grid
+ * too large (more than 46000 cells a side, or a reach beyond the pad),
+ * decided before any allocation. */
 int smpi_dg_init(struct disk_grid *dg, double r, int torus);
 void smpi_dg_free(struct disk_grid *dg);
 

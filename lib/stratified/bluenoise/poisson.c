@@ -16,6 +16,7 @@
 #include <stdlib.h>
 
 #include "stratified/bluenoise/disk_grid.h"
+#include "stratified/bluenoise/nd_disk.h"
 #include "stratified/bluenoise/whole_set.h"
 
 /* Darts until N points are placed or no square is left. */
@@ -29,12 +30,14 @@ static int poisson_place(struct disk_grid *dg, struct smpi_pcg32 *rng, const str
 static int poisson_init(smp_sampler *s)
 {
     static const struct smpi_disk_set kind = { poisson_place, 0x706f6973u, 0.5, 0.95 };
+    if (s->params.dims >= SMPI_ND_MIN_DIMS)
+        return smpi_nd_disk_init(s, 0);
     return smpi_disk_set_init(s, &kind);
 }
 
 const struct smp_family smp_family_poisson = {
     .info = { "poisson", NULL, "Poisson disk by dart throwing (grid-accelerated, maximal)",
-              SMP_KIND_WHOLE_SET, 2, 1, 0, SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE),
+              SMP_KIND_WHOLE_SET, SMPI_ND_MAX_DIMS, 1, 0, SMP_SCRAMBLE_BIT(SMP_SCRAMBLE_NONE),
               (uint64_t)1 << 26 },
     .init = poisson_init,
     .value = whole_set_value,

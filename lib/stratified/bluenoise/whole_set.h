@@ -7,12 +7,13 @@
 
 #include "core/sampler_impl.h"
 
-/* Coordinate dim of point i of a whole set stored as xy pairs in s->state;
- * 0 past the points placed (there is no point to read). */
+/* Coordinate dim of point i of a whole set stored as d-tuples in s->state
+ * (xy pairs in 2-D); 0 past the points placed (there is no point to read). */
 static inline double whole_set_value(const smp_sampler *s, uint64_t i, unsigned dim)
 {
     const double *xy = s->state;
-    return i < s->count && dim < 2 ? xy[2 * i + dim] : 0.0;
+    unsigned d = s->params.dims;
+    return i < s->count && dim < d ? xy[d * i + dim] : 0.0;
 }
 
 /* The radius r (points 2r apart) at which N disks of radius r cover the
