@@ -61,7 +61,7 @@ CMOCKA_LIBS := $(shell pkg-config --libs cmocka 2>/dev/null || echo -lcmocka)
 # The library: one folder per module of include/sampling/.  lib/core, at the
 # bottom, holds the sampler object and the internals every module shares;
 # lib/registry, at the top, the look-up by name over every family built.
-LIB_MODULES := core sequence stratified discrepancy filter spectrum
+LIB_MODULES := core sequence stratified discrepancy optimize filter spectrum
 LIB_SRC    := $(sort $(foreach m,$(LIB_MODULES) registry,$(wildcard lib/$(m)/*.c lib/$(m)/*/*.c)))
 # Build switches for small static links (libsampling(3), SIZE), zstd-style,
 # in a build of their own so that lib/libsampling.a stays the full library:
@@ -69,7 +69,7 @@ LIB_SRC    := $(sort $(foreach m,$(LIB_MODULES) registry,$(wildcard lib/$(m)/*.c
 # LIB_MODULES: the modules built (core and registry always); the registry lists no
 # family of a module left out (-DSMP_NO_<MODULE>).  SMP_SOBOL_DIMS: the
 # dimensions of the Sobol' table, 2 .. 21201 (default all); sobol's max_dims.
-SMP_ALL_MODULES := core sequence stratified discrepancy filter spectrum
+SMP_ALL_MODULES := core sequence stratified discrepancy optimize filter spectrum
 ifneq ($(filter-out $(SMP_ALL_MODULES),$(LIB_MODULES)),)
   $(error LIB_MODULES: unknown module(s) $(filter-out $(SMP_ALL_MODULES),$(LIB_MODULES)) (modules: $(SMP_ALL_MODULES)))
 endif

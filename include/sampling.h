@@ -162,5 +162,6 @@ int smp_sampler_fill(const smp_sampler *s, uint64_t start, uint64_t count, doubl
 #include "sampling/filter.h"
 #include "sampling/spectrum.h"
 #include "sampling/discrepancy.h"
+#include "sampling/optimize.h"
 
 #endif

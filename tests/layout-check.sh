@@ -10,7 +10,7 @@
 # It fails, with one line naming the cycle, when
 #   - the object graph has a cycle (an object needing itself is no cycle);
 #   - a module needs a module that is not below it in the allowed order:
-#       library:  core < sequence < stratified < discrepancy < filter
+#       library:  core < sequence < stratified < discrepancy < optimize < filter
 #                 < spectrum < registry
 #       tools:    common < exr < pointio < imageio < scene < render
 #     the library as a whole below every tools part (a part may need any
@@ -32,7 +32,7 @@ B=${B%/}
 [ -d "$B/lib" ] || { echo "layout-check: $B/lib: no such directory (build first)"; exit 2; }
 NM=${NM:-nm}
 
-LIB_ORDER="core sequence stratified discrepancy filter spectrum registry"
+LIB_ORDER="core sequence stratified discrepancy optimize filter spectrum registry"
 TOOL_ORDER="common exr pointio imageio scene render"
 
 objs=$(find "$B/lib" -name '*.o' | sort; find "$B/tools" -mindepth 2 -maxdepth 2 -name '*.o' | sort)

@@ -70,7 +70,9 @@ static void test_min_distance(void **state)
                 uint64_t count;
                 int rc;
                 /* a radius: as many as fit (n = 0) */
-                double r = d <= 4 ? 0.04 : 0.09;
+                /* about 10^3 points: N V_d r^d = 0.1 */
+                static const double radius[9] = { 0, 0, 0, 0.029, 0.067, 0.114, 0.16, 0.197, 0.23 };
+                double r = radius[d];
                 double *pts = make(names[f], d, 0, r, torus, 7 + d, &count, &rc);
                 assert_int_equal(rc, SMP_OK);
                 assert_true(count > 50);

@@ -1,0 +1,29 @@
+/* Optimised point sets: a set improved in place by a measure (smp_optimize(3)).
+ * Pure functions: no I/O, no global state, the same result for the same seed. */
+#ifndef SAMPLING_OPTIMIZE_H
+#define SAMPLING_OPTIMIZE_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+/* What an optimisation did: the measure before and after, the proposals
+ * tried and those kept. */
+struct smp_optimize_report {
+    double before, after;
+    uint64_t tried, kept;
+};
+
+/* Random-CD (scipy.stats.qmc's optimization="random-cd"; Jin, Chen and
+ * Sudjianto 2005): repeatedly two points and a dimension drawn at random,
+ * their coordinates in that dimension swapped when that lowers the centred
+ * L2 discrepancy (Hickernell 1998), the change computed in O(n d) per
+ * proposal.  Stops after `iterations` proposals (0: 10000) or 100 in a row
+ * that do not lower it.  Swapping within a dimension keeps each
+ * dimension's values: a Latin hypercube stays one.  x: n points of d
+ * coordinates in [0,1], changed in place.  rep (may be NULL): the squared
+ * centred discrepancy before and after.  SMP_OK, SMP_EINVAL (n < 2, d 0),
+ * SMP_ENOMEM. */
+int smp_optimize_random_cd(double *x, size_t n, unsigned d, uint64_t iterations, uint64_t seed,
+                           struct smp_optimize_report *rep);
+
+#endif
