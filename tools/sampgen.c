@@ -1,6 +1,7 @@
 /* sampgen: make point sets with any sampler of libsampling. */
 #include <errno.h>
 #include <getopt.h>
+#include <math.h>
 #include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -16,7 +17,8 @@ static const char usage_text[] =
 "usage: sampgen [-s SAMPLER] [-n N] [-d D] [-m SETS] [--seed S]\n"
 "               [--scramble none|shift|xor|owen|fastowen] [--start I] [-o FILE]\n"
 "               [--jitter A] [-r RADIUS] [--torus] [--max-attempts K] [-k K]\n"
-"               [-j THREADS] [-q] [--list] [-h|--help] [--version]\n"
+"               [--optimize random-cd[:ITER]] [-j THREADS] [-q] [--list]\n"
+"               [-h|--help] [--version]\n"
 "Writes N points of D dimensions, SETS times, as text on stdout or to FILE\n"
 "(.txt/.dat text, .f64 raw doubles, .bin UTK binary, .exr OpenEXR).\n"
 "Defaults: -s sobol -n 1024 -d 2 -m 1 --seed 1 --scramble none.  See sampgen(1).\n";
@@ -92,7 +94,32 @@ static int fill_parallel(const smp_sampler *s, uint64_t start, size_t count, uns
 }
 
 enum { OPT_SEED = 256, OPT_SCRAMBLE, OPT_START, OPT_LIST, OPT_VERSION, OPT_JITTER,
-       OPT_TORUS, OPT_MAXATT };
+       OPT_TORUS, OPT_MAXATT, OPT_OPTIMIZE };
+
+/* --optimize random-cd[:ITER]: each set filled whole, optimised in place
+ * (smp_optimize(3)), the measure before and after on stderr, then written. */
+static void write_optimized(const smp_sampler *s, const struct smp_params *p, uint64_t start,
+                            uint64_t iters, struct ps_writer *w, const char *oname, int quiet)
+{
+    static double *x;    /* a static: reachable, not leaked, on an error exit */
+    uint64_t n = p->n - start;     /* p: the sampler's parameters, n from 0 */
+    free(x);
+    x = (double)n * p->dims < 1e15 ? malloc((size_t)n * p->dims * sizeof *x) : NULL;
+    if (!x)
+        cli_data_error("random-cd: out of memory");
+    struct smp_optimize_report rep;
+    int rc = smp_sampler_fill(s, start, n, x);
+    if (rc == SMP_OK)
+        rc = smp_optimize_random_cd(x, (size_t)n, p->dims, iters, p->seed, &rep);
+    if (rc != SMP_OK)
+        cli_data_error("random-cd: %s", smp_strerror(rc));
+    if (!quiet)
+        fprintf(stderr, "sampgen: random-cd: CD2 %.3g -> %.3g (%llu of %llu swaps kept)\n",
+                sqrt(rep.before), sqrt(rep.after), (unsigned long long)rep.kept,
+                (unsigned long long)rep.tried);
+    if (ps_writer_points(w, x, n))
+        cli_data_error("%s: write error: %s", oname, strerror(errno));
+}
 
 /* Fewer than N fit (SMP_EFULL, no sampler): how many do, for the message,
  * from the set filled to maximal at the same radius and seed (n = 0) -- the
@@ -126,12 +153,14 @@ int main(int argc, char **argv)
         {"version", no_argument, 0, OPT_VERSION}, {"jitter", required_argument, 0, OPT_JITTER},
         {"radius", required_argument, 0, 'r'}, {"torus", no_argument, 0, OPT_TORUS},
         {"max-attempts", required_argument, 0, OPT_MAXATT}, {"jobs", required_argument, 0, 'j'},
-        {"quiet", no_argument, 0, 'q'}, {0, 0, 0, 0}};
+        {"quiet", no_argument, 0, 'q'}, {"optimize", required_argument, 0, OPT_OPTIMIZE},
+        {0, 0, 0, 0}};
     opterr = 0;
     int c;
     unsigned nthreads = cli_default_jobs();
     nthreads = nthreads > 64 ? 64 : nthreads;
-    int quiet = 0;
+    int quiet = 0, optimize = 0;
+    uint64_t opt_iters = 0;
     while ((c = getopt_long(argc, argv, ":s:n:d:m:o:r:k:j:qh", longopts, NULL)) != -1) {
         switch (c) {
         case 's': name = optarg; break;
@@ -152,6 +181,12 @@ int main(int argc, char **argv)
         case OPT_JITTER: p.jitter = cli_opt_double("--jitter", optarg); break;
         case OPT_TORUS: p.torus = 1; break;
         case OPT_MAXATT: p.max_attempts = cli_opt_unsigned("--max-attempts", optarg); break;
+        case OPT_OPTIMIZE:
+            if (strncmp(optarg, "random-cd", 9) || (optarg[9] && optarg[9] != ':'))
+                cli_usage_error("--optimize: unknown method '%s' (random-cd[:ITER])", optarg);
+            opt_iters = optarg[9] ? cli_opt_u64("--optimize random-cd:ITER", optarg + 10) : 0;
+            optimize = 1;
+            break;
         case OPT_SCRAMBLE: {
             int s = smp_scramble_from_name(optarg);
             if (s < 0)
@@ -183,6 +218,8 @@ int main(int argc, char **argv)
                         (unsigned long long)info->max_n);
     if (start && info->kind == SMP_KIND_WHOLE_SET)
         cli_usage_error("--start: %s is a whole set, not a sequence", info->name);
+    if (optimize && p.n < 2)
+        cli_usage_error("--optimize: needs at least 2 points");
     if (!(p.jitter >= 0 && p.jitter <= 1))
         cli_usage_error("--jitter: A must lie in [0,1]");
     if (p.radius < 0 || p.radius >= 0.5)
@@ -235,7 +272,9 @@ int main(int argc, char **argv)
             cli_data_error("%s: %s", info->name, smp_strerror(rc));
         if (rc != SMP_OK)
             cli_usage_error("%s: %s", info->name, smp_strerror(rc));
-        for (uint64_t i = 0; i < p.n; i += chunk) {
+        if (optimize)
+            write_optimized(s, &sp, start, opt_iters, w, oname, quiet);
+        for (uint64_t i = 0; i < p.n && !optimize; i += chunk) {
             size_t cnt = p.n - i < chunk ? (size_t)(p.n - i) : chunk;
             rc = fill_parallel(s, start + i, cnt, p.dims, nthreads, per, jobs, buf);
             if (rc != SMP_OK)
