@@ -52,7 +52,7 @@ static void usage_errors_exit_2(void **state)
     (void)state;
     const char *bad[] = {
         "sampgen -s bridson -r 0.6", "sampgen -s poisson -r -1", "sampgen -s jitter --jitter 2",
-        "sampgen -s poisson -d 3", "sampgen -s hexjitter -d 3", "sampgen -s cmj -n 0",
+        "sampgen -s poisson -d 9", "sampgen -s hexjitter -d 3", "sampgen -s cmj -n 0",
         "sampgen -s bestcandidate --start 5", "sampgen -s lhs --scramble owen",
         "sampgen -s bestcandidate -k x", "sampgen -s poisson --max-attempts -3",
     };

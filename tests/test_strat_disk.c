@@ -201,7 +201,7 @@ static void bad_parameters(void **state)
     smp_sampler *s;
     p.dims = 1;
     assert_int_equal(smp_sampler_create("poisson", &p, &s), SMP_EINVAL);
-    p.dims = 3;
+    p.dims = 9;                  /* 3 to 8 are taken (nd_disk.c) */
     assert_int_equal(smp_sampler_create("bridson", &p, &s), SMP_ERANGE);
     p.dims = 2;
     p.radius = 0.5;

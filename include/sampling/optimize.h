@@ -6,6 +6,13 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+#if defined(__GNUC__)
+#pragma GCC visibility push(default)  /* the public API; see sampling.h */
+#endif
+
 /* What an optimisation did: the measure before and after, the proposals
  * tried and those kept. */
 struct smp_optimize_report {
@@ -25,5 +32,12 @@ struct smp_optimize_report {
  * SMP_ENOMEM. */
 int smp_optimize_random_cd(double *x, size_t n, unsigned d, uint64_t iterations, uint64_t seed,
                            struct smp_optimize_report *rep);
+
+#if defined(__GNUC__)
+#pragma GCC visibility pop
+#endif
+#ifdef __cplusplus
+}
+#endif
 
 #endif
