@@ -17,7 +17,7 @@ static const char usage_text[] =
 "usage: sampgen [-s SAMPLER] [-n N] [-d D] [-m SETS] [--seed S]\n"
 "               [--scramble none|shift|xor|owen|fastowen] [--start I] [-o FILE]\n"
 "               [--jitter A] [-r RADIUS] [--torus] [--max-attempts K] [-k K]\n"
-"               [--optimize random-cd[:ITER]] [-j THREADS] [-q] [--list]\n"
+"               [--optimize random-cd[:ITER]|lloyd[:ITER]] [-j THREADS] [-q] [--list]\n"
 "               [-h|--help] [--version]\n"
 "Writes N points of D dimensions, SETS times, as text on stdout or to FILE\n"
 "(.txt/.dat text, .f64 raw doubles, .bin UTK binary, .exr OpenEXR).\n"
@@ -96,24 +96,31 @@ static int fill_parallel(const smp_sampler *s, uint64_t start, size_t count, uns
 enum { OPT_SEED = 256, OPT_SCRAMBLE, OPT_START, OPT_LIST, OPT_VERSION, OPT_JITTER,
        OPT_TORUS, OPT_MAXATT, OPT_OPTIMIZE };
 
-/* --optimize random-cd[:ITER]: each set filled whole, optimised in place
- * (smp_optimize(3)), the measure before and after on stderr, then written. */
+/* --optimize random-cd[:ITER] | lloyd[:ITER]: each set filled whole,
+ * optimised in place (smp_optimize(3)), the measure before and after on
+ * stderr, then written. */
 static void write_optimized(const smp_sampler *s, const struct smp_params *p, uint64_t start,
-                            uint64_t iters, struct ps_writer *w, const char *oname, int quiet)
+                            int lloyd, uint64_t iters, struct ps_writer *w, const char *oname,
+                            int quiet)
 {
     static double *x;    /* a static: reachable, not leaked, on an error exit */
     uint64_t n = p->n - start;     /* p: the sampler's parameters, n from 0 */
     free(x);
     x = (double)n * p->dims < 1e15 ? malloc((size_t)n * p->dims * sizeof *x) : NULL;
     if (!x)
-        cli_data_error("random-cd: out of memory");
+        cli_data_error("%s: out of memory", lloyd ? "lloyd" : "random-cd");
     struct smp_optimize_report rep;
     int rc = smp_sampler_fill(s, start, n, x);
-    if (rc == SMP_OK)
+    if (rc == SMP_OK && lloyd)
+        rc = smp_optimize_lloyd(x, (size_t)n, p->dims, (unsigned)iters, p->seed, &rep);
+    else if (rc == SMP_OK)
         rc = smp_optimize_random_cd(x, (size_t)n, p->dims, iters, p->seed, &rep);
     if (rc != SMP_OK)
-        cli_data_error("random-cd: %s", smp_strerror(rc));
-    if (!quiet)
+        cli_data_error("%s: %s", lloyd ? "lloyd" : "random-cd", smp_strerror(rc));
+    if (!quiet && lloyd)
+        fprintf(stderr, "sampgen: lloyd %llu iterations: probe energy %.4g -> %.4g\n",
+                (unsigned long long)iters, rep.before, rep.after);
+    else if (!quiet)
         fprintf(stderr, "sampgen: random-cd: CD2 %.3g -> %.3g (%llu of %llu swaps kept)\n",
                 sqrt(rep.before), sqrt(rep.after), (unsigned long long)rep.kept,
                 (unsigned long long)rep.tried);
@@ -181,12 +188,16 @@ int main(int argc, char **argv)
         case OPT_JITTER: p.jitter = cli_opt_double("--jitter", optarg); break;
         case OPT_TORUS: p.torus = 1; break;
         case OPT_MAXATT: p.max_attempts = cli_opt_unsigned("--max-attempts", optarg); break;
-        case OPT_OPTIMIZE:
-            if (strncmp(optarg, "random-cd", 9) || (optarg[9] && optarg[9] != ':'))
-                cli_usage_error("--optimize: unknown method '%s' (random-cd[:ITER])", optarg);
-            opt_iters = optarg[9] ? cli_opt_u64("--optimize random-cd:ITER", optarg + 10) : 0;
-            optimize = 1;
+        case OPT_OPTIMIZE: {
+            size_t l = strncmp(optarg, "lloyd", 5) ? 9 : 5;
+            if ((l == 9 && strncmp(optarg, "random-cd", 9)) || (optarg[l] && optarg[l] != ':'))
+                cli_usage_error("--optimize: unknown method '%s' (random-cd[:ITER], lloyd[:ITER])", optarg);
+            opt_iters = optarg[l] ? cli_opt_u64("--optimize METHOD:ITER", optarg + l + 1) : l == 5 ? 20 : 0;
+            optimize = l == 5 ? 2 : 1;
+            if (optimize == 2 && (opt_iters < 1 || opt_iters > 100000))
+                cli_usage_error("--optimize lloyd:ITER: ITER must be in 1..100000");
             break;
+        }
         case OPT_SCRAMBLE: {
             int s = smp_scramble_from_name(optarg);
             if (s < 0)
@@ -220,6 +231,8 @@ int main(int argc, char **argv)
         cli_usage_error("--start: %s is a whole set, not a sequence", info->name);
     if (optimize && p.n < 2)
         cli_usage_error("--optimize: needs at least 2 points");
+    if (optimize == 2 && p.dims != 2 && p.dims != 3)
+        cli_usage_error("--optimize lloyd: D must be 2 or 3");
     if (!(p.jitter >= 0 && p.jitter <= 1))
         cli_usage_error("--jitter: A must lie in [0,1]");
     if (p.radius < 0 || p.radius >= 0.5)
@@ -273,7 +286,7 @@ int main(int argc, char **argv)
         if (rc != SMP_OK)
             cli_usage_error("%s: %s", info->name, smp_strerror(rc));
         if (optimize)
-            write_optimized(s, &sp, start, opt_iters, w, oname, quiet);
+            write_optimized(s, &sp, start, optimize == 2, opt_iters, w, oname, quiet);
         for (uint64_t i = 0; i < p.n && !optimize; i += chunk) {
             size_t cnt = p.n - i < chunk ? (size_t)(p.n - i) : chunk;
             rc = fill_parallel(s, start + i, cnt, p.dims, nthreads, per, jobs, buf);
