@@ -1,27 +1,52 @@
 /* Lloyd relaxation on the torus (optimize.h): each site moved to the
- * centroid of its Voronoi cell, the cells estimated on a fixed quasi-random
- * probe set (Lloyd 1982, "Least squares quantization in PCM", IEEE Trans.
- * Inf. Theory 28; on a finite probe set this is k-means' alternation).
+ * centroid of its Voronoi cell (Lloyd 1982, "Least squares quantization in
+ * PCM", IEEE Trans. Inf. Theory 28; Du, Faber and Gunzburger 1999,
+ * "Centroidal Voronoi tessellations", SIAM Review 41).
  *
- * Probes: 64 n points of the Kronecker sequence frac(s + j alpha) with
- * alpha = (1/phi_d, ..., 1/phi_d^d), phi_d the real root of x^(d+1) = x + 1
- * (Roberts 2018, the R_d sequence), s a shift drawn from the seed; fixed over
- * the iterations.  Each probe goes to its nearest site (a grid of the
- * sites, searched ring by ring until the ring is farther than the best
+ * 2-D, exact: the cells from the periodic Delaunay triangulation
+ * (stratified/bluenoise/delaunay_torus.h).  The Voronoi cell of a site is
+ * the convex polygon of the circumcentres of its Delaunay triangles, in
+ * order round the site, and it holds the site; so it is the fan of the
+ * triangles (site, c_prev, c_t), c_prev the circumcentre of the triangle
+ * clockwise before t across t's edge from the site to its next vertex.
+ * Each such edge belongs to exactly one triangle counterclockwise of it, so
+ * walking every triangle's three corners visits every fan piece once.  Per
+ * piece (0, a, b) relative to the site, area A = (a x b) / 2, centroid
+ * (a + b) / 3, second moment about the site A (a.a + a.b + b.b) / 6 (the
+ * triangle's moment of inertia about a vertex).  The energy E = sum over
+ * cells of the second moment about their site is Lloyd's functional: the
+ * move to the centroid lowers each cell's moment, and the new cells (the
+ * nearest-site partition) lower it again, so E never increases.  The
+ * triangulation needs every circumradius below 1/5 (about 25 points or
+ * more, spread); a set that sparse at the start goes to the probes below,
+ * and should an iteration's set become that sparse the relaxation stops
+ * there (tried counts the iterations asked, kept those done).  The sites
+ * are snapped to multiples of 2^-52 (the triangulation's exact predicates'
+ * domain): a change below 2^-52.  They are inserted in the order of a
+ * serpentine walk over a grid of about 2 per cell, so that each insertion's
+ * walk is short.
+ *
+ * 3-D (and 2-D sets too sparse to triangulate), estimated: the cells on a
+ * fixed quasi-random probe set, 64 n points of the Kronecker sequence
+ * frac(s + j alpha) with alpha = (1/phi_d, ..., 1/phi_d^d), phi_d the real
+ * root of x^(d+1) = x + 1 (Roberts 2018, the R_d sequence), s a shift drawn
+ * from the seed; fixed over the iterations (on a finite probe set this is
+ * k-means' alternation).  Each probe goes to its nearest site (a grid of
+ * the sites, searched ring by ring until the ring is farther than the best
  * found: exact), each site to the mean of its probes' displacements wrapped
  * into [-1/2, 1/2)^d (a site without probes stays).  Neither step raises
  * the probe energy E = sum over probes of the squared toroidal distance to
  * the nearest site: the assignment picks the nearest, and the mean minimises
  * the squared distances to the images used, which bound the toroidal ones.
- * So E never increases from one iteration to the next.  Exact Voronoi
- * centroids (the periodic Delaunay triangulation in 2-D) are not used: a
- * quadrature on 64 probes per site, to about 1/64 of a cell. */
+ * A quadrature on 64 probes per site, to about 1/64 of a cell.  Exact 3-D
+ * cells (the periodic 3-D Delaunay triangulation) are not implemented. */
 #include <math.h>
 #include <stdlib.h>
 
 #include "core/elementary.h"
 #include "core/hash.h"
 #include "sampling.h"
+#include "stratified/bluenoise/delaunay_torus.h"
 
 enum { PROBES_PER_SITE = 64, MAX_G = 1024 };
 
@@ -113,11 +138,129 @@ static size_t nearest_site(const struct sites *S, const double *x, const double 
     return arg;
 }
 
+static double snap_unit(double v)
+{
+    v -= floor(v);
+    v = v < SMP_ONE_MINUS_EPSILON ? v : SMP_ONE_MINUS_EPSILON;
+    return floor(v * 0x1p52) * 0x1p-52;
+}
+
+/* The sites in a serpentine order over a g x g grid (counting sort by
+ * cell): consecutive ones are near, so the triangulation's walks are short. */
+static void order_sites(const double *w, size_t n, uint32_t g, size_t *count, size_t *perm)
+{
+    size_t cells = (size_t)g * g;
+    for (size_t c = 0; c <= cells; c++)
+        count[c] = 0;
+    for (int pass = 0; pass < 2; pass++) {
+        for (size_t i = 0; i < n; i++) {
+            uint32_t cx = cell_of(g, w[2 * i]), cy = cell_of(g, w[2 * i + 1]);
+            size_t c = (size_t)cy * g + (cy & 1 ? g - 1 - cx : cx);
+            if (pass == 0)
+                count[c + 1]++;
+            else
+                perm[count[c]++] = i;
+        }
+        for (size_t c = 0; pass == 0 && c < cells; c++)
+            count[c + 1] += count[c];
+    }
+}
+
+/* The exact 2-D relaxation (see the top).  w: the snapped sites, moved in
+ * place; e[0], e[1]: the energy before and after; *done: the iterations
+ * done.  SMP_OK, SMP_ENOMEM, or 1 when the first set is too sparse. */
+static int lloyd_exact(double *w, size_t n, unsigned iterations, double e[2], unsigned *done)
+{
+    double gd = floor(sqrt((double)n / 2));
+    uint32_t g = (uint32_t)(gd < 1 ? 1 : gd > MAX_G ? MAX_G : gd);
+    size_t *count = malloc(((size_t)g * g + 1) * sizeof *count);
+    size_t *perm = malloc(n * sizeof *perm);
+    double *pw = malloc(2 * n * sizeof *pw), *acc = malloc(4 * n * sizeof *acc);
+    int rc = count && perm && pw && acc ? SMP_OK : SMP_ENOMEM;
+    *done = 0;
+    for (unsigned it = 0; rc == SMP_OK && it <= iterations; it++) {
+        order_sites(w, n, g, count, perm);
+        for (size_t j = 0; j < n; j++) {
+            pw[2 * j] = w[2 * perm[j]];
+            pw[2 * j + 1] = w[2 * perm[j] + 1];
+        }
+        struct smpi_dt dt;
+        int b = smpi_dt_build(&dt, pw, n, n);
+        if (b) {
+            rc = b < 0 ? SMP_ENOMEM : it == 0 ? 1 : SMP_OK;
+            break;                       /* too sparse after it - 1: stop */
+        }
+        /* per site (in pw's order): area, area-weighted centroid, moment */
+        for (size_t i = 0; i < 4 * n; i++)
+            acc[i] = 0;
+        for (size_t t = 0; t < dt.count; t++) {
+            const struct smpi_dt_tri *tr = dt.t + t;
+            for (int k = 0; k < 3; k++) {
+                int edge = (k + 2) % 3;  /* opposite v[k+2]: from v[k] to v[k+1] */
+                int sh[2];
+                double p[2];
+                smpi_dt_vertex(&dt, (int32_t)t, k, p);
+                smpi_dt_nbr_shift(&dt, (int32_t)t, edge, sh);
+                const double *cn = dt.t[tr->nbr[edge]].c;
+                double ax = cn[0] + sh[0] - p[0], ay = cn[1] + sh[1] - p[1];
+                double bx = tr->c[0] - p[0], by = tr->c[1] - p[1];
+                double area = (ax * by - ay * bx) / 2;
+                double *a = acc + 4 * (size_t)tr->v[k];
+                a[0] += area;
+                a[1] += area * (ax + bx) / 3;
+                a[2] += area * (ay + by) / 3;
+                a[3] += area * (ax * ax + ax * bx + bx * bx + ay * ay + ay * by + by * by) / 6;
+            }
+        }
+        smpi_dt_free(&dt);
+        double energy = 0;
+        for (size_t j = 0; j < n; j++)
+            energy += acc[4 * j + 3];
+        if (it == 0)
+            e[0] = energy;
+        e[1] = energy;
+        if (it == iterations)
+            break;                       /* the last pass only measures */
+        for (size_t j = 0; j < n; j++) {
+            const double *a = acc + 4 * j;
+            size_t i = perm[j];
+            if (a[0] > 0) {
+                w[2 * i] = snap_unit(w[2 * i] + a[1] / a[0]);
+                w[2 * i + 1] = snap_unit(w[2 * i + 1] + a[2] / a[0]);
+            }
+        }
+        *done = it + 1;
+    }
+    free(count);
+    free(perm);
+    free(pw);
+    free(acc);
+    return rc;
+}
+
 int smp_optimize_lloyd(double *x, size_t n, unsigned d, unsigned iterations, uint64_t seed,
                        struct smp_optimize_report *rep)
 {
     if (!x || n == 0 || (d != 2 && d != 3) || n > ((size_t)1 << 26))
         return SMP_EINVAL;
+    if (d == 2) {
+        double *w = malloc(2 * n * sizeof *w), e[2] = { 0, 0 };
+        unsigned done = 0;
+        if (!w)
+            return SMP_ENOMEM;
+        for (size_t i = 0; i < 2 * n; i++)
+            w[i] = snap_unit(x[i]);
+        int rc = lloyd_exact(w, n, iterations, e, &done);
+        if (rc == SMP_OK) {
+            for (size_t i = 0; i < 2 * n; i++)
+                x[i] = w[i];
+            if (rep)
+                *rep = (struct smp_optimize_report){ e[0], e[1], iterations, done };
+        }
+        free(w);
+        if (rc != 1)
+            return rc;
+    }
     static const double phi[4] = { 0, 0, 1.32471795724474602596, 1.22074408460575947536 };
     double alpha[3], s[3], gd = floor(smpi_rootn((double)n / 2, d));
     struct smpi_pcg32 rng;

@@ -107,22 +107,61 @@ static int scratch_room(struct smpi_dt *dt, size_t killed)
     return 0;
 }
 
-/* Does triangle t, translated by s, hold x strictly inside its circle? */
-static int in_circle(const struct smpi_dt *dt, int32_t t, const int32_t s[2], const double *x)
+/* A point's rank in the tie-break below, smaller first: on the torus its
+ * index; in the scaffolding the torus index first, then the copy, the far
+ * corners last, so that every copy of the plane ranks its points alike. */
+static size_t tie_rank(const struct smpi_dt *dt, int32_t u)
 {
-    double p[3][2];
+    if (dt->periodic)
+        return (size_t)u;
+    if (u < 4)
+        return SIZE_MAX - 4 + (size_t)u;
+    size_t q = (size_t)u - 4;
+    return q % dt->tori_n * 9 + q / dt->tori_n;
+}
+
+/* Does triangle t, translated by s, hold point x (index p) strictly inside
+ * its circle?  Four cocircular points are told apart by a symbolic
+ * perturbation: point i given the weight eps^rank(i) (a regular
+ * triangulation with infinitesimal weights; Edelsbrunner and Muecke 1990,
+ * "Simulation of simplicity").  On the lifted paraboloid the weight lowers
+ * the point; x is inside when it lies below the plane through the lifted
+ * a, b, c, and that plane at x moves by lambda_i(x) times vertex i's
+ * weight, lambda the barycentric coordinates.  So with the test exactly 0
+ * the largest weight decides: x's own says inside, vertex i's says inside
+ * when lambda_i(x) < 0 (never 0: four distinct points on one circle have
+ * no three collinear).  The ranks depend on the torus index only, so a
+ * lattice's square cells are split the same way in every copy, and the
+ * triangulation does not depend on the order of insertion. */
+static int in_circle(const struct smpi_dt *dt, int32_t t, const int32_t s[2], const double *x,
+                     int32_t p)
+{
+    double q[3][2];
     for (int k = 0; k < 3; k++) {
-        smpi_dt_vertex(dt, t, k, p[k]);
-        p[k][0] += s[0];
-        p[k][1] += s[1];
+        smpi_dt_vertex(dt, t, k, q[k]);
+        q[k][0] += s[0];
+        q[k][1] += s[1];
     }
-    return smpi_incircle_sign(p[0], p[1], p[2], x) > 0;
+    int sign = smpi_incircle_sign(q[0], q[1], q[2], x);
+    if (sign)
+        return sign > 0;
+    size_t best = tie_rank(dt, p);
+    int who = -1;
+    for (int k = 0; k < 3; k++) {
+        size_t r = tie_rank(dt, dt->t[t].v[k]);
+        if (r < best)
+            best = r, who = k;
+    }
+    if (who < 0)
+        return 1;
+    /* lambda_who(x) has the sign of orient(x, next, next-next) */
+    return smpi_orient2d_sign(x, q[(who + 1) % 3], q[(who + 2) % 3]) < 0;
 }
 
 /* The cavity of x from triangle t0 (whose frame is the cavity's) into
  * dt->killed, its boundary into dt->edges; the count of edges, -1 out of
  * memory. */
-static long cavity(struct smpi_dt *dt, int32_t t0, const double *x)
+static long cavity(struct smpi_dt *dt, int32_t t0, const double *x, int32_t p)
 {
     uint32_t in = 2 * ++dt->stamp + 1, out = in - 1;
     size_t ne = 0;
@@ -143,7 +182,7 @@ static long cavity(struct smpi_dt *dt, int32_t t0, const double *x)
                 int s[2];
                 smpi_dt_nbr_shift(dt, t, e, s);
                 int32_t sn[2] = { st[0] + s[0], st[1] + s[1] };
-                if (in_circle(dt, n, sn, x)) {
+                if (in_circle(dt, n, sn, x, p)) {
                     if (scratch_room(dt, dt->nkilled + 1))
                         return -1;
                     dt->mark[n] = in;
@@ -218,7 +257,7 @@ int smpi_dt_insert(struct smpi_dt *dt, int32_t p, int32_t start)
     int32_t t0 = locate(dt, x, start, xt);
     if (t0 < 0)
         return -1;
-    long ne = cavity(dt, t0, xt);
+    long ne = cavity(dt, t0, xt, p);
     if (ne < 0 || dt->count + (size_t)ne - dt->nkilled > dt->cap)
         return -1;
     int xo[2] = { (int)(xt[0] - x[0]), (int)(xt[1] - x[1]) };
@@ -267,6 +306,7 @@ static int scaffold(struct smpi_dt *pl, const double *xy, size_t n, double *pts)
         }
     if (dt_alloc(pl, pts, 2 * np + 8, 0))
         return -1;
+    pl->tori_n = n;
     pl->t[0] = (struct smpi_dt_tri){ { 0, 1, 2 }, { -1, 1, -1 }, { 0, 2, 0 }, { { 0 } }, { 0, 0 }, 0 };
     pl->t[1] = (struct smpi_dt_tri){ { 0, 2, 3 }, { -1, -1, 0 }, { 0, 0, 1 }, { { 0 } }, { 0, 0 }, 0 };
     pl->count = 2;

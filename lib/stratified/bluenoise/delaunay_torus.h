@@ -34,6 +34,7 @@ struct smpi_dt_edge;      /* a cavity's boundary edge (delaunay_torus.c) */
 struct smpi_dt {
     const double *xy;    /* the points, the caller's */
     int periodic;        /* 0: the plane (smpi_dt_build's scaffolding) */
+    size_t tori_n;       /* the scaffolding's: points per copy (tie ranks) */
     struct smpi_dt_tri *t;
     size_t count, cap;   /* triangles: 2 per point on the torus */
     uint32_t *mark;      /* per triangle: 2 stamp + (in the cavity) */
