@@ -184,5 +184,6 @@ int smp_sampler_fill(const smp_sampler *s, uint64_t start, uint64_t count, doubl
 #include "sampling/discrepancy.h"
 #include "sampling/warp.h"
 #include "sampling/pixel.h"
+#include "sampling/optimize.h"
 
 #endif

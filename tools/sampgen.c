@@ -1,6 +1,7 @@
 /* sampgen: make point sets with any sampler of libsampling. */
 #include <errno.h>
 #include <getopt.h>
+#include <math.h>
 #include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -18,6 +19,7 @@ static const char usage_text[] =
 "               [--scramble none|shift|xor|owen|fastowen] [--start I] [-o FILE]\n"
 "               [--jitter A] [-r RADIUS] [--torus] [--max-attempts K] [-k K]\n"
 "               [--alpha A1,A2,...] [--warp disk|triangle|sphere|hemisphere|cosine]\n"
+"               [--optimize random-cd[:ITER]|lloyd[:ITER]]\n"
 "               [-j|--jobs N] [-q|--quiet] [--list] [-h|--help] [--version]\n"
 "       sampgen --pixel X,Y [--image WxH] [-s PIXELSAMPLER] [-n SPP] [-d D]\n"
 "               [--seed S] [--start I] [-o FILE]     (sampgen --list-pixel)\n"
@@ -182,7 +184,7 @@ static int fill_parallel(const smp_sampler *s, uint64_t start, size_t count, uns
 
 enum { OPT_SEED = 256, OPT_SCRAMBLE, OPT_START, OPT_LIST, OPT_VERSION, OPT_JITTER,
        OPT_TORUS, OPT_MAXATT, OPT_ALPHA, OPT_WARP,
-       OPT_PIXEL, OPT_IMAGE, OPT_LIST_PIXEL };
+       OPT_PIXEL, OPT_IMAGE, OPT_LIST_PIXEL, OPT_OPTIMIZE };
 
 /* --alpha: kronecker's generators, one a dimension, each in (0,1). */
 static double alpha_buf[1024];
@@ -203,6 +205,45 @@ static void parse_alpha(const char *arg)
         q += len;
         if (!*q)
             break;
+    }
+}
+
+/* --optimize random-cd[:ITER] | lloyd[:ITER]: each set filled whole,
+ * optimised in place (smp_optimize(3)), the measure before and after on
+ * stderr, then written; with --warp (warp >= 0), optimised on the square and
+ * then warped, point by point, as the unoptimised path does. */
+static void write_optimized(const smp_sampler *s, const struct smp_params *p, uint64_t start,
+                            int lloyd, uint64_t iters, int warp, struct ps_writer *w,
+                            const char *oname, int quiet)
+{
+    static double *x;    /* a static: reachable, not leaked, on an error exit */
+    uint64_t n = p->n - start;     /* p: the sampler's parameters, n from 0 */
+    free(x);
+    x = (double)n * p->dims < 1e15 ? malloc((size_t)n * p->dims * sizeof *x) : NULL;
+    if (!x)
+        cli_data_error("%s: out of memory", lloyd ? "lloyd" : "random-cd");
+    struct smp_optimize_report rep;
+    int rc = smp_sampler_fill(s, start, n, x);
+    if (rc == SMP_OK && lloyd)
+        rc = smp_optimize_lloyd(x, (size_t)n, p->dims, (unsigned)iters, p->seed, &rep);
+    else if (rc == SMP_OK)
+        rc = smp_optimize_random_cd(x, (size_t)n, p->dims, iters, p->seed, &rep);
+    if (rc != SMP_OK)
+        cli_data_error("%s: %s", lloyd ? "lloyd" : "random-cd", smp_strerror(rc));
+    if (!quiet && lloyd)
+        fprintf(stderr, "sampgen: lloyd %llu iterations: probe energy %.4g -> %.4g\n",
+                (unsigned long long)iters, rep.before, rep.after);
+    else if (!quiet)
+        fprintf(stderr, "sampgen: random-cd: CD2 %.3g -> %.3g (%llu of %llu swaps kept)\n",
+                sqrt(rep.before), sqrt(rep.after), (unsigned long long)rep.kept,
+                (unsigned long long)rep.tried);
+    for (uint64_t k = 0; k < n; k++) {
+        double y[3];
+        const double *pt = x + (size_t)k * p->dims;
+        if (warp >= 0)
+            smp_warp((enum smp_warp)warp, pt, y), pt = y;
+        if (ps_writer_points(w, pt, 1))
+            cli_data_error("%s: write error: %s", oname, strerror(errno));
     }
 }
 
@@ -263,6 +304,7 @@ int main(int argc, char **argv)
         {"alpha", required_argument, 0, OPT_ALPHA},
         {"warp", required_argument, 0, OPT_WARP}, {"pixel", required_argument, 0, OPT_PIXEL},
         {"image", required_argument, 0, OPT_IMAGE}, {"list-pixel", no_argument, 0, OPT_LIST_PIXEL},
+        {"optimize", required_argument, 0, OPT_OPTIMIZE},
         CLI_COMMON_LONGOPTS, {0, 0, 0, 0}};
     int warp = -1;
     uint32_t at[2] = { 0, 0 }, size[2] = { 0, 0 };
@@ -270,7 +312,8 @@ int main(int argc, char **argv)
     opterr = 0;
     int c;
     unsigned nthreads = cli_default_jobs();
-    int quiet = 0, kflag = 0;
+    int quiet = 0, kflag = 0, optimize = 0;
+    uint64_t opt_iters = 0;
     while ((c = getopt_long(argc, argv, ":s:n:d:m:o:r:k:j:qh", longopts, NULL)) != -1) {
         switch (c) {
         case 's': name = optarg; break;
@@ -296,6 +339,16 @@ int main(int argc, char **argv)
             if ((warp = smp_warp_from_name(optarg)) < 0)
                 cli_usage_error("--warp: unknown warp '%s' (disk, triangle, sphere, hemisphere, cosine)", optarg);
             break;
+        case OPT_OPTIMIZE: {
+            size_t l = strncmp(optarg, "lloyd", 5) ? 9 : 5;
+            if ((l == 9 && strncmp(optarg, "random-cd", 9)) || (optarg[l] && optarg[l] != ':'))
+                cli_usage_error("--optimize: unknown method '%s' (random-cd[:ITER], lloyd[:ITER])", optarg);
+            opt_iters = optarg[l] ? cli_opt_u64("--optimize METHOD:ITER", optarg + l + 1) : l == 5 ? 20 : 0;
+            optimize = l == 5 ? 2 : 1;
+            if (optimize == 2 && (opt_iters < 1 || opt_iters > 100000))
+                cli_usage_error("--optimize lloyd:ITER: ITER must be in 1..100000");
+            break;
+        }
         case OPT_SCRAMBLE: {
             int s = smp_scramble_from_name(optarg);
             if (s < 0)
@@ -352,6 +405,10 @@ int main(int argc, char **argv)
     if (warp >= 0 && p.dims != 2)
         cli_usage_error("--warp: needs a 2-D sampler (-d 2)");
     unsigned odims = warp >= 0 ? smp_warp_dims((enum smp_warp)warp) : p.dims;
+    if (optimize && p.n < 2)
+        cli_usage_error("--optimize: needs at least 2 points");
+    if (optimize == 2 && p.dims != 2 && p.dims != 3)
+        cli_usage_error("--optimize lloyd: D must be 2 or 3");
     if (!(p.jitter >= 0 && p.jitter <= 1))
         cli_usage_error("--jitter: A must lie in [0,1]");
     if (p.radius < 0 || p.radius >= 0.5)
@@ -417,7 +474,9 @@ int main(int argc, char **argv)
             memory_error(info, &sp);
         if (rc != SMP_OK)
             cli_usage_error("%s: %s", info->name, smp_strerror(rc));
-        for (uint64_t i = 0; i < p.n; i += chunk) {
+        if (optimize)
+            write_optimized(s, &sp, start, optimize == 2, opt_iters, warp, w, oname, quiet);
+        for (uint64_t i = 0; i < p.n && !optimize; i += chunk) {
             size_t cnt = p.n - i < chunk ? (size_t)(p.n - i) : chunk;
             rc = fill_parallel(s, start + i, cnt, p.dims, nthreads, per, jobs, buf);
             if (rc != SMP_OK)
