@@ -143,8 +143,9 @@ static void clear_progress(struct star_watch *w)
 /* Rigorous bounds within about `budget` seconds: threshold accepting for a
  * quarter (about 15 N d ns a step of both searches, measured on a loaded
  * machine), then Thiemard's cover with delta halved from 1/2 until the
- * budget is spent (a cover stopped part way gives nothing; the first one
- * always finishes).  known: a lower bound already found. */
+ * budget is spent; every cover answers to the budget, one stopped part way
+ * still gives an upper bound (smp_star_upper(3)), 1 at worst.  known: a
+ * lower bound already found. */
 static void star_bounds(const struct ps_set *s, double budget, double known, int progress)
 {
     double per_step = 1.5e-8 * (double)s->n * s->d;
@@ -161,12 +162,12 @@ static void star_bounds(const struct ps_set *s, double budget, double known, int
     struct smp_progress pr = {star_report, &w};
     for (double delta = 0.5; delta > 1e-6 && !big; delta /= 2) {
         double up;
-        rc = smp_star_upper(s->x, s->n, s->d, delta, lo, delta == 0.5 ? NULL : &pr, &up);
+        rc = smp_star_upper(s->x, s->n, s->d, delta, lo, &pr, &up);
+        if (rc != SMP_OK && rc != SMP_ERANGE)
+            cli_data_error("star-bounds: %s", smp_strerror(rc));
+        hi = fmin(hi, up);   /* stopped: still an upper bound, a looser one */
         if (rc == SMP_ERANGE)
             break;
-        if (rc != SMP_OK)
-            cli_data_error("star-bounds: %s", smp_strerror(rc));
-        hi = fmin(hi, up);
         if (hi <= lo)
             break;
     }
