@@ -94,6 +94,124 @@ static void make_set(double *x, size_t n, unsigned d, int kind)
                          : k == 0 ? (double)i / n : radical(primes[k - 1], i);
 }
 
+
+static int cmp_dbl(const void *pa, const void *pb)
+{
+    double a = *(const double *)pa, b = *(const double *)pb;
+    return (a > b) - (a < b);
+}
+
+/* ---- Double-double brute force for d = 2 --------------------------------- */
+/* An unevaluated sum hi + lo; the exact operations are Dekker's and
+ * Knuth's (fma gives a product's rounding error exactly). */
+struct dd { double hi, lo; };
+
+static struct dd dd_two_sum(double a, double b)
+{
+    double s = a + b, bb = s - a, e = (a - (s - bb)) + (b - bb);
+    return (struct dd){s, e};
+}
+
+/* a b - k / n to about 2^-100 relative: a b exact as hi + lo, k / n as its
+ * quotient and the exact remainder k - q n over n. */
+static struct dd dd_local(double a, double b, double k, double n, int open)
+{
+    double ph = a * b, pl = fma(a, b, -ph);
+    double qh = k / n, ql = fma(-qh, n, k) / n;
+    if (!open) {   /* k / n - a b */
+        ph = -ph;
+        pl = -pl;
+        qh = -qh;
+        ql = -ql;
+    }
+    struct dd h = dd_two_sum(ph, -qh);
+    h.lo += pl - ql;
+    return dd_two_sum(h.hi, h.lo);
+}
+
+static int dd_less(struct dd a, struct dd b)
+{
+    return a.hi < b.hi || (a.hi == b.hi && a.lo < b.lo);
+}
+
+/* D* of a 2-D set over every critical corner (x_i or 1) x (y_j or 1), the
+ * counts kept per y value as x grows: O(N^2), each value in double-double,
+ * rounded once at the end. */
+static double brute_star2_dd(const double *x, size_t n)
+{
+    double *xs = malloc((n + 1) * sizeof *xs), *ys = malloc((n + 1) * sizeof *ys);
+    size_t *rank = malloc(n * sizeof *rank), *hlt = malloc((n + 1) * sizeof *hlt),
+           *hle = malloc((n + 1) * sizeof *hle);
+    assert_non_null(xs && ys && rank && hlt && hle);
+    for (size_t i = 0; i < n; i++) {
+        xs[i] = x[2 * i];
+        ys[i] = x[2 * i + 1];
+    }
+    xs[n] = ys[n] = 1.0;
+    qsort(xs, n + 1, sizeof *xs, cmp_dbl);
+    qsort(ys, n + 1, sizeof *ys, cmp_dbl);
+    size_t u = 0;   /* distinct y values */
+    for (size_t i = 0; i <= n; i++)
+        if (u == 0 || ys[i] != ys[u - 1])
+            ys[u++] = ys[i];
+    for (size_t i = 0; i < n; i++) {   /* y_i = ys[rank[i]], by linear search */
+        rank[i] = 0;
+        while (ys[rank[i]] != x[2 * i + 1])
+            rank[i]++;
+    }
+    struct dd best = {0, 0};
+    for (size_t ia = 0; ia <= n; ia++) {
+        double a = xs[ia];
+        if (ia > 0 && a == xs[ia - 1])
+            continue;
+        for (size_t j = 0; j < u; j++)
+            hlt[j] = hle[j] = 0;
+        for (size_t i = 0; i < n; i++) {
+            hlt[rank[i]] += x[2 * i] < a;
+            hle[rank[i]] += x[2 * i] <= a;
+        }
+        size_t below = 0, upto = 0;   /* #{x < a, y < ys[j]}, #{x <= a, y <= ys[j]} */
+        for (size_t j = 0; j < u; j++) {
+            upto += hle[j];
+            struct dd o = dd_local(a, ys[j], (double)below, (double)n, 1);
+            struct dd c = dd_local(a, ys[j], (double)upto, (double)n, 0);
+            if (dd_less(best, o))
+                best = o;
+            if (dd_less(best, c))
+                best = c;
+            below += hlt[j];
+        }
+    }
+    free(xs);
+    free(ys);
+    free(rank);
+    free(hlt);
+    free(hle);
+    return best.hi + best.lo;
+}
+
+/* The 2-D value is the correctly rounded D* of the doubles given (within
+ * half an ulp of the double-double brute force): Halton (2, 3) at N = 700
+ * was 60 ulp off, the sweep's rounded lines N w b t - count. */
+static void two_dimensional_is_correctly_rounded(void **state)
+{
+    (void)state;
+    static double x[2 * 700];
+    static const size_t sizes[] = {700, 300, 128, 57};
+    for (int s = 0; s < 4; s++) {
+        size_t n = sizes[s];
+        for (size_t i = 0; i < n; i++) {
+            x[2 * i] = radical(2, i);
+            x[2 * i + 1] = radical(3, i);
+        }
+        double v, ref = brute_star2_dd(x, n);
+        assert_int_equal(smp_star_discrepancy(x, n, 2, NULL, &v), SMP_OK);
+        print_message("halton n = %zu: %.17g vs %.17g (%.0f ulp)\n", n, v, ref,
+                      fabs(v - ref) / (nextafter(ref, 2) - ref));
+        assert_double_eq(v, ref);
+    }
+}
+
 static void exact_equals_brute_force(void **state)
 {
     (void)state;
@@ -368,6 +486,7 @@ int main(void)
         cmocka_unit_test(low_discrepancy_sets_equal_brute_force),
         cmocka_unit_test(one_dimensional_closed_form),
         cmocka_unit_test(two_dimensional_mid_size),
+        cmocka_unit_test(two_dimensional_is_correctly_rounded),
         cmocka_unit_test(bounds_bracket_the_exact_value),
         cmocka_unit_test(bounds_shrink_with_delta),
         cmocka_unit_test(threshold_accepting_finds_the_maximum),

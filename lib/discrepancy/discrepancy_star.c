@@ -20,6 +20,7 @@
 
 #include "sampling.h"
 #include "discrepancy/star_grid.h"
+#include "core/dd.h"
 #include "core/key_sort.h"
 
 /* ---- Kinetic segment tree: max over lines k_j t + b_j, t increasing ------ */
@@ -27,6 +28,7 @@ struct kst {
     size_t m;
     double t;
     double *k, *b, *lazy, *melt;   /* best line of a node, pending shift, next change */
+    double *arg;                   /* the critical b of the node's best line */
 };
 
 static void kst_pull(struct kst *s, size_t v)
@@ -43,6 +45,7 @@ static void kst_pull(struct kst *s, size_t v)
     }
     s->k[v] = s->k[win];
     s->b[v] = s->b[win];
+    s->arg[v] = s->arg[win];
     s->melt[v] = melt;
 }
 
@@ -61,18 +64,20 @@ static void kst_push(struct kst *s, size_t v)
     }
 }
 
-static void kst_build(struct kst *s, size_t v, size_t lo, size_t hi, const double *slope)
+static void kst_build(struct kst *s, size_t v, size_t lo, size_t hi, const double *slope,
+                      const double *arg)
 {
     s->lazy[v] = 0;
     if (lo == hi) {
         s->k[v] = slope[lo];
+        s->arg[v] = arg[lo];
         s->b[v] = 0;
         s->melt[v] = INFINITY;
         return;
     }
     size_t mid = lo + (hi - lo) / 2;
-    kst_build(s, 2 * v, lo, mid, slope);
-    kst_build(s, 2 * v + 1, mid + 1, hi, slope);
+    kst_build(s, 2 * v, lo, mid, slope, arg);
+    kst_build(s, 2 * v + 1, mid + 1, hi, slope, arg);
     kst_pull(s, v);
 }
 
@@ -127,12 +132,13 @@ static int star2_init(struct star2 *w, size_t cap)
     w->bvals = malloc((cap + 1) * sizeof *w->bvals);
     w->slope = malloc((cap + 1) * sizeof *w->slope);
     w->order = malloc(cap * sizeof *w->order);
-    w->tree.k = malloc(4 * nodes * sizeof(double));
+    w->tree.k = malloc(5 * nodes * sizeof(double));
     if (!w->bvals || !w->slope || !w->order || !w->tree.k)
         return SMP_ENOMEM;
     w->tree.b = w->tree.k + nodes;
     w->tree.lazy = w->tree.b + nodes;
     w->tree.melt = w->tree.lazy + nodes;
+    w->tree.arg = w->tree.melt + nodes;
     return SMP_OK;
 }
 
@@ -180,12 +186,43 @@ static size_t first_above(const double *bv, size_t nb, double y, int strict)
     return lo;
 }
 
+/* The local discrepancy w a b - k/N (open) or k/N - w a b (closed) of the
+ * corner (a, b) with count k, rounded once: the product w a b exact as a
+ * double-double (w = 1 at d = 2; else w b is rounded first), k/N as its
+ * quotient and the exact remainder (k - q N)/N (Ogita, Rump and Oishi 2005's
+ * error-free products; k, N < 2^53). */
+static smpi_dd corner_value(double w, double a, double b, double k, double n, int open)
+{
+    double e, p = smpi_two_prod(w == 1.0 ? b : w * b, a, &e);
+    double q = k / n, r = fma(-q, n, k) / n;
+    smpi_dd v = smpi_dd_add(smpi_dd_add_d(smpi_dd_make(p), e), smpi_dd_neg(smpi_dd_add_d(smpi_dd_make(q), r)));
+    return open ? v : smpi_dd_neg(v);
+}
+
+static int dd_below(smpi_dd a, smpi_dd b)
+{
+    return a.hi < b.hi || (a.hi == b.hi && a.lo < b.lo);
+}
+
+/* The tree's best line at time a as a corner value: its count is the
+ * intercept, an exact integer (open: minus the count). */
+static void take_best(const struct kst *t, double w, double a, double n, int open, smpi_dd *best)
+{
+    double k = open ? -t->b[1] : t->b[1];
+    smpi_dd v = corner_value(w, a, t->arg[1], k, n, open);
+    if (dd_below(*best, v))
+        *best = v;
+}
+
 /* The m points p (stride doubles apart; coordinates 0 and 1 used), sorted by
  * coordinate 0.  open: max over a, b of w a b - #{x < a, y < b}/N;
  * closed: max of #{x <= a, y <= b}/N - w a b.  The lines are kept N times
  * larger, N w b t -+ count, so that the intercepts are exact integer counts:
  * adding 1/N a point instead rounded at every step, up to N ulps (two
- * points, both at the origin, and 21 copies gave D* = 1 + 2^-51). */
+ * points, both at the origin, and 21 copies gave D* = 1 + 2^-51).  The
+ * tree only picks the corner (its line values are a few ulps of N off:
+ * Halton's 700 points came out 60 ulp from D*); the value returned is that
+ * corner's, in double-double and rounded once (corner_value). */
 static double star2_solve(struct star2 *s, const double *p, size_t m, unsigned stride,
                           double w, double n, int open)
 {
@@ -196,13 +233,13 @@ static double star2_solve(struct star2 *s, const double *p, size_t m, unsigned s
         s->slope[j] = (open ? w : -w) * s->bvals[j] * n;
     s->tree.m = nb;
     s->tree.t = 0;
-    kst_build(&s->tree, 1, 0, nb - 1, s->slope);
-    double best = 0;
+    kst_build(&s->tree, 1, 0, nb - 1, s->slope, s->bvals);
+    smpi_dd best = {0, 0};
     for (size_t i = 0; i < m;) {
         double a = p[i * stride];
         if (open) {
-            double v = kst_max_at(&s->tree, a);
-            best = v > best ? v : best;
+            kst_max_at(&s->tree, a);
+            take_best(&s->tree, w, a, n, open, &best);
         } else {
             s->tree.t = a;
             kst_heaten(&s->tree, 1, 0, nb - 1);
@@ -213,15 +250,15 @@ static double star2_solve(struct star2 *s, const double *p, size_t m, unsigned s
                 kst_add(&s->tree, 1, 0, nb - 1, j, nb - 1, open ? -1.0 : 1.0);
         }
         if (!open) {
-            double v = kst_max_at(&s->tree, a);
-            best = v > best ? v : best;
+            kst_max_at(&s->tree, a);
+            take_best(&s->tree, w, a, n, open, &best);
         }
     }
     if (open && p[(m - 1) * stride] < 1.0) {
-        double v = kst_max_at(&s->tree, 1.0);
-        best = v > best ? v : best;
+        kst_max_at(&s->tree, 1.0);
+        take_best(&s->tree, w, 1.0, n, open, &best);
     }
-    return best / n;
+    return best.hi + best.lo;
 }
 
 /* ---- Sorting points by one coordinate ------------------------------------ */
