@@ -410,6 +410,91 @@ static void progress_stops_the_work(void **state)
     assert_int_equal(smp_star_lower(x, 10, 5, 0, 1, &v), SMP_EINVAL);
 }
 
+
+/* Says stop at its k-th call and counts every call, so that a test can see
+ * that the work stopped there (no call after the k-th). */
+struct stop_after { unsigned long k, calls; };
+
+static int stop_after_k(void *ctx, double fraction)
+{
+    struct stop_after *s = ctx;
+    assert_true(fraction >= 0 && fraction <= 1);
+    return ++s->calls >= s->k;
+}
+
+/* d = 30..60 with a fine delta: the cover's chains are some d / delta boxes
+ * long, which a recursion took 50,000 frames deep (SIGSEGV on an 8 MiB
+ * stack).  Stopped after k reports (the full cover is out of reach), it
+ * returns SMP_ERANGE with an upper bound: >= the exact value, <= 1. */
+static void upper_in_high_dimensions(void **state)
+{
+    (void)state;
+    static double x[8 * 60];
+    static const unsigned dims[] = {30, 40, 56, 60};
+    srand(41);
+    for (int t = 0; t < 4; t++) {
+        unsigned d = dims[t];
+        size_t n = t == 0 ? 4 : 8;
+        make_set(x, n, d, 0);
+        double v, up;
+        assert_int_equal(smp_star_discrepancy(x, n, d, NULL, &v), SMP_OK);
+        struct stop_after st = {3000, 0};
+        struct smp_progress pr = {stop_after_k, &st};
+        int rc = smp_star_upper(x, n, d, 1.0 / 512, 0, &pr, &up);
+        assert_int_equal(rc, SMP_ERANGE);
+        assert_int_equal(st.calls, st.k);
+        assert_true(v <= up && up <= 1);
+    }
+}
+
+/* Every phase answers to the progress callback: stopped at its k-th call
+ * (k = 1, 2, 3, 5, 8, ...), the exact search, the cover and both bounds
+ * return at once (no further call), with what they promise: the exact
+ * search a value <= D* (the best box seen), the cover an upper bound >=
+ * D*, the bounds a bracket; D* from the brute force. */
+static void every_phase_stops_at_once(void **state)
+{
+    (void)state;
+    static double x[70 * 6];
+    srand(43);
+    for (int trial = 0; trial < 24; trial++) {
+        unsigned d = trial < 18 ? 2 + (unsigned)trial % 4 : 66 + (unsigned)trial % 2;
+        size_t n = d >= 66 ? 3 : d == 2 ? 40 : d == 3 ? 20 : d == 4 ? 10 : 6;
+        make_set(x, n, d, d >= 66 ? trial % 2 : trial % 3);   /* Hammersley: d <= 6 */
+        double ref = d <= 5 ? brute_star(x, n, d) : -1, v;
+        if (d >= 66)
+            assert_int_equal(smp_star_discrepancy(x, n, d, NULL, &ref), SMP_OK);
+        for (unsigned long k = 1; k < 400; k += k / 2 + 1) {
+            struct stop_after st = {k, 0};
+            struct smp_progress pr = {stop_after_k, &st};
+            int rc = smp_star_discrepancy(x, n, d, &pr, &v);
+            assert_true(rc == SMP_OK || rc == SMP_ERANGE);
+            if (!(rc == SMP_OK ? st.calls < k : st.calls == k)) print_message("d=%u n=%zu k=%lu calls=%lu rc=%d\n", d, n, k, st.calls, rc);
+            assert_true(rc == SMP_OK ? st.calls < k : st.calls == k);
+            if (rc == SMP_OK)
+                assert_close(v, ref, 1e-14);
+            else
+                assert_true(v <= ref + 1e-14);
+            if (d >= 66)
+                continue;
+            double lo, up;
+            st.calls = 0;
+            double delta = d <= 3 ? 0.05 : 0.2;   /* the cover grows like delta^-d */
+            rc = smp_star_upper(x, n, d, delta, 0, &pr, &up);
+            assert_true(rc == SMP_OK || rc == SMP_ERANGE);
+            assert_true(rc == SMP_OK ? st.calls < k : st.calls == k);
+            assert_true(ref <= up && up <= 1);
+            if (rc == SMP_OK)
+                assert_true(up <= ref + delta + 1e-12);
+            st.calls = 0;
+            rc = smp_star_bounds(x, n, d, delta, 200, 7, &pr, &lo, &up);
+            assert_true(rc == SMP_OK || rc == SMP_ERANGE);
+            assert_true(st.calls <= k);
+            assert_true(lo <= ref && ref <= up && up <= 1);
+        }
+    }
+}
+
 static void extreme_equals_brute_force(void **state)
 {
     (void)state;
@@ -491,6 +576,8 @@ int main(void)
         cmocka_unit_test(bounds_shrink_with_delta),
         cmocka_unit_test(threshold_accepting_finds_the_maximum),
         cmocka_unit_test(progress_stops_the_work),
+        cmocka_unit_test(upper_in_high_dimensions),
+        cmocka_unit_test(every_phase_stops_at_once),
         cmocka_unit_test(extreme_equals_brute_force),
         cmocka_unit_test(extreme_of_duplicates_is_at_most_one),
         cmocka_unit_test(star_of_duplicates_is_exactly_one),

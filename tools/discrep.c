@@ -194,6 +194,10 @@ static void star_measure(const struct ps_set *s, const struct options *o, int pr
             print_value("star", v);
             return;
         }
+        if (rc == SMP_ENOTSUP) {   /* beyond the exact search's dimensions */
+            star_bounds(s, limit, 0.0, progress);
+            return;
+        }
         if (rc != SMP_ERANGE)
             cli_data_error("star: %s", smp_strerror(rc));
         star_bounds(s, limit / 4, v, progress);   /* v: the best box seen */

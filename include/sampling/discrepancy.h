@@ -83,7 +83,8 @@ int smp_l2_sweep_applies(enum smp_l2_kind kind, unsigned d);
  * sorting; d = 2: a kinetic-segment-tree sweep in O(N log^2 N); d >= 3:
  * Dobkin, Eppstein and Mitchell's cells over the first d - 1 axes with a
  * sweep of the last, and branch and bound.  progress may be NULL.  Returns
- * SMP_OK, SMP_EINVAL, SMP_ENOMEM, SMP_ERANGE (stopped by progress). */
+ * SMP_OK, SMP_EINVAL, SMP_ENOMEM, SMP_ENOTSUP (d > 4096), SMP_ERANGE
+ * (stopped by progress; *value is then the best box seen, <= D*_N). */
 int smp_star_discrepancy(const double *x, size_t n, unsigned d,
                          const struct smp_progress *progress, double *value);
 
@@ -96,8 +97,9 @@ int smp_star_lower(const double *x, size_t n, unsigned d, uint64_t iterations, u
 
 /* An upper bound by Thiemard's delta-bracketing cover (Thiemard 2001):
  * D*_N <= *upper <= D*_N + delta.  known: a value known to be <= D*_N (0, or
- * a lower bound), which lets the cover skip boxes.  progress may stop it
- * (then SMP_ERANGE and no bound).  d <= 255, n < 2^32.
+ * a lower bound), which lets the cover skip boxes.  progress may stop it:
+ * then SMP_ERANGE and *upper is still >= D*_N (the largest bracket of the
+ * boxes not finished; <= 1), without the delta guarantee.  d <= 255, n < 2^32.
  * Returns SMP_OK, SMP_EINVAL, SMP_ENOMEM, SMP_ERANGE. */
 int smp_star_upper(const double *x, size_t n, unsigned d, double delta, double known,
                    const struct smp_progress *progress, double *upper);

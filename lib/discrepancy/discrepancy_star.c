@@ -277,6 +277,11 @@ static int sort_points(const double *src, size_t m, unsigned stride, unsigned c,
 }
 
 /* ---- d >= 2: sweep the last coordinate, recurse -------------------------- */
+/* The recursion below is one level an axis: d is bounded so that its depth
+ * is (4096 frames of some 100 bytes; the sweep is O(N^(d-1)) anyway, and
+ * its level storage d^2 N doubles, 128 MiB a point at d = 4096). */
+#define SMPI_STAR_SWEEP_MAX_D 4096u
+
 struct star_ctx {
     unsigned d;
     double n, inv_n;
@@ -312,7 +317,7 @@ static double star_rec(struct star_ctx *c, const double *p, size_t m, unsigned d
             best = fmax(best, star_rec(c, q, i, dc - 1, w * v, 1, best));
         if (!open && i < m && e * c->inv_n > best)
             best = fmax(best, star_rec(c, q, e, dc - 1, w * v, 0, best));
-        if (i == m || v == 1.0)
+        if (i == m || v == 1.0 || c->stopped)
             break;
         i = e;
         if (dc == c->d)
@@ -385,13 +390,15 @@ int smp_star_discrepancy(const double *x, size_t n, unsigned d,
     }
     if (d >= 3 && d <= 65 && n < UINT32_MAX)
         return star_by_cells(x, n, d, progress, value);
+    if (d > SMPI_STAR_SWEEP_MAX_D)   /* star_rec's recursion is d deep */
+        return SMP_ENOTSUP;
     struct star_ctx c = {.d = d, .n = (double)n, .inv_n = 1.0 / (double)n, .progress = progress};
     c.level = malloc((size_t)d * n * d * sizeof *c.level);
     c.keys = malloc(n * sizeof *c.keys);
     int rc = c.level && c.keys ? star2_init(&c.two, n) : SMP_ENOMEM;
     if (rc == SMP_OK) {
         double open = star_rec(&c, x, n, d, 1.0, 1, 0.0);
-        double closed = star_rec(&c, x, n, d, 1.0, 0, 0.0);
+        double closed = c.stopped ? 0.0 : star_rec(&c, x, n, d, 1.0, 0, 0.0);
         *value = fmax(open, closed);
         rc = c.failed ? SMP_ENOMEM : c.stopped ? SMP_ERANGE : SMP_OK;
     }
