@@ -298,11 +298,62 @@ static void cosc_near_its_zeros_is_absolutely_accurate(void **state)
     smp_filter_free(f);
 }
 
+
+/* The tent within half an ulp (plus 2^-40 of one, the reference's margin)
+ * of 1 - a/r = (r - a)/r, at every radius: r - a exactly as a sum and an
+ * error (Knuth's two-sum), divided in double-double (quotient, then the
+ * exact remainder's), about 2^-100 relative; the error is taken in
+ * double-double too.  Radii 1, 2.5, 0.3, 1/3, 7.1, 1e5 and random ones,
+ * 4000 arguments each over [0, r], the ends and 0.30000000000000004 (1.2
+ * ulp at r = 2.5 before). */
+static double tent_error_ulp(const smp_filter *f, double r, double a)
+{
+    double v = smp_filter_eval(f, a);
+    double sh = r - a, bb = sh - r, sl = (r - (sh - bb)) + (-a - bb);
+    double qh = sh / r, ql = (fma(-qh, r, sh) + sl) / r;
+    double eh = v - qh, el = eh - ql;   /* v - qh is exact near qh (Sterbenz) */
+    if (qh == 0)
+        return v == 0 ? 0 : INFINITY;
+    double u = nextafter(qh, INFINITY) - qh;
+    return fabs(el) / u;
+}
+
+static void tent_is_correctly_rounded(void **state)
+{
+    (void)state;
+    double radii[16] = {1.0, 2.5, 0.3, 1.0 / 3.0, 7.1, 1e5};
+    srand(17);
+    for (int k = 6; k < 16; k++)
+        radii[k] = 0.05 + 20.0 * rand() / RAND_MAX;
+    double worst = 0;
+    for (int k = 0; k < 16; k++) {
+        struct smp_filter_params p;
+        smp_filter *f;
+        assert_int_equal(smp_filter_params_default(&p, "tent"), SMP_OK);
+        p.radius = radii[k];
+        assert_int_equal(smp_filter_create(&p, &f), SMP_OK);
+        double r = smp_filter_get_params(f)->radius;
+        for (int i = 0; i <= 4002; i++) {
+            double a = i == 4001 ? 0.30000000000000004 : i == 4002 ? nextafter(r, 0)
+                     : r * (i + (double)rand() / RAND_MAX) / 4001.0;
+            if (a > r)
+                continue;
+            double e = tent_error_ulp(f, r, a);
+            if (e > worst)
+                print_message("tent r = %.17g at %.17g: %.3f ulp\n", r, a, e);
+            worst = fmax(worst, e);
+        }
+        smp_filter_free(f);
+    }
+    assert_true(worst <= 0.5 + 0x1p-40);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(kernels_within_4_ulp),
         cmocka_unit_test(cosc_near_its_zeros_is_absolutely_accurate),
+        cmocka_unit_test(tent_is_correctly_rounded),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
