@@ -361,8 +361,8 @@ static int star_by_cells(const double *x, size_t n, unsigned d,
     const struct smpi_star_grid grid = s.grid;
     /* A good corner found up front lets the decomposition drop more cells. */
     double lower = 0;
-    if (rc == SMP_OK && d <= 255)
-        rc = smp_star_lower(x, n, d, seed_steps(n, d), 1, &lower);
+    if (rc == SMP_OK && d <= 255)   /* the seed answers progress too */
+        rc = smpi_star_lower_progress(x, n, d, seed_steps(n, d), 1, progress, &lower, &stopped);
     for (int pass = 1; pass >= 0 && rc == SMP_OK && !stopped; pass--) {
         double *out = pass ? &open : &closed, seen = pass ? lower : open;
         rc = smpi_star_dem(n, d, pass, seen, &grid, progress, out, &stopped);
@@ -370,7 +370,7 @@ static int star_by_cells(const double *x, size_t n, unsigned d,
     smpi_star_grid_free(&s);
     if (rc == SMP_OK && stopped)
         rc = SMP_ERANGE;
-    *value = fmax(open, closed);
+    *value = fmax(lower, fmax(open, closed));
     return rc;
 }
 

@@ -50,6 +50,9 @@ struct ta {
     unsigned char *out;        /* per point, axes keeping it out of the box */
     unsigned *order;
     struct smpi_pcg32 rng;
+    const struct smp_progress *progress;
+    uint64_t work;             /* coordinates visited since the last report */
+    int stopped;
 };
 
 static double unit(struct ta *t)
@@ -227,7 +230,15 @@ static double search(struct ta *t, uint64_t iters, double *x, double *th)
     random_point(t, x);
     memcpy(t->y, x, t->d * sizeof *x);
     double cur = objective(t), best = cur;
-    for (uint64_t it = 0; it < iters; it++) {
+    for (uint64_t it = 0; it < iters && !t->stopped; it++) {
+        /* a step costs some n d, and a power or root per coordinate moved
+         * (counted as 64): asked about every 2^18 */
+        t->work += ((uint64_t)t->n + 64) * t->d;
+        if (t->work >= (1u << 18) && t->progress && t->progress->report) {
+            t->work = 0;
+            if (t->progress->report(t->progress->ctx, (double)it / (double)iters))
+                t->stopped = 1;
+        }
         double frac = (double)it / (double)iters;
         neighbour(t, x, (size_t)(1.0 + (r0 - 1.0) * (1.0 - frac)));
         double v = objective(t);
@@ -271,18 +282,20 @@ static void ta_free(struct ta *t)
     free(t->order);
 }
 
-int smp_star_lower(const double *x, size_t n, unsigned d, uint64_t iterations, uint64_t seed,
-                   double *lower)
+int smpi_star_lower_progress(const double *x, size_t n, unsigned d, uint64_t iterations,
+                             uint64_t seed, const struct smp_progress *progress, double *lower,
+                             int *stopped)
 {
     if (!x || n == 0 || d == 0 || d > 255 || !lower || iterations == 0)
         return SMP_EINVAL;
     struct ta t;
     int rc = ta_init(&t, x, n, d);
+    t.progress = progress;
     size_t stages = (size_t)ceil(sqrt((double)iterations));
     double *cur = malloc(d * sizeof *cur), *th = malloc(stages * sizeof *th);
     if (rc == SMP_OK && cur && th) {
         double best = 0;
-        for (int open = 1; open >= 0; open--) {
+        for (int open = 1; open >= 0 && !t.stopped; open--) {
             t.open = open;
             smpi_pcg32_seed(&t.rng, seed, 0xd15c0 + (uint64_t)open);
             double v = search(&t, iterations, cur, th);
@@ -295,5 +308,13 @@ int smp_star_lower(const double *x, size_t n, unsigned d, uint64_t iterations, u
     free(cur);
     free(th);
     ta_free(&t);
+    *stopped = t.stopped;
     return rc;
+}
+
+int smp_star_lower(const double *x, size_t n, unsigned d, uint64_t iterations, uint64_t seed,
+                   double *lower)
+{
+    int stopped;
+    return smpi_star_lower_progress(x, n, d, iterations, seed, NULL, lower, &stopped);
 }

@@ -42,6 +42,13 @@ void smpi_star_grid_free(struct smpi_star_grid_store *s);
 int smpi_star_dem(size_t n, unsigned d, int open, double best, const struct smpi_star_grid *grid,
                  const struct smp_progress *progress, double *value, int *stopped);
 
+/* smp_star_lower() answering progress (NULL: never stopped): every 2^18
+ * coordinates visited; stopped, *stopped is set and *lower is the best box
+ * seen (still a lower bound). */
+int smpi_star_lower_progress(const double *x, size_t n, unsigned d, uint64_t iterations,
+                             uint64_t seed, const struct smp_progress *progress, double *lower,
+                             int *stopped);
+
 /* The k-th smallest of v[0..m), reordering v (quickselect). */
 uint32_t smpi_star_select(uint32_t *v, size_t m, size_t k);
 
