@@ -232,6 +232,55 @@ static int run_spectrum(const struct path *p, int *out_null)
     }
 }
 
+/* The modules added after the harness: pixel samplers (each back-end,
+ * with the camera sample through a filter sampler), the lattice
+ * constructions, the optimisers and the cap discrepancy. */
+static int run_pixel(const struct path *p, int *out_null)
+{
+    struct smp_pixel_params pp;
+    smp_pixel_params_default(&pp);
+    pp.width = 5, pp.height = 3, pp.spp = (uint32_t)p->b, pp.dims = (unsigned)p->c;
+    smp_pixel_sampler *s = (smp_pixel_sampler *)&s;
+    int rc = smp_pixel_sampler_create(p->name, &pp, &s);
+    if (rc != SMP_OK) {
+        *out_null = s == NULL;
+        return rc;
+    }
+    volatile double sum = 0;
+    for (uint32_t y = 0; y < 3; y++)
+        for (uint64_t i = 0; i < 4; i++)
+            for (unsigned d = 0; d < pp.dims + 2; d++)
+                sum += smp_pixel_sample(s, 4, y, i, d);
+    smp_pixel_sampler_free(s);
+    return rc;
+}
+
+static int run_other_module(const struct path *p, int *out_null)
+{
+    (void)out_null;
+    static double x[64 * 3];
+    static const double gamma[4] = { 1.0, 0.25, 0.111, 0.0625 };
+    uint32_t z[4];
+    double v, w;
+    for (size_t k = 0; k < sizeof x / sizeof x[0]; k++)
+        x[k] = pts[k];
+    switch (p->a) {
+    case 0: return smp_lattice_cbc((uint64_t)p->b, 4, gamma, z);
+    case 1: return smp_lattice_cbc_embedded(2, (unsigned)p->b, 4, gamma, z);
+    case 2: return smp_optimize_random_cd(x, 64, (unsigned)p->b, 500, 3, NULL);
+    case 3: return smp_optimize_lloyd(x, 64, (unsigned)p->b, 2, 3, NULL);
+    case 4: {
+        double sph[3 * 40];
+        for (size_t k = 0; k < 40; k++)
+            smp_warp_sphere(pts + 2 * k, sph + 3 * k);
+        return smp_cap_discrepancy(sph, 40, 6, &v, &w);
+    }
+    default: return SMP_EINVAL;
+    }
+}
+
+static void add_module_paths(void);
+
 static struct path paths[4096];
 static size_t npaths;
 
@@ -248,6 +297,30 @@ static struct path *add(int (*run)(const struct path *, int *), const char *fmt,
     vsnprintf(p->label, sizeof p->label, fmt, ap);
     va_end(ap);
     return p;
+}
+
+static void add_module_paths(void)
+{
+    for (size_t k = 0; k < smp_pixel_list_count(); k++)
+        for (int spp = 1; spp <= 16; spp *= 4)
+            for (int d = 2; d <= 5; d += 3) {
+                struct path *p = add(run_pixel, "pixel %s spp=%d d=%d", smp_pixel_list_at(k)->name,
+                                     spp, d);
+                p->name = smp_pixel_list_at(k)->name;
+                p->b = spp;
+                p->c = d;
+            }
+    static const char *const what[] = { "lattice_cbc", "lattice_cbc_embedded", "random_cd",
+                                        "lloyd", "cap_discrepancy" };
+    static const int arg[5][2] = { { 64, 1024 }, { 6, 10 }, { 2, 3 }, { 2, 3 }, { 0, 0 } };
+    for (int m = 0; m < 5; m++)
+        for (int j = 0; j < 2; j++) {
+            if (j && arg[m][1] == 0)
+                continue;
+            struct path *p = add(run_other_module, "%s %d", what[m], arg[m][j]);
+            p->a = m;
+            p->b = arg[m][j];
+        }
 }
 
 /* Every registry entry with every randomization it takes, at a few
@@ -388,6 +461,7 @@ static void every_path_every_k(void **state)
         pts[k] = smp_bits_to_unit(UINT64_C(0x9e3779b97f4a7c15) * (k + 1));
     add_sampler_paths();
     add_other_paths();
+    add_module_paths();
     long runs = 0, failures = 0;
     for (size_t q = 0; q < npaths; q++) {
         const struct path *p = &paths[q];
