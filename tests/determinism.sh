@@ -6,7 +6,8 @@
 # A fixed list of commands (every sampler; every randomization of sobol,
 # halton and zerotwo with seeds 0 and 2^64 - 1, near index 2^52; every
 # discrep measure; a spectrum; reconstructions: sampled, adaptive, filter
-# importance sampled, from points, with values, and a reference) is run with BIN at -j 1,
+# importance sampled, from points, with values, and a reference; every pixel
+# sampler through sampgen --pixel and recon --sampler) is run with BIN at -j 1,
 # again at -j 1, at -j 4, and with BIN_O0 at -j 3; every output file must be
 # the same bytes.  Prints one line; exit status 1 on a difference.
 set -u
@@ -64,7 +65,18 @@ run() {
         -o "$o/recon-fis.exr" >/dev/null 2>&1
     "$b/recon" -r 30x120 -f gaussian --values -q -j "$j" -o "$o/recon-values.exr" \
         "$o/sobol-owen-0.txt" >/dev/null 2>&1
-    rm -f "$o/list" "$o/names"
+    # every pixel sampler (sampgen --list-pixel): one pixel's samples from
+    # the start and far on, and a reconstruction through it (recon's bands)
+    "$b/sampgen" --list-pixel >"$o/list-pixel" || return 1
+    for s in $(tail -n +2 "$o/list-pixel" | awk '{ print $1 }'); do
+        "$b/sampgen" --pixel 13,6 --image 21x9 -s "$s" -n 16 -d 7 --seed 7 -j "$j" \
+            >"$o/pixel-$s.txt" 2>&1
+        "$b/sampgen" --pixel 0,8 --image 21x9 -s "$s" -n 8 -d 3 --seed 18446744073709551615 \
+            --start 1000 -j "$j" -o "$o/pixel-$s-far.f64" 2>"$o/pixel-$s-far.err"
+        "$b/recon" -r 20x70 --sampler "$s" --spp 4 -f mitchell -q -j "$j" \
+            -o "$o/recon-pixel-$s.exr" 2>"$o/recon-pixel-$s.err" >/dev/null
+    done
+    rm -f "$o/list" "$o/names" "$o/list-pixel"
 }
 
 run "$bin" 1 "$tmp/a" && run "$bin" 1 "$tmp/b" && run "$bin" 4 "$tmp/c" && run "$bin0" 3 "$tmp/d" || {

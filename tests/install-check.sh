@@ -54,6 +54,36 @@ int main(void)
     smp_sampler_free(s);
     if (!(x >= 0 && x < 1))
         return 6;
+    /* the pixel samplers (sampling/pixel.h): the grid at 1 spp is the pixel
+     * centre; a domain's draw and a camera sample from sobol */
+    {
+        struct smp_pixel_params pp;
+        struct smp_pixel_domain root, child;
+        struct smp_camera_sample cs;
+        smp_pixel_sampler *ps;
+        double u[4];
+        smp_pixel_params_default(&pp);
+        pp.width = 4;
+        pp.height = 3;
+        pp.spp = 1;
+        pp.dims = 5;
+        if (smp_pixel_sampler_create("grid", &pp, &ps) != SMP_OK)
+            return 7;
+        smp_pixel_camera_sample(ps, NULL, 2, 1, 0, &cs);
+        x = smp_pixel_sample(ps, 3, 2, 0, 1);
+        smp_pixel_sampler_free(ps);
+        if (x != 0.5 || cs.film[0] != 2.5 || cs.film[1] != 1.5 || cs.weight != 1.0)
+            return 8;
+        pp.spp = 16;
+        if (smp_pixel_sampler_create("sobol", &pp, &ps) != SMP_OK)
+            return 9;
+        root = smp_pixel_domain_root(ps, 1, 2, 5);
+        child = smp_pixel_domain_new(&root, 42);
+        smp_pixel_draw(&child, 4, u);
+        smp_pixel_sampler_free(ps);
+        if (!(u[0] >= 0 && u[0] < 1 && u[3] >= 0 && u[3] < 1))
+            return 10;
+    }
     printf("%s\n", SMP_VERSION);
     return 0;
 }
