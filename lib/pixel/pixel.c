@@ -1,10 +1,10 @@
 /* The pixel sampler object: creation by name, the sample functions, the
  * domain tree and the camera sample (PBRT 7.2, the image sampling
  * interface; pbrt-v4's Sampler and CameraSample; OpenQMC's domain tree). */
+#include <limits.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "core/elementary.h"
 #include "pixel/pixel_impl.h"
 
 static const struct smpi_pixel_backend *const backends[] = {
@@ -52,6 +52,7 @@ void smp_pixel_sampler_free(smp_pixel_sampler *s)
     free(s->pmj);
     free(s->tile);
     free(s->rank);
+    free(s->rad);
     free(s);
 }
 
@@ -71,6 +72,7 @@ int smp_pixel_sampler_create(const char *name, const struct smp_pixel_params *p,
     s->p = *p;
     s->root_key = smpi_mix64(p->seed ^ 0x706978656c5f6b65u);
     s->max_index = p->spp;
+    s->pk_below = be->pixel_key == SMPI_PK_ALL ? UINT_MAX : be->pixel_key == SMPI_PK_LOW2 ? 2 : 0;
     int rc = be->init ? be->init(s) : SMP_OK;
     if (rc != SMP_OK) {
         smp_pixel_sampler_free(s);
@@ -87,18 +89,38 @@ const struct smp_pixel_info *smp_pixel_sampler_get_info(const smp_pixel_sampler 
 
 uint64_t smp_pixel_sampler_max_index(const smp_pixel_sampler *s) { return s ? s->max_index : 0; }
 
-/* The back-end's fraction; past dims, independent values (as pbrt pads). */
-static inline uint64_t bits_of(const smp_pixel_sampler *s, uint32_t px, uint32_t py,
-                               uint64_t index, unsigned dim, uint64_t key)
+/* The pixel inside the image: a division only for a pixel outside it
+ * (predicted away). */
+static inline void wrap(const smp_pixel_sampler *s, uint32_t *px, uint32_t *py)
 {
-    /* a division only for a pixel outside the image (predicted away) */
-    if (px >= s->p.width)
-        px %= s->p.width;
-    if (py >= s->p.height)
-        py %= s->p.height;
+    if (*px >= s->p.width)
+        *px %= s->p.width;
+    if (*py >= s->p.height)
+        *py %= s->p.height;
+}
+
+/* Whether dimension dim reads the pixel's key. */
+static inline int reads_pk(const smp_pixel_sampler *s, unsigned dim)
+{
+    return dim < s->pk_below || dim >= s->p.dims;
+}
+
+/* The back-end's fraction under the domain's key; past dims, independent
+ * values (as pbrt pads).  pk: the pixel's key, where dim reads it. */
+static inline uint64_t bits_of(const smp_pixel_sampler *s, uint32_t px, uint32_t py,
+                               uint64_t index, unsigned dim, uint64_t key, uint64_t pk)
+{
     if (dim >= s->p.dims)
-        return smpi_pixel_independent(s, px, py, index, dim, key);
-    return s->be->bits(s, px, py, index, dim, key);
+        return smpi_pixel_independent(pk, index, dim);
+    return s->be->bits(s, px, py, index, dim, dim < s->pk_below ? pk : key);
+}
+
+static inline uint64_t bits_one(const smp_pixel_sampler *s, uint32_t px, uint32_t py,
+                                uint64_t index, unsigned dim, uint64_t key)
+{
+    wrap(s, &px, &py);
+    uint64_t pk = reads_pk(s, dim) ? smpi_pixel_key(key, px, py) : 0;
+    return bits_of(s, px, py, index, dim, key, pk);
 }
 
 /* The top 24 bits: exactly representable, below 1. */
@@ -107,13 +129,32 @@ static inline float float_of(uint64_t bits) { return (float)(uint32_t)(bits >> 4
 double smp_pixel_sample(const smp_pixel_sampler *s, uint32_t px, uint32_t py, uint64_t index,
                         unsigned dim)
 {
-    return smpi_unit_from_bits(bits_of(s, px, py, index, dim, s->root_key));
+    return smpi_unit_from_bits(bits_one(s, px, py, index, dim, s->root_key));
 }
 
 float smp_pixel_sample_float(const smp_pixel_sampler *s, uint32_t px, uint32_t py,
                              uint64_t index, unsigned dim)
 {
-    return float_of(bits_of(s, px, py, index, dim, s->root_key));
+    return float_of(bits_one(s, px, py, index, dim, s->root_key));
+}
+
+/* Dimensions 0 .. n-1 (n <= 4) of d's sample: the pixel's key hashed once
+ * for all of them, a pair at a time where the back-end has a pair path. */
+static void draw_bits(const struct smp_pixel_domain *d, unsigned n, uint64_t *out)
+{
+    const smp_pixel_sampler *s = d->sampler;
+    uint32_t px = d->px, py = d->py;
+    wrap(s, &px, &py);
+    int any = 0;
+    for (unsigned j = 0; j < n; j++)
+        any |= reads_pk(s, j);
+    uint64_t pk = any ? smpi_pixel_key(d->key, px, py) : 0;
+    unsigned j = 0;
+    if (s->be->pair)
+        for (; j + 2 <= n && j + 2 <= s->p.dims; j += 2)
+            s->be->pair(s, px, py, d->index, j / 2, j < s->pk_below ? pk : d->key, out + j);
+    for (; j < n; j++)
+        out[j] = bits_of(s, px, py, d->index, j, d->key, pk);
 }
 
 struct smp_pixel_domain smp_pixel_domain_root(const smp_pixel_sampler *s, uint32_t px, uint32_t py,
@@ -133,37 +174,20 @@ struct smp_pixel_domain smp_pixel_domain_new(const struct smp_pixel_domain *d, u
 
 void smp_pixel_draw(const struct smp_pixel_domain *d, unsigned n, double *out)
 {
+    uint64_t b[4];
     n = n < 4 ? n : 4;
+    draw_bits(d, n, b);
     for (unsigned j = 0; j < n; j++)
-        out[j] = smpi_unit_from_bits(bits_of(d->sampler, d->px, d->py, d->index, j, d->key));
+        out[j] = smpi_unit_from_bits(b[j]);
 }
 
 void smp_pixel_draw_float(const struct smp_pixel_domain *d, unsigned n, float *out)
 {
+    uint64_t b[4];
     n = n < 4 ? n : 4;
+    draw_bits(d, n, b);
     for (unsigned j = 0; j < n; j++)
-        out[j] = float_of(bits_of(d->sampler, d->px, d->py, d->index, j, d->key));
-}
-
-/* Shirley and Chiu (1997), "A Low Distortion Map Between Disk and Square":
- * each square ring goes to a disk ring, angles proportional along it. */
-static void concentric_disk(double u0, double u1, double out[2])
-{
-    double x = 2.0 * u0 - 1.0, y = 2.0 * u1 - 1.0, r, t, sn, cs;
-    if (x == 0.0 && y == 0.0) {
-        out[0] = out[1] = 0.0;
-        return;
-    }
-    if (x * x > y * y) {
-        r = x;
-        t = 0.25 * (y / x);          /* angle / pi */
-    } else {
-        r = y;
-        t = 0.5 - 0.25 * (x / y);
-    }
-    smpi_sincospi(t, &sn, &cs);
-    out[0] = r * cs;
-    out[1] = r * sn;
+        out[j] = float_of(b[j]);
 }
 
 void smp_pixel_camera_sample(const smp_pixel_sampler *s, const struct smp_filter_sampler *filter,
@@ -182,6 +206,7 @@ void smp_pixel_camera_sample(const smp_pixel_sampler *s, const struct smp_filter
         cs->film[1] = (double)py + u1;
     }
     double l0 = smp_pixel_sample(s, px, py, index, 2), l1 = smp_pixel_sample(s, px, py, index, 3);
-    concentric_disk(l0, l1, cs->lens);
+    /* Shirley and Chiu's concentric map: lib/warp's (smp_warp(3)) */
+    smp_warp_disk((const double[2]){ l0, l1 }, cs->lens);
     cs->time = smp_pixel_sample(s, px, py, index, 4);
 }

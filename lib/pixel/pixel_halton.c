@@ -9,6 +9,8 @@
  * is Phi of the d-th prime.  Every value is Owen-scrambled (nested uniform
  * digit permutations, smp_owen_radical_inverse): dimensions 0 and 1 by a
  * hash of (key, pixel), the others by a hash of (key, dim). */
+#include <stdlib.h>
+
 #include "pixel/pixel_impl.h"
 
 /* x^-1 mod m for coprime x, m (extended Euclid). */
@@ -38,6 +40,13 @@ static int halton_init(smp_pixel_sampler *s)
     s->h_off2 = s->h_s3 * (s->h_s2 > 1 ? inverse_mod(s->h_s3, s->h_s2) : 0);
     s->h_off3 = s->h_s2 * (s->h_s3 > 1 ? inverse_mod(s->h_s2, s->h_s3) : 0);
     s->max_index = (UINT64_MAX - s->h_stride) / s->h_stride;
+    /* each dimension's radix (digit weights, reciprocals) once here, not at
+     * every value as smp_owen_radical_inverse does: the same values */
+    s->rad = malloc(s->p.dims * sizeof *s->rad);
+    if (!s->rad)
+        return SMP_ENOMEM;
+    for (unsigned d = 0; d < s->p.dims; d++)
+        smpi_radix_init(&s->rad[d], d == 0 ? 2 : d == 1 ? 3 : smp_prime(d));
     return SMP_OK;
 }
 
@@ -51,24 +60,45 @@ static uint64_t mirror(uint64_t v, unsigned b, unsigned k)
     return r;
 }
 
-static uint64_t halton_bits(const smp_pixel_sampler *s, uint32_t px, uint32_t py, uint64_t index,
-                            unsigned dim, uint64_t key)
+/* The index in the image's sequence of sample `index` of pixel (px, py). */
+static inline uint64_t halton_index(const smp_pixel_sampler *s, uint32_t px, uint32_t py,
+                                    uint64_t index)
 {
     uint64_t a = mirror(px % s->h_s2, 2, s->h_j), b = mirror(py % s->h_s3, 3, s->h_k);
     uint64_t off = (a * s->h_off2 + b * s->h_off3) % s->h_stride;
-    uint64_t idx = off + (index % s->max_index) * s->h_stride;
+    return off + (index < s->max_index ? index : index % s->max_index) * s->h_stride;
+}
+
+/* key: the pixel's key for dimensions 0 and 1, the domain's for the others */
+static inline uint64_t halton_value(const smp_pixel_sampler *s, uint64_t idx, unsigned dim,
+                                    uint64_t key)
+{
     double v;
     /* inside the pixel, a scramble keyed by the pixel too (see sobol) */
     if (dim == 0)
-        v = smp_owen_radical_inverse(2, idx >> s->h_j, smpi_pixel_key(key, px, py));
+        v = smpi_radix_owen(&s->rad[0], idx >> s->h_j, key);
     else if (dim == 1)
-        v = smp_owen_radical_inverse(3, idx / s->h_s3, smpi_mix64(smpi_pixel_key(key, px, py)));
+        v = smpi_radix_owen(&s->rad[1], idx / s->h_s3, smpi_mix64(key));
     else
-        v = smp_owen_radical_inverse(smp_prime(dim), idx, smpi_mix64(key + dim));
+        v = smpi_radix_owen(&s->rad[dim], idx, smpi_mix64(key + dim));
     return (uint64_t)(v * 0x1p64);
+}
+
+static uint64_t halton_bits(const smp_pixel_sampler *s, uint32_t px, uint32_t py, uint64_t index,
+                            unsigned dim, uint64_t key)
+{
+    return halton_value(s, halton_index(s, px, py, index), dim, key);
+}
+
+static void halton_pair(const smp_pixel_sampler *s, uint32_t px, uint32_t py, uint64_t index,
+                        unsigned j, uint64_t key, uint64_t out[2])
+{
+    uint64_t idx = halton_index(s, px, py, index);
+    out[0] = halton_value(s, idx, 2 * j, key);
+    out[1] = halton_value(s, idx, 2 * j + 1, key);
 }
 
 const struct smpi_pixel_backend smpi_pixel_halton_be = {
     { "halton", "one Halton sequence over the image (pbrt-v4's HaltonSampler), Owen-scrambled", 1, 0 },
-    halton_init, halton_bits,
+    halton_init, halton_bits, SMPI_PK_LOW2, halton_pair,
 };

@@ -11,14 +11,31 @@
 
 #include "sampling.h"
 #include "core/hash.h"
+#include "sequence/radix.h"
 
+/* key is the key dimension dim reads: the pixel's, smpi_pixel_key(domain
+ * key, px, py), where the back-end's pixel_key says so, else the domain's
+ * own.  The caller hashes the pixel once for every dimension it draws of a
+ * sample (a draw of four: one hash of the pixel, not four), and one key
+ * keeps the arguments in registers (six). */
 typedef uint64_t smpi_pixel_fn(const smp_pixel_sampler *s, uint32_t px, uint32_t py,
                                uint64_t index, unsigned dim, uint64_t key);
+/* Dimensions 2j and 2j+1 at once into out (bits of 2j, of 2j+1), key as
+ * for dimension 2j: what the two share (the pair's key, its permutation,
+ * zsobol's reordered index) is computed once.  The same values as two
+ * calls of bits. */
+typedef void smpi_pixel_pair_fn(const smp_pixel_sampler *s, uint32_t px, uint32_t py,
+                                uint64_t index, unsigned j, uint64_t key, uint64_t out[2]);
+
+/* Which dimensions read the pixel's key: none, every one, or 0 and 1 only. */
+enum { SMPI_PK_NONE = 0, SMPI_PK_ALL = 1, SMPI_PK_LOW2 = 2 };
 
 struct smpi_pixel_backend {
     struct smp_pixel_info info;
     int (*init)(smp_pixel_sampler *s);   /* tables; SMP_OK or an error */
     smpi_pixel_fn *bits;
+    int pixel_key;                       /* SMPI_PK_* */
+    smpi_pixel_pair_fn *pair;            /* NULL: bits twice */
 };
 
 /* A 256-entry-per-byte form of a Sobol' generator matrix: the fraction of
@@ -30,6 +47,7 @@ struct smp_pixel_sampler {
     struct smp_pixel_params p;
     uint64_t root_key;
     uint64_t max_index;
+    unsigned pk_below;            /* dimensions below it read the pixel's key */
     uint32_t nx, ny;              /* stratified, cmj, grid: spp = nx ny */
     unsigned log2n;               /* pmj02: table size; zsobol: samples; sobol: pixel bits */
     unsigned res_bits;            /* zsobol: Morton bits per axis */
@@ -41,6 +59,7 @@ struct smp_pixel_sampler {
     uint16_t *rank;               /* blue-noise variants: a rank tile, SMPI_BN_SIDE^2 */
     uint64_t h_s2, h_s3, h_stride, h_off2, h_off3;   /* halton: scales and CRT multipliers */
     unsigned h_j, h_k;
+    struct smpi_radix *rad;       /* halton: the radix of each dimension's base, p.dims */
 };
 
 /* The blue-noise rank tile: side 64, ranks 0 .. 4095 (void and cluster). */
@@ -71,15 +90,13 @@ static inline uint64_t smpi_sobol_from_bytes(const smpi_sobol_bytes t, uint64_t 
 }
 int smpi_sobol_bytes_init(smp_pixel_sampler *s, unsigned n);
 
-/* A uniform 64-bit fraction of a hash, for dimensions past p.dims.  (Here,
- * inline, and not in pixel.c: the back-ends' objects use it and pixel.c
- * names the back-ends, which would make a cycle of objects.) */
-static inline uint64_t smpi_pixel_independent(const smp_pixel_sampler *s, uint32_t px,
-                                              uint32_t py, uint64_t index, unsigned dim,
-                                              uint64_t key)
+/* A uniform 64-bit fraction of a hash of the pixel's key pk, for
+ * dimensions past p.dims.  (Here, inline, and not in pixel.c: the
+ * back-ends' objects use it and pixel.c names the back-ends, which would
+ * make a cycle of objects.) */
+static inline uint64_t smpi_pixel_independent(uint64_t pk, uint64_t index, unsigned dim)
 {
-    (void)s;
-    return smpi_hash3(smpi_pixel_key(key, px, py), index, dim);
+    return smpi_hash3(pk, index, dim);
 }
 
 /* The most balanced factorisation spp = nx ny, nx >= ny. */

@@ -30,15 +30,15 @@ static inline uint64_t lattice_point(uint64_t index, unsigned dim, uint64_t pk)
 }
 
 static uint64_t lattice_bits(const smp_pixel_sampler *s, uint32_t px, uint32_t py, uint64_t index,
-                             unsigned dim, uint64_t key)
+                             unsigned dim, uint64_t pk)
 {
-    (void)s;
-    return lattice_point(index, dim, smpi_pixel_key(key, px, py));
+    (void)s, (void)px, (void)py;
+    return lattice_point(index, dim, pk);
 }
 
 const struct smpi_pixel_backend smpi_pixel_lattice_be = {
     { "lattice", "rank-1 lattice sequence (embedded CBC vector), offset and rotated per pixel", 1, 0 },
-    lattice_init, lattice_bits,
+    lattice_init, lattice_bits, SMPI_PK_ALL, NULL,
 };
 
 static int latticebn_init(smp_pixel_sampler *s)
@@ -53,12 +53,12 @@ static int latticebn_init(smp_pixel_sampler *s)
 static uint64_t latticebn_bits(const smp_pixel_sampler *s, uint32_t px, uint32_t py,
                                uint64_t index, unsigned dim, uint64_t key)
 {
-    uint64_t pk = smpi_mix64(key);
-    return lattice_point(index, dim, pk) +
-           smpi_bn_dither(s->rank, px, py, smpi_mix64(pk + 0x100 + dim));
+    uint64_t k = smpi_mix64(key);   /* the pattern's key, the same in every pixel */
+    return lattice_point(index, dim, k) +
+           smpi_bn_dither(s->rank, px, py, smpi_mix64(k + 0x100 + dim));
 }
 
 const struct smpi_pixel_backend smpi_pixel_latticebn_be = {
     { "latticebn", "the rank-1 lattice with a blue-noise rotation per pixel: blue-noise error", 1, 1 },
-    latticebn_init, latticebn_bits,
+    latticebn_init, latticebn_bits, SMPI_PK_NONE, NULL,
 };

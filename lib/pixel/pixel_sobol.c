@@ -92,8 +92,9 @@ static int sobol_init(smp_pixel_sampler *s)
     return SMP_OK;
 }
 
-static uint64_t sobol_bits(const smp_pixel_sampler *s, uint32_t px, uint32_t py, uint64_t index,
-                           unsigned dim, uint64_t key)
+/* The index in the image's sequence of sample `index` of pixel (px, py). */
+static inline uint64_t sobol_image_index(const smp_pixel_sampler *s, uint32_t px, uint32_t py,
+                                         uint64_t index)
 {
     unsigned m = s->log2n, n = 2 * m;
     uint64_t hi = index << n;
@@ -103,19 +104,41 @@ static uint64_t sobol_bits(const smp_pixel_sampler *s, uint32_t px, uint32_t py,
     uint64_t d = 0;
     for (; t; t &= t - 1)
         d ^= s->inv[smpi_low_bit64(t)];
-    uint64_t v = smpi_sobol_from_bytes(s->sob[dim], hi | d);
+    return hi | d;
+}
+
+/* key: the pixel's key for dimensions 0 and 1, the domain's for the others */
+static inline uint64_t sobol_value(const smp_pixel_sampler *s, uint64_t i, unsigned dim,
+                                   uint64_t key)
+{
+    uint64_t v = smpi_sobol_from_bytes(s->sob[dim], i);
     if (dim >= 2)
         return scramble(v, smpi_mix64(key + dim));
     /* The position inside the pixel, scrambled by a tree keyed by the pixel:
      * an Owen scramble of the image's sequence below the pixel level (the
      * cells stay), without which neighbours' positions are nearly
      * complementary (correlation -0.98 at one index). */
-    return scramble(v << m, smpi_mix64(smpi_pixel_key(key, px, py) + dim));
+    return scramble(v << s->log2n, smpi_mix64(key + dim));
+}
+
+static uint64_t sobol_bits(const smp_pixel_sampler *s, uint32_t px, uint32_t py, uint64_t index,
+                           unsigned dim, uint64_t key)
+{
+    return sobol_value(s, sobol_image_index(s, px, py, index), dim, key);
+}
+
+/* the image index once for both dimensions */
+static void sobol_pair(const smp_pixel_sampler *s, uint32_t px, uint32_t py, uint64_t index,
+                       unsigned j, uint64_t key, uint64_t out[2])
+{
+    uint64_t i = sobol_image_index(s, px, py, index);
+    out[0] = sobol_value(s, i, 2 * j, key);
+    out[1] = sobol_value(s, i, 2 * j + 1, key);
 }
 
 const struct smpi_pixel_backend smpi_pixel_sobol_be = {
     { "sobol", "one Sobol' sequence over the image (pbrt-v4's SobolSampler), Owen-scrambled", 1, 0 },
-    sobol_init, sobol_bits,
+    sobol_init, sobol_bits, SMPI_PK_LOW2, sobol_pair,
 };
 
 /* ---- paddedsobol: Sobol' dimensions 0 and 1 for every pair of every
@@ -128,22 +151,34 @@ static int two_tables(smp_pixel_sampler *s)
     return smpi_sobol_bytes_init(s, 2);
 }
 
+/* ck: the pair's key */
 static inline uint64_t padded(const smp_pixel_sampler *s, uint64_t index, unsigned dim,
-                              uint64_t pk)
+                              uint64_t ck)
 {
-    uint64_t i = index ^ (pk >> 32);
-    return scramble(smpi_sobol_from_bytes(s->sob[dim & 1], i), smpi_mix64(pk + 1 + (dim & 1)));
+    uint64_t i = index ^ (ck >> 32);
+    return scramble(smpi_sobol_from_bytes(s->sob[dim & 1], i), smpi_mix64(ck + 1 + (dim & 1)));
 }
 
 static uint64_t paddedsobol_bits(const smp_pixel_sampler *s, uint32_t px, uint32_t py,
-                                 uint64_t index, unsigned dim, uint64_t key)
+                                 uint64_t index, unsigned dim, uint64_t pk)
 {
-    return padded(s, index, dim, smpi_mix64(smpi_pixel_key(key, px, py) + dim / 2));
+    (void)px, (void)py;
+    return padded(s, index, dim, smpi_mix64(pk + dim / 2));
+}
+
+static void paddedsobol_pair(const smp_pixel_sampler *s, uint32_t px, uint32_t py,
+                             uint64_t index, unsigned j, uint64_t pk,
+                             uint64_t out[2])
+{
+    (void)px, (void)py;
+    uint64_t ck = smpi_mix64(pk + j);
+    out[0] = padded(s, index, 0, ck);
+    out[1] = padded(s, index, 1, ck);
 }
 
 const struct smpi_pixel_backend smpi_pixel_paddedsobol_be = {
     { "paddedsobol", "Sobol' (0,2) per pixel and pair, Owen-scrambled from a hash of both", 1, 0 },
-    two_tables, paddedsobol_bits,
+    two_tables, paddedsobol_bits, SMPI_PK_ALL, paddedsobol_pair,
 };
 
 /* ---- sobolbn: paddedsobol's pattern shared by every pixel (offset and
@@ -161,14 +196,22 @@ static int sobolbn_init(smp_pixel_sampler *s)
 static uint64_t sobolbn_bits(const smp_pixel_sampler *s, uint32_t px, uint32_t py,
                              uint64_t index, unsigned dim, uint64_t key)
 {
-    uint64_t pk = smpi_mix64(key + dim / 2);
-    return padded(s, index, dim, pk) ^
-           smpi_bn_dither(s->rank, px, py, smpi_mix64(pk + 3 + (dim & 1)));
+    uint64_t ck = smpi_mix64(key + dim / 2);
+    return padded(s, index, dim, ck) ^
+           smpi_bn_dither(s->rank, px, py, smpi_mix64(ck + 3 + (dim & 1)));
+}
+
+static void sobolbn_pair(const smp_pixel_sampler *s, uint32_t px, uint32_t py, uint64_t index,
+                         unsigned j, uint64_t key, uint64_t out[2])
+{
+    uint64_t ck = smpi_mix64(key + j);
+    out[0] = padded(s, index, 0, ck) ^ smpi_bn_dither(s->rank, px, py, smpi_mix64(ck + 3));
+    out[1] = padded(s, index, 1, ck) ^ smpi_bn_dither(s->rank, px, py, smpi_mix64(ck + 4));
 }
 
 const struct smpi_pixel_backend smpi_pixel_sobolbn_be = {
     { "sobolbn", "Owen-scrambled Sobol' with a blue-noise dither per pixel: blue-noise error", 1, 1 },
-    sobolbn_init, sobolbn_bits,
+    sobolbn_init, sobolbn_bits, SMPI_PK_NONE, sobolbn_pair,
 };
 
 /* ---- zsobol (Ahmed and Wonka 2020, "Screen-Space Blue-Noise Diffusion of
@@ -185,12 +228,25 @@ static const uint8_t perm4[24][4] = {
     {3, 0, 1, 2}, {3, 0, 2, 1}, {3, 1, 0, 2}, {3, 1, 2, 0}, {3, 2, 0, 1}, {3, 2, 1, 0},
 };
 
-static uint64_t morton2(uint32_t x, uint32_t y)
+/* v's 32 bits spread to the even bit positions of a 64-bit word: the
+ * "binary magic numbers" of the bit-twiddling folklore (each step moves
+ * the upper half of every group of bits up by the group's width; no pdep,
+ * so portable). */
+static inline uint64_t spread_bits(uint32_t v)
 {
-    uint64_t r = 0;
-    for (unsigned b = 0; b < 32 && (x >> b | y >> b); b++)
-        r |= ((uint64_t)(x >> b & 1) << (2 * b + 1)) | ((uint64_t)(y >> b & 1) << (2 * b));
-    return r;
+    uint64_t x = v;
+    x = (x | x << 16) & 0x0000ffff0000ffffu;
+    x = (x | x << 8) & 0x00ff00ff00ff00ffu;
+    x = (x | x << 4) & 0x0f0f0f0f0f0f0f0fu;
+    x = (x | x << 2) & 0x3333333333333333u;
+    x = (x | x << 1) & 0x5555555555555555u;
+    return x;
+}
+
+/* The Morton code: x's bits at the odd positions, y's at the even ones. */
+static inline uint64_t morton2(uint32_t x, uint32_t y)
+{
+    return spread_bits(x) << 1 | spread_bits(y);
 }
 
 static int zsobol_init(smp_pixel_sampler *s)
@@ -229,13 +285,24 @@ static uint64_t zsobol_index(const smp_pixel_sampler *s, uint64_t z, uint64_t pk
 static uint64_t zsobol_bits(const smp_pixel_sampler *s, uint32_t px, uint32_t py, uint64_t index,
                             unsigned dim, uint64_t key)
 {
-    uint64_t pk = smpi_mix64(key + dim / 2);
+    uint64_t ck = smpi_mix64(key + dim / 2);
     uint64_t z = morton2(px, py) << s->log2n | (index & (s->max_index - 1));
-    uint64_t i = zsobol_index(s, z, pk);
-    return scramble(smpi_sobol_from_bytes(s->sob[dim & 1], i), smpi_mix64(pk + 1 + (dim & 1)));
+    uint64_t i = zsobol_index(s, z, ck);
+    return scramble(smpi_sobol_from_bytes(s->sob[dim & 1], i), smpi_mix64(ck + 1 + (dim & 1)));
+}
+
+/* the pair's reordered index (a hash a base-4 digit) once for both axes */
+static void zsobol_pair(const smp_pixel_sampler *s, uint32_t px, uint32_t py, uint64_t index,
+                        unsigned j, uint64_t key, uint64_t out[2])
+{
+    uint64_t ck = smpi_mix64(key + j);
+    uint64_t z = morton2(px, py) << s->log2n | (index & (s->max_index - 1));
+    uint64_t i = zsobol_index(s, z, ck);
+    out[0] = scramble(smpi_sobol_from_bytes(s->sob[0], i), smpi_mix64(ck + 1));
+    out[1] = scramble(smpi_sobol_from_bytes(s->sob[1], i), smpi_mix64(ck + 2));
 }
 
 const struct smpi_pixel_backend smpi_pixel_zsobol_be = {
     { "zsobol", "Morton-ordered Sobol' (Ahmed and Wonka 2020): blue-noise error", 0, 1 },
-    zsobol_init, zsobol_bits,
+    zsobol_init, zsobol_bits, SMPI_PK_NONE, zsobol_pair,
 };

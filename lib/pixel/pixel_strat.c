@@ -9,9 +9,10 @@
 static inline uint64_t frac_of(double v) { return (uint64_t)(v * 0x1p64); }
 
 static uint64_t independent_bits(const smp_pixel_sampler *s, uint32_t px, uint32_t py,
-                                 uint64_t index, unsigned dim, uint64_t key)
+                                 uint64_t index, unsigned dim, uint64_t pk)
 {
-    return smpi_pixel_independent(s, px, py, index, dim, key);
+    (void)s, (void)px, (void)py;
+    return smpi_pixel_independent(pk, index, dim);
 }
 
 static int independent_init(smp_pixel_sampler *s)
@@ -22,7 +23,7 @@ static int independent_init(smp_pixel_sampler *s)
 
 const struct smpi_pixel_backend smpi_pixel_independent_be = {
     { "independent", "independent uniform values, a hash of (seed, pixel, index, dimension)", 1, 0 },
-    independent_init, independent_bits,
+    independent_init, independent_bits, SMPI_PK_ALL, NULL,
 };
 
 static int factor_init(smp_pixel_sampler *s)
@@ -34,20 +35,38 @@ static int factor_init(smp_pixel_sampler *s)
 /* Jittered sampling (PBRT 7.3): the pair's nx x ny strata, each hit once,
  * in an order permuted by a hash of (pixel, pair) so that pairs are
  * randomly associated; the jitter a hash of (pixel, pair, stratum, axis). */
-static uint64_t stratified_bits(const smp_pixel_sampler *s, uint32_t px, uint32_t py,
-                                uint64_t index, unsigned dim, uint64_t key)
+static inline uint64_t stratum_axis(const smp_pixel_sampler *s, uint64_t ck, uint64_t st,
+                                    unsigned axis)
 {
-    uint64_t pk = smpi_mix64(smpi_pixel_key(key, px, py) + dim / 2);
-    uint64_t st = smp_permute(index % s->p.spp, s->p.spp, pk);
-    uint64_t cell = dim & 1 ? st / s->nx : st % s->nx, n = dim & 1 ? s->ny : s->nx;
-    double jitter = smpi_unit_from_bits(smpi_hash3(pk, st, dim & 1));
+    uint64_t cell = axis ? st / s->nx : st % s->nx, n = axis ? s->ny : s->nx;
+    double jitter = smpi_unit_from_bits(smpi_hash3(ck, st, axis));
     double v = ((double)cell + jitter) / (double)n;
     return frac_of(v < 1.0 ? v : SMP_ONE_MINUS_EPSILON);
 }
 
+static uint64_t stratified_bits(const smp_pixel_sampler *s, uint32_t px, uint32_t py,
+                                uint64_t index, unsigned dim, uint64_t pk)
+{
+    (void)px, (void)py;
+    uint64_t ck = smpi_mix64(pk + dim / 2);   /* the pair's key */
+    uint64_t st = smp_permute(index % s->p.spp, s->p.spp, ck);
+    return stratum_axis(s, ck, st, dim & 1);
+}
+
+/* the pair's permutation once for both axes */
+static void stratified_pair(const smp_pixel_sampler *s, uint32_t px, uint32_t py, uint64_t index,
+                            unsigned j, uint64_t pk, uint64_t out[2])
+{
+    (void)px, (void)py;
+    uint64_t ck = smpi_mix64(pk + j);
+    uint64_t st = smp_permute(index % s->p.spp, s->p.spp, ck);
+    out[0] = stratum_axis(s, ck, st, 0);
+    out[1] = stratum_axis(s, ck, st, 1);
+}
+
 const struct smpi_pixel_backend smpi_pixel_stratified_be = {
     { "stratified", "jittered nx x ny strata per pixel and dimension pair, shuffled per pair", 0, 0 },
-    factor_init, stratified_bits,
+    factor_init, stratified_bits, SMPI_PK_ALL, stratified_pair,
 };
 
 /* The regular grid: the nx x ny cell centres, the same in every pixel (at 1
@@ -63,21 +82,22 @@ static uint64_t grid_bits(const smp_pixel_sampler *s, uint32_t px, uint32_t py, 
 
 const struct smpi_pixel_backend smpi_pixel_grid_be = {
     { "grid", "the centres of an nx x ny grid in every pixel (the pixel centre at 1 spp)", 0, 0 },
-    factor_init, grid_bits,
+    factor_init, grid_bits, SMPI_PK_NONE, NULL,
 };
 
 /* Kensler's correlated multi-jittered pattern (smp_cmj), nx x ny, its seed a
  * hash of (pixel, pair): a new permutation per pixel. */
 static uint64_t cmj_bits(const smp_pixel_sampler *s, uint32_t px, uint32_t py, uint64_t index,
-                         unsigned dim, uint64_t key)
+                         unsigned dim, uint64_t pk)
 {
-    uint64_t pk = smpi_mix64(smpi_pixel_key(key, px, py) + dim / 2);
-    return frac_of(smp_cmj(index % s->p.spp, s->nx, s->ny, pk, dim & 1));
+    (void)px, (void)py;
+    uint64_t ck = smpi_mix64(pk + dim / 2);
+    return frac_of(smp_cmj(index % s->p.spp, s->nx, s->ny, ck, dim & 1));
 }
 
 const struct smpi_pixel_backend smpi_pixel_cmj_be = {
     { "cmj", "correlated multi-jittered (Kensler 2013), permuted per pixel and pair", 0, 0 },
-    factor_init, cmj_bits,
+    factor_init, cmj_bits, SMPI_PK_ALL, NULL,
 };
 
 /* Best candidate: one toroidal tile of spp points (Mitchell's algorithm on
@@ -109,16 +129,28 @@ static int bestcandidate_init(smp_pixel_sampler *s)
 }
 
 static uint64_t bestcandidate_bits(const smp_pixel_sampler *s, uint32_t px, uint32_t py,
-                                   uint64_t index, unsigned dim, uint64_t key)
+                                   uint64_t index, unsigned dim, uint64_t pk)
 {
-    uint64_t pk = smpi_mix64(smpi_pixel_key(key, px, py) + dim / 2);
-    uint64_t k = smp_permute(index % s->p.spp, s->p.spp, pk);
-    return s->tile[2 * k + (dim & 1)] + smpi_mix64(pk + 1 + (dim & 1));
+    (void)px, (void)py;
+    uint64_t ck = smpi_mix64(pk + dim / 2);
+    uint64_t k = smp_permute(index % s->p.spp, s->p.spp, ck);
+    return s->tile[2 * k + (dim & 1)] + smpi_mix64(ck + 1 + (dim & 1));
+}
+
+static void bestcandidate_pair(const smp_pixel_sampler *s, uint32_t px, uint32_t py,
+                               uint64_t index, unsigned j, uint64_t pk,
+                               uint64_t out[2])
+{
+    (void)px, (void)py;
+    uint64_t ck = smpi_mix64(pk + j);
+    uint64_t k = smp_permute(index % s->p.spp, s->p.spp, ck);
+    out[0] = s->tile[2 * k] + smpi_mix64(ck + 1);
+    out[1] = s->tile[2 * k + 1] + smpi_mix64(ck + 2);
 }
 
 const struct smpi_pixel_backend smpi_pixel_bestcandidate_be = {
     { "bestcandidate", "a toroidal best-candidate tile of spp points, rotated per pixel and pair", 0, 0 },
-    bestcandidate_init, bestcandidate_bits,
+    bestcandidate_init, bestcandidate_bits, SMPI_PK_ALL, bestcandidate_pair,
 };
 
 /* pmj02 (Christensen, Kensler, Kilpatrick 2018) through hashing rather than
@@ -157,11 +189,24 @@ static int pmj02_init(smp_pixel_sampler *s)
     return SMP_OK;
 }
 
-static inline uint64_t pmj02_point(const smp_pixel_sampler *s, uint64_t index, unsigned dim,
-                                   uint64_t pk, uint64_t shift)
+/* The pair's point under pair key ck, both axes (unshifted): the block's
+ * offset and the low bits' hash are the pair's, shared by its axes. */
+static inline void pmj02_point2(const smp_pixel_sampler *s, uint64_t index, uint64_t ck,
+                                uint64_t out[2])
 {
     uint64_t mask = ((uint64_t)1 << s->log2n) - 1;
-    uint64_t h = smpi_mix64(pk ^ (index >> s->log2n));
+    uint64_t h = smpi_mix64(ck ^ (index >> s->log2n));
+    uint64_t t = (index ^ h) & mask;
+    uint64_t lo = smpi_mix64(h + index) >> 32;
+    out[0] = (uint64_t)s->pmj[2 * t] << 32 | lo;
+    out[1] = (uint64_t)s->pmj[2 * t + 1] << 32 | lo;
+}
+
+static inline uint64_t pmj02_point(const smp_pixel_sampler *s, uint64_t index, unsigned dim,
+                                   uint64_t ck, uint64_t shift)
+{
+    uint64_t mask = ((uint64_t)1 << s->log2n) - 1;
+    uint64_t h = smpi_mix64(ck ^ (index >> s->log2n));
     uint64_t t = (index ^ h) & mask;
     uint64_t hi = (uint64_t)s->pmj[2 * t + (dim & 1)] << 32;
     uint64_t lo = smpi_mix64(h + index) >> 32;
@@ -169,15 +214,26 @@ static inline uint64_t pmj02_point(const smp_pixel_sampler *s, uint64_t index, u
 }
 
 static uint64_t pmj02_bits(const smp_pixel_sampler *s, uint32_t px, uint32_t py, uint64_t index,
-                           unsigned dim, uint64_t key)
+                           unsigned dim, uint64_t pk)
 {
-    uint64_t pk = smpi_mix64(smpi_pixel_key(key, px, py) + dim / 2);
-    return pmj02_point(s, index, dim, pk, smpi_mix64(pk + 1 + (dim & 1)) & 0xffffffff00000000u);
+    (void)px, (void)py;
+    uint64_t ck = smpi_mix64(pk + dim / 2);
+    return pmj02_point(s, index, dim, ck, smpi_mix64(ck + 1 + (dim & 1)) & 0xffffffff00000000u);
+}
+
+static void pmj02_pair(const smp_pixel_sampler *s, uint32_t px, uint32_t py, uint64_t index,
+                       unsigned j, uint64_t pk, uint64_t out[2])
+{
+    (void)px, (void)py;
+    uint64_t ck = smpi_mix64(pk + j);
+    pmj02_point2(s, index, ck, out);
+    out[0] ^= smpi_mix64(ck + 1) & 0xffffffff00000000u;
+    out[1] ^= smpi_mix64(ck + 2) & 0xffffffff00000000u;
 }
 
 const struct smpi_pixel_backend smpi_pixel_pmj02_be = {
     { "pmj02", "progressive multi-jittered (0,2), one table, offset and XOR-shifted per pixel", 1, 0 },
-    pmj02_init, pmj02_bits,
+    pmj02_init, pmj02_bits, SMPI_PK_ALL, pmj02_pair,
 };
 
 /* pmj02bn: every pixel reads the same points (offsets per pair, not per
@@ -201,12 +257,21 @@ static int pmj02bn_init(smp_pixel_sampler *s)
 static uint64_t pmj02bn_bits(const smp_pixel_sampler *s, uint32_t px, uint32_t py,
                              uint64_t index, unsigned dim, uint64_t key)
 {
-    uint64_t pk = smpi_mix64(key + dim / 2);
-    uint64_t dither = smpi_bn_dither(s->rank, px, py, smpi_mix64(pk + 1 + (dim & 1)));
-    return pmj02_point(s, index, dim, pk, dither);
+    uint64_t ck = smpi_mix64(key + dim / 2);
+    uint64_t dither = smpi_bn_dither(s->rank, px, py, smpi_mix64(ck + 1 + (dim & 1)));
+    return pmj02_point(s, index, dim, ck, dither);
+}
+
+static void pmj02bn_pair(const smp_pixel_sampler *s, uint32_t px, uint32_t py, uint64_t index,
+                         unsigned j, uint64_t key, uint64_t out[2])
+{
+    uint64_t ck = smpi_mix64(key + j);
+    pmj02_point2(s, index, ck, out);
+    out[0] ^= smpi_bn_dither(s->rank, px, py, smpi_mix64(ck + 1));
+    out[1] ^= smpi_bn_dither(s->rank, px, py, smpi_mix64(ck + 2));
 }
 
 const struct smpi_pixel_backend smpi_pixel_pmj02bn_be = {
     { "pmj02bn", "pmj02 with a blue-noise dither per pixel: blue-noise error", 1, 1 },
-    pmj02bn_init, pmj02bn_bits,
+    pmj02bn_init, pmj02bn_bits, SMPI_PK_NONE, pmj02bn_pair,
 };
