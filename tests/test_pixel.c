@@ -318,6 +318,49 @@ static void domain_tree(void **state)
     smp_pixel_sampler_free(s);
 }
 
+/* Every back-end: the root domain draws smp_pixel_sample's dimensions 0..3
+ * (a draw takes a pair at a time where the back-end shares work between
+ * the two, one at a time otherwise and past dims), a pixel outside the
+ * image as its wrapped one; a child's draw of n is the first n of its draw
+ * of four, and the float draw is the double's top 24 bits. */
+static void draw_matches_sample(void **state)
+{
+    (void)state;
+    for (size_t k = 0; k < smp_pixel_list_count(); k++) {
+        const char *name = smp_pixel_list_at(k)->name;
+        for (unsigned dims = 1; dims <= 5; dims += 2) {
+            smp_pixel_sampler *s = make(name, 12, 7, 16, dims, 3);
+            for (uint32_t y = 0; y < 14; y += 5)
+                for (uint32_t x = 0; x < 24; x += 5)
+                    for (uint64_t i = 0; i < 16; i += 3) {
+                        struct smp_pixel_domain r = smp_pixel_domain_root(s, x, y, i);
+                        struct smp_pixel_domain ch = smp_pixel_domain_new(&r, 7 + i);
+                        double v[4], c[4], c1[4];
+                        float f[4];
+                        smp_pixel_draw(&r, 4, v);
+                        for (unsigned d = 0; d < 4; d++)
+                            if (v[d] != smp_pixel_sample(s, x % 12, y % 7, i, d))
+                                fail_msg("%s dims %u (%u,%u) %u: draw %.17g, sample %.17g", name,
+                                         dims, x, y, d, v[d], smp_pixel_sample(s, x % 12, y % 7, i, d));
+                        smp_pixel_draw(&ch, 4, c);
+                        smp_pixel_draw_float(&ch, 4, f);
+                        for (unsigned n = 1; n <= 4; n++) {
+                            smp_pixel_draw(&ch, n, c1);
+                            for (unsigned d = 0; d < n; d++)
+                                if (c1[d] != c[d])
+                                    fail_msg("%s dims %u: child draw of %u, dim %u: %.17g, of 4: %.17g",
+                                             name, dims, n, d, c1[d], c[d]);
+                        }
+                        for (unsigned d = 0; d < 4; d++) {
+                            assert_unit(c[d]);
+                            assert_true((double)f[d] == ldexp(floor(ldexp(c[d], 24)), -24));
+                        }
+                    }
+            smp_pixel_sampler_free(s);
+        }
+    }
+}
+
 static void camera_sample(void **state)
 {
     (void)state;
@@ -418,6 +461,7 @@ int main(void)
         cmocka_unit_test(neighbours_uncorrelated),
         cmocka_unit_test(bestcandidate_tile_toroidal),
         cmocka_unit_test(domain_tree),
+        cmocka_unit_test(draw_matches_sample),
         cmocka_unit_test(camera_sample),
         cmocka_unit_test(errors),
         cmocka_unit_test(sampgen_pixel),
