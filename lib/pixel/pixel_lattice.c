@@ -58,7 +58,17 @@ static uint64_t latticebn_bits(const smp_pixel_sampler *s, uint32_t px, uint32_t
            smpi_bn_dither(s->rank, px, py, smpi_mix64(k + 0x100 + dim));
 }
 
+/* the pattern's key once for both dimensions */
+static void latticebn_pair(const smp_pixel_sampler *s, uint32_t px, uint32_t py, uint64_t index,
+                           unsigned j, uint64_t key, uint64_t out[2])
+{
+    uint64_t k = smpi_mix64(key);
+    for (unsigned a = 0; a < 2; a++)
+        out[a] = lattice_point(index, 2 * j + a, k) +
+                 smpi_bn_dither(s->rank, px, py, smpi_mix64(k + 0x100 + 2 * j + a));
+}
+
 const struct smpi_pixel_backend smpi_pixel_latticebn_be = {
     { "latticebn", "the rank-1 lattice with a blue-noise rotation per pixel: blue-noise error", 1, 1 },
-    latticebn_init, latticebn_bits, SMPI_PK_NONE, NULL,
+    latticebn_init, latticebn_bits, SMPI_PK_NONE, latticebn_pair,
 };

@@ -80,9 +80,18 @@ static uint64_t grid_bits(const smp_pixel_sampler *s, uint32_t px, uint32_t py, 
     return frac_of(((double)cell + 0.5) / (double)n);
 }
 
+static void grid_pair(const smp_pixel_sampler *s, uint32_t px, uint32_t py, uint64_t index,
+                      unsigned j, uint64_t key, uint64_t out[2])
+{
+    (void)px, (void)py, (void)j, (void)key;
+    uint64_t st = index % s->p.spp;
+    out[0] = frac_of(((double)(st % s->nx) + 0.5) / (double)s->nx);
+    out[1] = frac_of(((double)(st / s->nx) + 0.5) / (double)s->ny);
+}
+
 const struct smpi_pixel_backend smpi_pixel_grid_be = {
     { "grid", "the centres of an nx x ny grid in every pixel (the pixel centre at 1 spp)", 0, 0 },
-    factor_init, grid_bits, SMPI_PK_NONE, NULL,
+    factor_init, grid_bits, SMPI_PK_NONE, grid_pair,
 };
 
 /* Kensler's correlated multi-jittered pattern (smp_cmj), nx x ny, its seed a
