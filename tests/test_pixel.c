@@ -415,7 +415,7 @@ static void errors(void **state)
 }
 
 /* sampgen --pixel: the grid's centres as text, the library's values for
- * another back-end (read back exactly), usage errors with status 2. */
+ * every back-end (read back exactly), usage errors with status 2. */
 static void sampgen_pixel(void **state)
 {
     (void)state;
@@ -433,16 +433,26 @@ static void sampgen_pixel(void **state)
         assert_double_eq(y, want[k][1]);
     }
     fclose(f);
-    assert_int_equal(run_tool(out, err, "sampgen --pixel 5,6 --image 9x9 -s pmj02 -n 8 -d 3 --seed 4 --start 3"), 0);
-    smp_pixel_sampler *s = make("pmj02", 9, 9, 8, 3, 4);
-    f = fopen(out, "r");
-    for (uint64_t i = 0; i < 8; i++)
-        for (unsigned d = 0; d < 3; d++) {
-            assert_int_equal(fscanf(f, "%lf", &x), 1);
-            assert_double_eq(x, smp_pixel_sample(s, 5, 6, 3 + i, d));
-        }
-    fclose(f);
-    smp_pixel_sampler_free(s);
+    /* every back-end of --list-pixel: the library's values */
+    for (size_t k = 0; k < smp_pixel_list_count(); k++) {
+        const char *name = smp_pixel_list_at(k)->name;
+        char cmd[200];
+        snprintf(cmd, sizeof cmd, "sampgen --pixel 5,6 --image 9x9 -s %s -n 8 -d 3 --seed 4 --start 3",
+                 name);
+        if (run_tool(out, err, "%s", cmd) != 0)
+            fail_msg("%s: exit status not 0", cmd);
+        smp_pixel_sampler *s = make(name, 9, 9, 8, 3, 4);
+        f = fopen(out, "r");
+        for (uint64_t i = 0; i < 8; i++)
+            for (unsigned d = 0; d < 3; d++) {
+                assert_int_equal(fscanf(f, "%lf", &x), 1);
+                if (x != smp_pixel_sample(s, 5, 6, 3 + i, d))
+                    fail_msg("%s: sample %u dim %u: %.17g, the library %.17g", name,
+                             (unsigned)(3 + i), d, x, smp_pixel_sample(s, 5, 6, 3 + i, d));
+            }
+        fclose(f);
+        smp_pixel_sampler_free(s);
+    }
     assert_int_equal(run_tool(out, err, "sampgen --pixel 9,1 --image 4x4 -s grid"), 2);
     assert_int_equal(run_tool(out, err, "sampgen --pixel 1,1 -s nosuch"), 2);
     assert_int_equal(run_tool(out, err, "sampgen --pixel x -s grid"), 2);
