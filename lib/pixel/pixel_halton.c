@@ -10,6 +10,7 @@
  * digit permutations, smp_owen_radical_inverse): dimensions 0 and 1 by a
  * hash of (key, pixel), the others by a hash of (key, dim). */
 #include <stdlib.h>
+#include <string.h>
 
 #include "pixel/pixel_impl.h"
 
@@ -60,6 +61,68 @@ static uint64_t mirror(uint64_t v, unsigned b, unsigned k)
     return r;
 }
 
+/* smpi_radix_owen's value (lib/sequence/radical_inverse.c: the same node
+ * keys, permutations and head and tail sums, so the same bits) in one pass
+ * with no digit array: the digits of i by reciprocal multiplication below
+ * 2^31, each permuted as it comes.  A base up to 64 is permuted inline: the
+ * first d + 1 steps of the keyed forward Fisher-Yates shuffle, all that
+ * position d needs; in base 2 that is one step, a swap when the key's top
+ * bit is set (smpi_bounded(key, 2) is that bit), i.e. d XOR the bit. */
+static const unsigned char identity64[64] = {
+    0,  1,  2,  3,  4,  5,  6,  7,  8,  9,  10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21,
+    22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43,
+    44, 45, 46, 47, 48, 49, 50, 51, 52, 53, 54, 55, 56, 57, 58, 59, 60, 61, 62, 63,
+};
+
+static inline unsigned permute_digit(unsigned d, unsigned base, uint64_t key)
+{
+    if (base == 2)
+        return d ^ (unsigned)(key >> 63);
+    if (base > 64)
+        return smpi_hashed_digit_permute(d, base, key);
+    unsigned char a[64];
+    memcpy(a, identity64, sizeof a);
+    uint64_t used = 1;
+    for (unsigned i = 0; i <= d && i + 1 < base; i++) {
+        uint64_t r = base - i;
+        if (used > (UINT64_C(1) << 32) / r) {
+            key = smpi_mix64(key);
+            used = 1;
+        }
+        unsigned j = i + (unsigned)smpi_bounded(key, r);
+        key *= r;
+        used *= r;
+        unsigned char t = a[i];
+        a[i] = a[j];
+        a[j] = t;
+    }
+    return a[d];
+}
+
+static double owen_ri(const struct smpi_radix *r, uint64_t i, uint64_t seed)
+{
+    unsigned b = r->base;
+    uint64_t head = 0, tail = 0, low = 0, pw = 1;
+    uint64_t prefix_key = smpi_mix64(seed ^ smpi_mix64(0));
+    for (unsigned k = 1; k <= r->digits; k++) {
+        uint64_t q = i < (UINT64_C(1) << 31) ? (i * r->recip) >> r->recip_shift : i / b;
+        unsigned dk = (unsigned)(i - q * b);
+        i = q;
+        uint64_t key = smpi_mix64(prefix_key + k * 0x9e3779b97f4a7c15u);
+        uint64_t pd = permute_digit(dk, b, key);
+        if (dk) {
+            low += dk * pw;
+            prefix_key = smpi_mix64(seed ^ smpi_mix64(low));
+        }
+        pw *= b;
+        if (k <= r->head)
+            head += pd * r->weight[k - 1];
+        else
+            tail += pd * r->weight[k - 1];
+    }
+    return smpi_radix_value(r, head, tail);
+}
+
 /* The index in the image's sequence of sample `index` of pixel (px, py). */
 static inline uint64_t halton_index(const smp_pixel_sampler *s, uint32_t px, uint32_t py,
                                     uint64_t index)
@@ -76,11 +139,11 @@ static inline uint64_t halton_value(const smp_pixel_sampler *s, uint64_t idx, un
     double v;
     /* inside the pixel, a scramble keyed by the pixel too (see sobol) */
     if (dim == 0)
-        v = smpi_radix_owen(&s->rad[0], idx >> s->h_j, key);
+        v = owen_ri(&s->rad[0], idx >> s->h_j, key);
     else if (dim == 1)
-        v = smpi_radix_owen(&s->rad[1], idx / s->h_s3, smpi_mix64(key));
+        v = owen_ri(&s->rad[1], idx / s->h_s3, smpi_mix64(key));
     else
-        v = smpi_radix_owen(&s->rad[dim], idx, smpi_mix64(key + dim));
+        v = owen_ri(&s->rad[dim], idx, smpi_mix64(key + dim));
     return (uint64_t)(v * 0x1p64);
 }
 
