@@ -318,6 +318,49 @@ static void domain_tree(void **state)
     smp_pixel_sampler_free(s);
 }
 
+/* Every back-end: the root domain draws smp_pixel_sample's dimensions 0..3
+ * (a draw takes a pair at a time where the back-end shares work between
+ * the two, one at a time otherwise and past dims), a pixel outside the
+ * image as its wrapped one; a child's draw of n is the first n of its draw
+ * of four, and the float draw is the double's top 24 bits. */
+static void draw_matches_sample(void **state)
+{
+    (void)state;
+    for (size_t k = 0; k < smp_pixel_list_count(); k++) {
+        const char *name = smp_pixel_list_at(k)->name;
+        for (unsigned dims = 1; dims <= 5; dims += 2) {
+            smp_pixel_sampler *s = make(name, 12, 7, 16, dims, 3);
+            for (uint32_t y = 0; y < 14; y += 5)
+                for (uint32_t x = 0; x < 24; x += 5)
+                    for (uint64_t i = 0; i < 16; i += 3) {
+                        struct smp_pixel_domain r = smp_pixel_domain_root(s, x, y, i);
+                        struct smp_pixel_domain ch = smp_pixel_domain_new(&r, 7 + i);
+                        double v[4], c[4], c1[4];
+                        float f[4];
+                        smp_pixel_draw(&r, 4, v);
+                        for (unsigned d = 0; d < 4; d++)
+                            if (v[d] != smp_pixel_sample(s, x % 12, y % 7, i, d))
+                                fail_msg("%s dims %u (%u,%u) %u: draw %.17g, sample %.17g", name,
+                                         dims, x, y, d, v[d], smp_pixel_sample(s, x % 12, y % 7, i, d));
+                        smp_pixel_draw(&ch, 4, c);
+                        smp_pixel_draw_float(&ch, 4, f);
+                        for (unsigned n = 1; n <= 4; n++) {
+                            smp_pixel_draw(&ch, n, c1);
+                            for (unsigned d = 0; d < n; d++)
+                                if (c1[d] != c[d])
+                                    fail_msg("%s dims %u: child draw of %u, dim %u: %.17g, of 4: %.17g",
+                                             name, dims, n, d, c1[d], c[d]);
+                        }
+                        for (unsigned d = 0; d < 4; d++) {
+                            assert_unit(c[d]);
+                            assert_true((double)f[d] == ldexp(floor(ldexp(c[d], 24)), -24));
+                        }
+                    }
+            smp_pixel_sampler_free(s);
+        }
+    }
+}
+
 static void camera_sample(void **state)
 {
     (void)state;
@@ -372,7 +415,7 @@ static void errors(void **state)
 }
 
 /* sampgen --pixel: the grid's centres as text, the library's values for
- * another back-end (read back exactly), usage errors with status 2. */
+ * every back-end (read back exactly), usage errors with status 2. */
 static void sampgen_pixel(void **state)
 {
     (void)state;
@@ -390,16 +433,26 @@ static void sampgen_pixel(void **state)
         assert_double_eq(y, want[k][1]);
     }
     fclose(f);
-    assert_int_equal(run_tool(out, err, "sampgen --pixel 5,6 --image 9x9 -s pmj02 -n 8 -d 3 --seed 4 --start 3"), 0);
-    smp_pixel_sampler *s = make("pmj02", 9, 9, 8, 3, 4);
-    f = fopen(out, "r");
-    for (uint64_t i = 0; i < 8; i++)
-        for (unsigned d = 0; d < 3; d++) {
-            assert_int_equal(fscanf(f, "%lf", &x), 1);
-            assert_double_eq(x, smp_pixel_sample(s, 5, 6, 3 + i, d));
-        }
-    fclose(f);
-    smp_pixel_sampler_free(s);
+    /* every back-end of --list-pixel: the library's values */
+    for (size_t k = 0; k < smp_pixel_list_count(); k++) {
+        const char *name = smp_pixel_list_at(k)->name;
+        char cmd[200];
+        snprintf(cmd, sizeof cmd, "sampgen --pixel 5,6 --image 9x9 -s %s -n 8 -d 3 --seed 4 --start 3",
+                 name);
+        if (run_tool(out, err, "%s", cmd) != 0)
+            fail_msg("%s: exit status not 0", cmd);
+        smp_pixel_sampler *s = make(name, 9, 9, 8, 3, 4);
+        f = fopen(out, "r");
+        for (uint64_t i = 0; i < 8; i++)
+            for (unsigned d = 0; d < 3; d++) {
+                assert_int_equal(fscanf(f, "%lf", &x), 1);
+                if (x != smp_pixel_sample(s, 5, 6, 3 + i, d))
+                    fail_msg("%s: sample %u dim %u: %.17g, the library %.17g", name,
+                             (unsigned)(3 + i), d, x, smp_pixel_sample(s, 5, 6, 3 + i, d));
+            }
+        fclose(f);
+        smp_pixel_sampler_free(s);
+    }
     assert_int_equal(run_tool(out, err, "sampgen --pixel 9,1 --image 4x4 -s grid"), 2);
     assert_int_equal(run_tool(out, err, "sampgen --pixel 1,1 -s nosuch"), 2);
     assert_int_equal(run_tool(out, err, "sampgen --pixel x -s grid"), 2);
@@ -418,6 +471,7 @@ int main(void)
         cmocka_unit_test(neighbours_uncorrelated),
         cmocka_unit_test(bestcandidate_tile_toroidal),
         cmocka_unit_test(domain_tree),
+        cmocka_unit_test(draw_matches_sample),
         cmocka_unit_test(camera_sample),
         cmocka_unit_test(errors),
         cmocka_unit_test(sampgen_pixel),
