@@ -325,9 +325,9 @@ static uint64_t render_main(struct run *r, struct image *im, int adaptive, unsig
         struct render rd = { .scene = &r->scene, .ps = ps, .dims = pp.dims, .fis = fis, .spp = spp,
                              .tol = r->o.adaptive, .jobs = r->o.jobs, .progress = progress_cb,
                              .progress_ctx = &pr };
-        if (adaptive)
-            render_adaptive(&rd, &fm);
-        else
+        if (adaptive && render_adaptive(&rd, &fm) != 0)
+            cli_data_error("out of memory for the adaptive estimates of a %dx%d image", fm.w, fm.h);
+        else if (!adaptive)
             render_uniform(&rd, &fm);
         n = rd.samples;
         if (n == UINT64_MAX)

@@ -129,10 +129,41 @@ void render_uniform(struct render *r, struct film *fm)
  * doubles) until the count is decided, then splatted with weight 1/n (or,
  * with --fis, credited to the pixel with the filter's weight, a ratio
  * estimate of its own already). */
+enum { FIRST_ROUND = 8 };
+
+/* The error estimate of a pixel's mean from n values: the standard error,
+ * but never below the range seen over n (a pixel whose few samples disagree
+ * is refined even when the variance estimate is small). */
+static double mean_error(double m2, double lo, double hi, unsigned n)
+{
+    double se = sqrt(m2 / (n > 1 ? n - 1 : 1) / n);
+    return fmax(se, (hi - lo) / n);
+}
+
+/* The first round of pixel (px, py): the estimate from its first n0 values
+ * (at their splat positions; with --fis too, for the estimate only). */
+static double first_round(const struct render *r, int px, int py, unsigned n0)
+{
+    double u[16], mean = 0, m2 = 0, lo = INFINITY, hi = -INFINITY;
+    for (unsigned n = 0; n < n0; n++) {
+        get_sample(r, px, py, n, u);
+        double x = px + u[0], y = py + u[1];
+        u[0] = x * r->inv_w < 1.0 ? x * r->inv_w : SMP_ONE_MINUS_EPSILON;
+        u[1] = y * r->inv_h < 1.0 ? y * r->inv_h : SMP_ONE_MINUS_EPSILON;
+        double v = scene_eval(r->scene, u), d = v - mean;
+        mean += d / (n + 1);
+        m2 += d * (v - mean);
+        lo = fmin(lo, v);
+        hi = fmax(hi, v);
+    }
+    return mean_error(m2, lo, hi, n0);
+}
+
 static void adaptive_pixel(struct render *r, struct film *fm, int px, int py, double *xyv)
 {
     double u[16], mean = 0, m2 = 0, lo = INFINITY, hi = -INFINITY;
-    unsigned n = 0, target = r->spp < 8 ? r->spp : 8;
+    unsigned n0 = r->spp < FIRST_ROUND ? r->spp : FIRST_ROUND, n = 0, target = n0;
+    double nb = r->nb_est[(size_t)py * (size_t)fm->w + (size_t)px];
     for (;;) {
         for (; n < target; n++) {
             get_sample(r, px, py, n, u);
@@ -154,11 +185,7 @@ static void adaptive_pixel(struct render *r, struct film *fm, int px, int py, do
             lo = fmin(lo, v);
             hi = fmax(hi, v);
         }
-        /* The standard error, but never below the range seen over n (a
-         * pixel whose few samples disagree is refined even when the
-         * variance estimate is small). */
-        double se = sqrt(m2 / (n > 1 ? n - 1 : 1) / n);
-        double est = fmax(se, (hi - lo) / n);
+        double est = fmax(mean_error(m2, lo, hi, n), nb * sqrt((double)n0 / n));
         if (est <= r->tol || n >= r->spp)
             break;
         target = 2 * n < r->spp ? 2 * n : r->spp;
@@ -191,12 +218,38 @@ static uint64_t adaptive_band(void *ctx, struct film *fm, int s0, int s1, struct
     return r->samples;
 }
 
-void render_adaptive(struct render *r, struct film *fm)
+int render_adaptive(struct render *r, struct film *fm)
 {
     r->inv_w = 1.0 / fm->w;
     r->inv_h = 1.0 / fm->h;
+    size_t w = (size_t)fm->w, h = (size_t)fm->h;
+    unsigned n0 = r->spp < FIRST_ROUND ? r->spp : FIRST_ROUND;
+    float *own = malloc(w * h * sizeof *own), *nb = malloc(w * h * sizeof *nb);
+    if (!own || !nb) {
+        free(own);
+        free(nb);
+        return -1;
+    }
+    /* The first round's values are drawn again by the second pass (the
+     * sampler is a pure function): counted once, there. */
+    for (size_t py = 0; py < h; py++)
+        for (size_t px = 0; px < w; px++)
+            own[py * w + px] = (float)first_round(r, (int)px, (int)py, n0);
+    for (size_t py = 0; py < h; py++)
+        for (size_t px = 0; px < w; px++) {
+            float m = 0;
+            for (size_t y = py ? py - 1 : 0; y <= py + 1 && y < h; y++)
+                for (size_t x = px ? px - 1 : 0; x <= px + 1 && x < w; x++)
+                    m = fmaxf(m, own[y * w + x]);
+            nb[py * w + px] = m;
+        }
+    free(own);
+    r->nb_est = nb;
     r->samples = render_bands(fm, r->jobs, sample_halo(r, fm), adaptive_band, r, r->progress,
                               r->progress_ctx);
+    r->nb_est = NULL;
+    free(nb);
+    return 0;
 }
 
 static int unit_box(const struct film *fm)

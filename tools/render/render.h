@@ -23,22 +23,31 @@ struct render {
      * fraction done), or NULL. */
     void (*progress)(void *ctx, double fraction);
     void *progress_ctx;
+    /* adaptive: per pixel (row-major, w x h), the largest first-round error
+     * estimate in its 3 x 3 neighbourhood (set by render_adaptive) */
+    const float *nb_est;
     uint64_t samples;                /* spent, counted by the loops */
     double inv_w, inv_h;             /* set by the loops */
 };
 
 /* spp samples in every pixel. */
 void render_uniform(struct render *r, struct film *fm);
-/* From min(4, spp) samples per pixel, doubling while the standard error of
+/* From min(8, spp) samples per pixel, doubling while the standard error of
  * the pixel's mean (with a floor from the range of its values, as pbrt-v2's
  * contrast test) exceeds tol, up to spp; a progressive pixel sampler's
- * prefixes.  Each pixel's samples are splatted with weights divided by
+ * prefixes.  A first round of min(8, spp) samples in every pixel gives each
+ * its estimate; a pixel's stop test also takes the largest first-round
+ * estimate of its 3 x 3 neighbourhood, decaying as 1/sqrt(n): a pixel whose
+ * own few samples all missed a thin or faint feature (the fringe of a
+ * motion-blurred or defocused disk) is refined when a neighbour saw it
+ * (Mitchell 1987 refines by the contrast of a neighbourhood, not of one
+ * pixel's samples alone).  Returns -1 when the estimates' memory fails.  Each pixel's samples are splatted with weights divided by
  * their number, so that every pixel brings its mean with the same weight
  * to the reconstruction: a filter wider than a pixel then mixes the
  * neighbours' means, not their sample densities (with plain splatting a
  * pixel of 4 samples beside one of 64 takes its value mostly from the 64,
  * which is why adaptive sampling lost to uniform with mitchell). */
-void render_adaptive(struct render *r, struct film *fm);
+int render_adaptive(struct render *r, struct film *fm);
 /* The reference: the exact pixel average where the filter is the unit box
  * and the scene has one; otherwise k = r->spp samples per pixel on a
  * jittered sqrt(k) x sqrt(k) grid (further dimensions hashed by r->seed),
