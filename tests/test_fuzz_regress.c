@@ -66,14 +66,17 @@ static struct scene scene(const char *spec, int w, int h)
 }
 
 /* zoneplate:f=1e300 overflowed the cast of its phase (NaN, and undefined
- * behaviour); a negative f took the wrong rounding.  The value is
+ * behaviour); a negative f took the wrong rounding (the spec refuses f <= 0
+ * now, so the parameter is set past it: the evaluation stays even).  The
+ * value is
  * 1/2 + 1/2 cos(pi f r^2 / R), R = w/2: even in f, and in [0, 1] always
  * (to the scene's documented 2.2e-14). */
 static void zoneplate_extreme_frequency(void **state)
 {
     (void)state;
     struct scene huge = scene("zoneplate:f=1e300", 64, 64);
-    struct scene neg = scene("zoneplate:f=-0.37", 64, 64);
+    struct scene neg = scene("zoneplate:f=0.37", 64, 64);
+    neg.p[0] = -0.37;
     for (int k = 0; k < 64; k++) {
         double u[2] = {(k + 0.5) / 64, (63 - k + 0.25) / 64};
         double v = scene_eval(&huge, u);

@@ -13,8 +13,11 @@ struct spec {
     char value[SPEC_MAX_KEYS][256];
 };
 
-/* Splits s; -1 with a message in err when malformed (empty name, a key
- * without "=", too many or too long keys). */
+/* Splits s; -1 with one line in err when malformed: an empty or too long
+ * name, a colon with nothing after it, an empty pair (a trailing or doubled
+ * comma), a pair without "=", an empty key or value, a key given twice, too
+ * many or too long keys or values.  Whether a key belongs to the family is
+ * the caller's to check. */
 int spec_parse(const char *s, struct spec *out, char *err, size_t errlen);
 
 #endif
