@@ -1,9 +1,11 @@
 #!/bin/sh
 # Every EXAMPLES section runs as written (issue #15): a user who copies an
-# example from a man page gets what the page says.
-# usage: man-examples.sh BIN LIBA [MAN...]
+# example from a man page gets what the page says; and so does every command
+# of README.md.
+# usage: man-examples.sh BIN LIBA [MAN... | README.md]
 #   BIN: the directory holding the four tools; LIBA: libsampling.a (with
 #   include/ beside the Makefile, for the C examples of section 3).
+#   Default: every page of man/ and README.md.
 # Section 1: each page's examples run in order in one fresh directory (a
 # later example may read what an earlier one wrote), each under bash with
 # pipefail.  In a display block whose commands start with '$ ', the other
@@ -14,12 +16,26 @@
 # (a fragment) is compiled as the body of main() with the public header,
 # <stdio.h> and <stdlib.h>; each must compile -Wall -Wextra -Werror clean
 # and exit 0.
+# README.md: its code blocks (indented by four spaces, or fenced by ```)
+# run in order in one fresh directory, each line a command under bash with
+# pipefail, which must exit 0, with the tools on PATH and the repository's
+# files (bench/, man/, ...) not reachable: as from a clean clone's
+# directory of the user's own.  Not run, by these rules alone:
+#   - a block whose first line starts with #include: C, compiled as a
+#     section 3 fragment is (the #include lines put before main());
+#   - a block right after a line <!-- not run: REASON --> (a diagram, or
+#     what needs an installed library): the reason is the marker's;
+#   - a line starting with "make " or "sudo " or naming apt-get: building,
+#     installing and the tests themselves (make test runs this script);
+#   - a line starting with "# ": what the command before it prints, as
+#     "# NAME VALUE ...": some line of its output must start with NAME and
+#     VALUE (VALUE's digits up to a "..." when it ends so).
 # Prints one line a failure and a closing line; exit status 1 on a failure.
 set -u
 bin=$(cd "$1" && pwd) liba=$(cd "$(dirname "$2")" && pwd)/$(basename "$2")
 shift 2
 top=$(cd "$(dirname "$0")/.." && pwd)
-[ $# -gt 0 ] || set -- "$top"/man/*.[13]
+[ $# -gt 0 ] || set -- "$top"/man/*.[13] "$top"/README.md
 cc=${CC:-cc}
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/smpman.XXXXXX") || exit 1
 trap 'rm -rf "$tmp"' EXIT
@@ -120,10 +136,83 @@ run_c() {
     done
 }
 
+# README.md: the blocks as records "@block" then their lines (the
+# four-space indent removed), those after a "not run" marker left out.
+extract_readme() {
+    awk '
+        function start() {
+            skip = marker; marker = 0
+            if (!skip) print "@block"
+        }
+        /^```/ { fence = !fence; if (fence) start(); next }
+        fence { if (!skip) print; next }
+        /^    / {
+            if (!inblk) { inblk = 1; start() }
+            if (!skip) print substr($0, 5)
+            next
+        }
+        /^[ \t]*$/ { next }
+        { inblk = 0; marker = ($0 ~ /^<!-- not run: .*-->$/) }
+    ' "$1"
+}
+
+run_readme() {
+    name=README.md
+    dir=$tmp/readme
+    mkdir -p "$dir/run"
+    extract_readme "$1" | awk -v dir="$dir" '
+        /^@block/ { blk++; first = 1; next }
+        first && /^#include/ { c[blk] = 1 }
+        { first = 0 }
+        c[blk] { f = dir "/c" blk ".txt"; print > f; next }
+        /^# / { if (n) print > (dir "/exp." n); next }
+        /^[ \t]*$/ { next }
+        /^(make|sudo) / || /apt-get/ { next }
+        { n++; printf "%s\n", $0 > (dir "/cmd." n); close(dir "/cmd." n) }
+    '
+    i=1
+    while [ -f "$dir/cmd.$i" ]; do
+        c=$(cat "$dir/cmd.$i")
+        ran=$((ran + 1))
+        (cd "$dir/run" && PATH="$bin:$PATH" bash -c "set -o pipefail; $c") >"$dir/out.$i" 2>&1 </dev/null
+        rc=$?
+        if [ $rc -ne 0 ]; then
+            echo "man-examples: $name: '$c' exited $rc: $(head -n 1 "$dir/out.$i")"
+            fail=1
+        fi
+        # "# NAME VALUE[...] ...": a line of the output starts so (an
+        # elided VALUE, "0.0328...", by its digits shown)
+        [ -f "$dir/exp.$i" ] && while read -r _ w1 w2 _; do
+            shown="$w1 ${w2%...}"
+            if ! awk -v s="$shown" 'index($0, s) == 1 { f = 1 } END { exit !f }' "$dir/out.$i"; then
+                echo "man-examples: $name: '$c' printed no line starting '$shown', as the README shows"
+                fail=1
+            fi
+        done <"$dir/exp.$i"
+        i=$((i + 1))
+    done
+    for ex in "$dir"/c*.txt; do
+        [ -f "$ex" ] || continue
+        src=${ex%.txt}.c
+        { grep '^#include' "$ex"; printf '#include <stdio.h>\n#include <stdlib.h>\n'
+          printf 'int main(void)\n{\n'; grep -v '^#include' "$ex"; printf 'return 0;\n}\n'; } >"$src"
+        ran=$((ran + 1))
+        if ! $cc -std=c11 -Wall -Wextra -Werror -I"$top/include" -o "${ex%.txt}" "$src" \
+                "$liba" -lm >"$dir/cc.out" 2>&1; then
+            echo "man-examples: $name: the C block does not compile: $(grep -m 1 error "$dir/cc.out")"
+            fail=1
+        elif ! (cd "$dir" && "${ex%.txt}") >"$dir/run.out" 2>&1; then
+            echo "man-examples: $name: the C block exited $?"
+            fail=1
+        fi
+    done
+}
+
 for page in "$@"; do
     case $page in
         *.1) run_tools "$page" ;;
         *.3) run_c "$page" ;;
+        *.md) run_readme "$page" ;;
     esac
 done
 if [ $fail -eq 0 ]; then
