@@ -64,7 +64,9 @@ static void beyond_the_disk(void **state)
 }
 
 /* More than memory (ulimit -v here, so that it does not depend on the
- * machine): one line "needs N of memory, M available", exit 1, nothing left. */
+ * machine): one line "needs N of memory, M available" (or, where the need
+ * is the library's to find, "needs more than the M available"), exit 1,
+ * nothing left. */
 static void beyond_memory(void **state)
 {
     (void)state;
@@ -91,6 +93,22 @@ static void beyond_memory(void **state)
              "of memory", (char *)NULL);
     bi_fails(1, "ulimit -v 200000; sampgen -s bridson -n 3000000", "bridson -n 3000000",
              "out of memory", (char *)NULL);
+    /* discrep: 4 10^6 points (64 MB) whose measures' work does not fit in
+     * 200 MB: the star discrepancy's and cd's need told before the work
+     * (at least 96 and 224 bytes a point, 366 and 854 MiB); l2star's 32 a
+     * point fits the check, and its library's SMP_ENOMEM tells what was
+     * available -- each exit 1, one line, never a crash */
+    const char *big = bi_path("big.f64");
+    assert_int_equal(run_tool(NULL, NULL, "sampgen -n 4000000 -o '%s'", big), 0);
+    static const char *const heavy[] = {"star", "cd", "diaphony"};
+    for (int k = 0; k < 3; k++) {
+        snprintf(cmd, sizeof cmd, "ulimit -v 200000; discrep -m %s '%s'", heavy[k], big);
+        bi_fails(1, cmd, "4000000 points", "needs", "of memory", "available", (char *)NULL);
+    }
+    snprintf(cmd, sizeof cmd, "ulimit -v 200000; discrep -m l2star '%s'", big);
+    bi_fails(1, cmd, "l2star: 4000000 points", "of memory", "available", (char *)NULL);
+    snprintf(cmd, sizeof cmd, "ulimit -v 200000; discrep -m mindist '%s' >/dev/null", big);
+    bi_succeeds(cmd);   /* the nearest-neighbour measures fit: not refused */
 }
 
 /* discrep on a .bin whose header claims 2^32 - 1 points of 2^32 - 1

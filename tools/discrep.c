@@ -144,6 +144,16 @@ static void clear_progress(struct star_watch *w)
     cli_progress_done(&w->pr);
 }
 
+/* A measure the library could not compute: out of memory says what was
+ * available (what the measure needed the library does not tell; where it
+ * is known, check_measures() refused it before the work). */
+static _Noreturn void library_error(const char *what, const struct ps_set *s, int rc)
+{
+    if (rc == SMP_ENOMEM)
+        cli_memory_error("%s: %zu points of %u dimensions", what, s->n, s->d);
+    cli_data_error("%s: %s", what, smp_strerror(rc));
+}
+
 /* Rigorous bounds within about `budget` seconds: threshold accepting for a
  * quarter (about 15 N d ns a step of both searches, measured on a loaded
  * machine), then Thiemard's cover with delta halved from 1/2 until the
@@ -157,7 +167,7 @@ static void star_bounds(const struct ps_set *s, double budget, double known, int
     int big = s->d > 255;   /* beyond both searches: the trivial bracket */
     int rc = big ? SMP_OK : smp_star_lower(s->x, s->n, s->d, iters, 1, &lo);
     if (rc != SMP_OK)
-        cli_data_error("star-bounds: %s", smp_strerror(rc));
+        library_error("star-bounds", s, rc);
     lo = fmax(lo, known);
     struct star_watch w;
     watch_start(&w, budget, progress);
@@ -169,7 +179,7 @@ static void star_bounds(const struct ps_set *s, double budget, double known, int
         if (rc == SMP_ERANGE)
             break;
         if (rc != SMP_OK)
-            cli_data_error("star-bounds: %s", smp_strerror(rc));
+            library_error("star-bounds", s, rc);
         hi = fmin(hi, up);
         if (hi <= lo)
             break;
@@ -198,7 +208,7 @@ static void star_measure(const struct ps_set *s, const struct options *o, int pr
             return;
         }
         if (rc != SMP_ERANGE)
-            cli_data_error("star: %s", smp_strerror(rc));
+            library_error("star", s, rc);
         star_bounds(s, limit / 4, v, progress);   /* v: the best box seen */
         return;
     }
@@ -215,7 +225,7 @@ static void l2_measure(const struct measure *m, const struct ps_set *s, const st
     int rc = smp_l2_discrepancy((enum smp_l2_kind)m->l2, s->x, s->n, s->d, SMP_L2_AUTO, &par,
                                 &sq, &flags);
     if (rc != SMP_OK)
-        cli_data_error("%s: %s", m->name, smp_strerror(rc));
+        library_error(m->name, s, rc);
     if ((flags & SMP_L2_CLAMPED) && !o->quiet)
         cli_note("%s: the square came out below zero by rounding: clamped to 0", m->name);
     print_value(m->name, o->squared ? sq : sqrt(sq));
@@ -233,13 +243,35 @@ static void geometric_measure(const struct measure *m, const struct ps_set *s,
         struct smp_parallel par = {pool_run, &pl};
         int rc = smp_nn_stats_parallel(s->x, s->n, s->d, o->torus, &par, &c->min, &c->mean);
         if (rc != SMP_OK)
-            cli_data_error("%s: %s", m->name, smp_strerror(rc));
+            library_error(m->name, s, rc);
         c->done = 1;
     }
     if (m->kind == M_MINDIST) print_value(m->name, c->min);
     else if (m->kind == M_MEANDIST) print_value(m->name, c->mean);
     else if (s->d == 2) print_value(m->name, c->min / smp_hex_spacing(s->n));
     else cli_data_error("nmindist: defined for 2-D sets only (this one has %u)", s->d);
+}
+
+/* A lower bound on the memory the library takes for measure m on s, beyond
+ * the points: in 2-D (the O(N log N) sweeps) 3/4 of the peak measured at
+ * N = 10^6 (/usr/bin/time: star 131, l2star, gl2 and ul2 46, cd, wd, md and
+ * sd 304 bytes a point above mindist's 50 MB), so that a set that would fit
+ * is never refused; the nearest-neighbour measures' k-d tree, an index, a
+ * flag and a copy of the coordinates a point (smp_nn_stats_parallel), in
+ * any dimension.  0 where no figure is known (the pair sums of d > 2 take
+ * memory in blocks, not a point). */
+static double work_bytes(const struct measure *m, const struct ps_set *s)
+{
+    double n = (double)s->n;
+    if (m->kind == M_MINDIST || m->kind == M_NMINDIST || m->kind == M_MEANDIST)
+        return n * (sizeof(size_t) + 1 + 8.0 * s->d);
+    if (s->d != 2)
+        return 0;
+    if (m->kind == M_STAR)
+        return 96 * n;
+    if (m->kind == M_L2)
+        return (m->l2 == SMP_L2_STAR || m->l2 == SMP_L2_GENERALIZED || m->l2 == SMP_L2_UNANCHORED ? 32 : 224) * n;
+    return 0;
 }
 
 /* Every chosen measure against the set, before any is computed: a
@@ -255,6 +287,7 @@ static void check_measures(const struct ps_set *s, const struct options *o)
             cli_data_error("nmindist: defined for 2-D sets only (this one has %u)", s->d);
         if ((m->kind == M_MINDIST || m->kind == M_NMINDIST || m->kind == M_MEANDIST) && s->n < 2)
             cli_data_error("%s: needs at least 2 points", m->name);
+        cli_check_memory(work_bytes(m, s), "%s: %zu points of %u dimensions", m->name, s->n, s->d);
     }
 }
 
@@ -272,7 +305,7 @@ static void measure_set(const struct ps_set *s, const struct options *o)
             if (rc == SMP_ENOTSUP)
                 cli_data_error("extreme: exact for d = 1 and 2 only (this set has %u)", s->d);
             if (rc != SMP_OK)
-                cli_data_error("extreme: %s", smp_strerror(rc));
+                library_error("extreme", s, rc);
             print_value("extreme", v);
             break;
         }
@@ -285,7 +318,7 @@ static void measure_set(const struct ps_set *s, const struct options *o)
             if (rc == SMP_EINVAL)
                 cli_data_error("capstar: a point is off the unit sphere");
             if (rc != SMP_OK)
-                cli_data_error("capstar: %s", smp_strerror(rc));
+                library_error("capstar", s, rc);
             char a[32], b[32];
             ps_format_double(lo, a);
             ps_format_double(up, b);

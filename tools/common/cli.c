@@ -234,6 +234,17 @@ void cli_check_memory(double bytes, const char *fmt, ...)
                    human_bytes(bytes, need, sizeof need), human_bytes(fmax(avail, 0), have, sizeof have));
 }
 
+void cli_memory_error(const char *fmt, ...)
+{
+    char what[512], have[32];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(what, sizeof what, fmt, ap);
+    va_end(ap);
+    cli_data_error("%s: out of memory: needs more than the %s available", what,
+                   human_bytes(fmax(memory_available(), 0), have, sizeof have));
+}
+
 int cli_parse_u64(const char *s, uint64_t *out)
 {
     if (!s || !isdigit((unsigned char)s[0]))

@@ -30,6 +30,10 @@ void cli_note(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
  * or ulimit -v allows, so that the refusal comes before the memory is taken,
  * not from the OOM killer once it is touched. */
 void cli_check_memory(double bytes, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* After an allocation failed where the need could not be told beforehand
+ * (the library's SMP_ENOMEM): exits with a data error, "WHAT: out of
+ * memory: needs more than the 180.2 MiB available". */
+_Noreturn void cli_memory_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 
 /* Strict parsers: the whole string must be the number; 0 on success, -1 if not. */
 int cli_parse_u64(const char *s, uint64_t *out);
