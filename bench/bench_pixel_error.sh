@@ -19,7 +19,13 @@ else
     RES=128x128 SEEDS="1 2 3" REFSPP=1024
 fi
 SPPS="1 2 4 8 16 32 64"
-SCENES="zoneplate checker edge disk"
+# recon's four 2-D scenes, whose pixels hold edges or fast oscillation, and
+# two whose integrand is smooth over a pixel: the zone plate at a tenth of
+# its frequency and defocus (the disk through a lens, 4 dimensions), where
+# a blue-noise dither of the samples becomes blue-noise error (Heitz and
+# Belcour 2019: it carries over where the pixel's integrand is nearly the
+# same function from one pixel to the next).
+SCENES="zoneplate checker edge disk zoneplate:f=0.05 defocus"
 BACKENDS=$(sampgen --list-pixel | awk 'NR > 1 { print $1 }')
 BN="sobolbn pmj02bn latticebn zsobol"
 o=bench/out/pixerr tsv=bench/out/pixel_error.tsv md=bench/results/pixel_error.md
@@ -27,17 +33,19 @@ mkdir -p $o bench/results bench/plots
 t0=$(date +%s)
 echo "scene	sampler	spp	seeds	rmse	blur1	blur2	blur3	blur4	low	white" > "$tsv"
 refnote=""
+tag() { echo "$1" | tr ':=' '-_'; }
 for scene in $SCENES; do
+    t=$(tag $scene)
     if [ $scene = edge ]; then
         refarg="--exact edge -r $RES"
     else
         # The reference, and a second one of other seeds: their difference
         # over sqrt(2) is the reference's own RMSE, in the floor of the table.
-        recon -q --scene $scene -r $RES -f box --sampler stratified --spp $REFSPP --seed 1001 -o $o/ref-$scene.exr
-        recon -q --scene $scene -r $RES -f box --sampler stratified --spp $REFSPP --seed 1002 -o $o/ref2-$scene.exr
-        d=$("$EB" --ref $o/ref-$scene.exr $o/ref2-$scene.exr | awk '{ printf "%.2g", $2 / sqrt(2) }')
+        recon -q --scene $scene -r $RES -f box --sampler stratified --spp $REFSPP --seed 1001 -o $o/ref-$t.exr
+        recon -q --scene $scene -r $RES -f box --sampler stratified --spp $REFSPP --seed 1002 -o $o/ref2-$t.exr
+        d=$("$EB" --ref $o/ref-$t.exr $o/ref2-$t.exr | awk '{ printf "%.2g", $2 / sqrt(2) }')
         refnote="$refnote${refnote:+, }$scene $d"
-        refarg="--ref $o/ref-$scene.exr"
+        refarg="--ref $o/ref-$t.exr"
     fi
     for s in $BACKENDS; do
         seeds=$SEEDS
@@ -45,12 +53,12 @@ for scene in $SCENES; do
         for spp in $SPPS; do
             files=""
             for seed in $seeds; do
-                f=$o/$scene-$s-$spp-$seed.exr
+                f=$o/$t-$s-$spp-$seed.exr
                 recon -q --scene $scene -r $RES -f box --sampler $s --spp $spp --seed $seed -o $f
                 files="$files $f"
             done
             rad=""
-            case $spp in 1|4) rad="--radial $o/radial-$scene-$s-$spp.dat" ;; esac
+            case $spp in 1|4) rad="--radial $o/radial-$t-$s-$spp.dat" ;; esac
             # shellcheck disable=SC2086
             "$EB" $refarg $rad $files |
                 awk -v sc=$scene -v s=$s -v spp=$spp -v n="$(echo $seeds | wc -w)" '
@@ -111,6 +119,28 @@ secs=$(( $(date +%s) - t0 ))
                       v = low[S[j], s, k]; line = line sprintf(" %s%.4f (%.2f)%s |", b, v, v / white, b) }
                   print line } }' "$tsv"
     echo
+    echo "A blue-noise dither makes the samples' positions blue across pixels; the error follows only"
+    echo "where it is a smooth function of those positions, nearly the same from pixel to pixel (Heitz"
+    echo "and Belcour 2019): hence the two smooth scenes beside recon's four, whose pixels hold edges"
+    echo "or oscillation at the pixel's scale."
+    echo
+    echo "Summary per scene: the blue-noise back-ends' low-frequency share over white's and their"
+    echo "RMSE after the sigma = 4 blur over that of the same back-end without the blue-noise dither"
+    echo "(sobolbn, zsobol: sobol; pmj02bn: pmj02; latticebn: lattice), geometric means over $BN;"
+    echo "beside them independent's own share over white's (1 but for the noise of the estimate)."
+    echo
+    echo "| scene | independent 1 spp | bn 1 spp | independent 4 spp | bn 4 spp | bn/base blur 4, 1 spp | bn/base blur 4, 4 spp |"
+    echo "|---|---|---|---|---|---|---|"
+    awk -F'\t' -v scenes="$SCENES" -v bn="$BN" 'NR > 1 { low[$1, $2, $3] = $10 / $11; b4[$1, $2, $3] = $9 }
+        END { ns = split(scenes, S, " "); nb = split(bn, B, " ")
+              base["sobolbn"] = "sobol"; base["pmj02bn"] = "pmj02"; base["latticebn"] = "lattice"; base["zsobol"] = "sobol"
+              for (j = 1; j <= ns; j++) { sc = S[j]; line = "| " sc " |"
+                  for (k = 1; k <= 4; k *= 4) { g = 0; for (i = 1; i <= nb; i++) g += log(low[sc, B[i], k])
+                      line = line sprintf(" %.2f | %.2f |", low[sc, "independent", k], exp(g / nb)) }
+                  for (k = 1; k <= 4; k *= 4) { g = 0; for (i = 1; i <= nb; i++) g += log(b4[sc, B[i], k] / b4[sc, base[B[i]], k])
+                      line = line sprintf(" %.2f |", exp(g / nb)) }
+                  print line } }' "$tsv"
+    echo
     echo "### RMSE after a Gaussian blur of the error image"
     echo
     echo "The error image blurred by a Gaussian of sigma 1 to 4 pixels (truncated at 4 sigma,"
@@ -148,14 +178,15 @@ if ! command -v gnuplot >/dev/null 2>&1; then
     exit 0
 fi
 for scene in $SCENES; do
+    t=$(tag $scene)
     plots=""
     for s in $BACKENDS; do
-        awk -F'\t' -v sc=$scene -v s=$s '$1 == sc && $2 == s { print $3, $5 }' "$tsv" > $o/series-$scene-$s.dat
-        plots="$plots${plots:+, }'$o/series-$scene-$s.dat' using 1:2 with linespoints title '$s'"
+        awk -F'\t' -v sc=$scene -v s=$s '$1 == sc && $2 == s { print $3, $5 }' "$tsv" > $o/series-$t-$s.dat
+        plots="$plots${plots:+, }'$o/series-$t-$s.dat' using 1:2 with linespoints title '$s'"
     done
     gnuplot <<GP
 set terminal pngcairo size 900,600 noenhanced
-set output 'bench/plots/pixel-error-rmse-$scene.png'
+set output 'bench/plots/pixel-error-rmse-$t.png'
 set logscale xy
 set key outside right
 set xlabel 'samples per pixel'
@@ -166,11 +197,11 @@ GP
     for spp in 1 4; do
         plots=""
         for s in independent stratified sobol pmj02 $BN; do
-            plots="$plots${plots:+, }'$o/radial-$scene-$s-$spp.dat' using 1:2 with lines title '$s'"
+            plots="$plots${plots:+, }'$o/radial-$t-$s-$spp.dat' using 1:2 with lines title '$s'"
         done
         gnuplot <<GP
 set terminal pngcairo size 900,600 noenhanced
-set output 'bench/plots/pixel-error-spectrum-$scene-${spp}spp.png'
+set output 'bench/plots/pixel-error-spectrum-$t-${spp}spp.png'
 set logscale y
 set key outside right
 set xlabel 'frequency (cycles per pixel)'
