@@ -19,8 +19,9 @@ if [ "${FULL:-0}" = 1 ]; then
 else
     SAMPLERS="independent halton sobol paddedsobol sobolbn pmj02" TOLS=0.01 REFSPP=256
 fi
-# Every filter of recon's usage text (the line "Filters: a b ...; keys ...").
-FILTERS=$(recon --help 2>&1 | sed -n 's/^Filters: \([^;]*\);.*/\1/p')
+# Every filter of recon's usage text ("Filters: a b ...; keys ...", which may
+# run over two lines).
+FILTERS=$(recon --help 2>&1 | tr '\n' ' ' | sed -n 's/.*Filters: \([^;]*\);.*/\1/p')
 [ -n "$FILTERS" ] || { echo "bench_adaptive: no filter list in recon --help"; exit 1; }
 SCENES="zoneplate checker edge disk defocus motion"
 PIXELS=$(( ${RES%x*} * ${RES#*x} ))
