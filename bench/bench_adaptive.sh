@@ -31,6 +31,12 @@ t0=$(date +%s)
 echo "filter	scene	sampler	tol	samples	spp	rmse	floor_spp	floor_rmse	ceil_spp	ceil_rmse" > "$tsv"
 val() { awk -v k="$1" '{ v = $NF; $NF = ""; sub(/ +$/, ""); if ($0 == k) print v }'; }
 for f in $FILTERS; do
+    # recon refuses a filter whose integral is zero (cosc: recon(1)), which
+    # cannot normalise a reconstruction: nothing to compare
+    if ! recon -q -r 4x4 -f $f --sampler independent --spp 1 -o $o/probe.exr 2>/dev/null; then
+        echo "bench_adaptive: recon refuses -f $f (its integral is zero): skipped"
+        continue
+    fi
     for scene in $SCENES; do
         if [ $f = box ] && [ $scene = edge ]; then
             ref="--ref-spp 1"   # recon: the exact pixel averages, for box on edge
