@@ -246,6 +246,42 @@ static void neighbours_uncorrelated(void **state)
     }
 }
 
+/* Within a pixel the dimension pairs are independent: the film position
+ * (dims 0, 1) tells nothing of the lens or time (dims 2, 3).  Over the
+ * first 64 samples of a pixel, the halves of dims 0 and 2 (or 1 and 3)
+ * agree in about 32 (a binomial count, sd 4); an XOR offset of the index
+ * made them agree in all 64 or in none for every pixel of paddedsobol,
+ * sobolbn, pmj02 and pmj02bn (the time tied to the film position).  Over 48
+ * pixels the mean |agreement - 32| of independent halves is about 3.2 (the
+ * blue-noise back-ends share one pattern between pixels: their mean is one
+ * count's, 10 at this seed for pmj02bn; the bug's was 32). */
+static void pairs_independent(void **state)
+{
+    (void)state;
+    for (size_t k = 0; k < smp_pixel_list_count(); k++) {
+        const struct smp_pixel_info *in = smp_pixel_list_at(k);
+        if (!strcmp(in->name, "grid"))
+            continue;   /* the pixel centre, in every pair */
+        smp_pixel_sampler *s = make(in->name, 16, 16, 64, 4, 5);
+        for (unsigned a = 0; a < 2; a++) {
+            double dev = 0;
+            int extreme = 0;
+            for (uint32_t px = 0; px < 48; px++) {
+                int agree = 0;
+                for (uint64_t i = 0; i < 64; i++)
+                    agree += (smp_pixel_sample(s, px % 16, px / 16, i, a) >= 0.5) ==
+                             (smp_pixel_sample(s, px % 16, px / 16, i, a + 2) >= 0.5);
+                dev += fabs(agree - 32.0) / 48;
+                extreme += agree == 0 || agree == 64;
+            }
+            if (!(dev < 16) || extreme > 2)
+                fail_msg("%s: dims %u and %u: mean |agreement - 32| %.1f, %d of 48 pixels all or none",
+                         in->name, a, a + 2, dev, extreme);
+        }
+        smp_pixel_sampler_free(s);
+    }
+}
+
 /* On the torus, min distance of the tile; rotated per pixel, every pixel's
  * pattern has the same one, well above a random set's. */
 static double torus_min_dist(const smp_pixel_sampler *s, uint32_t px, uint32_t n)
@@ -469,6 +505,7 @@ int main(void)
         cmocka_unit_test(halton_digit_strata),
         cmocka_unit_test(values_in_unit_interval),
         cmocka_unit_test(neighbours_uncorrelated),
+        cmocka_unit_test(pairs_independent),
         cmocka_unit_test(bestcandidate_tile_toroidal),
         cmocka_unit_test(domain_tree),
         cmocka_unit_test(draw_matches_sample),

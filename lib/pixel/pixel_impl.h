@@ -12,6 +12,7 @@
 #include "sampling.h"
 #include "core/hash.h"
 #include "sequence/radix.h"
+#include "sequence/owen.h"
 
 /* key is the key dimension dim reads: the pixel's, smpi_pixel_key(domain
  * key, px, py), where the back-end's pixel_key says so, else the domain's
@@ -114,5 +115,24 @@ extern const struct smpi_pixel_backend smpi_pixel_independent_be, smpi_pixel_str
     smpi_pixel_grid_be, smpi_pixel_cmj_be, smpi_pixel_bestcandidate_be, smpi_pixel_pmj02_be,
     smpi_pixel_pmj02bn_be, smpi_pixel_halton_be, smpi_pixel_sobol_be, smpi_pixel_paddedsobol_be,
     smpi_pixel_sobolbn_be, smpi_pixel_zsobol_be, smpi_pixel_lattice_be, smpi_pixel_latticebn_be;
+
+
+/* The index of a pair's sample, Owen-scrambled top-down over its low `bits`
+ * bits (1..64) under key: each bit flipped by a hash of the bits above it
+ * (Laine-Karras, smpi_fastowen64), so the first 2^k indices still map onto
+ * one aligned block of 2^k (a (0,k,2)-net of a (0,2)-sequence, as an XOR
+ * offset gives), but two pairs with other keys run through their blocks in
+ * unrelated orders.  An XOR offset alone gave every pair the same order up
+ * to a constant: in a digital sequence point i ^ c is point i XOR point c,
+ * so the top strata of pairs (0,1) and (2,3) were the same or opposite in
+ * every sample of a pixel (the lens or time tied to the film position:
+ * motion blur worse than independent sampling; Burley 2020, "Practical
+ * hash-based Owen scrambling", shuffles the index for this). */
+static inline uint64_t smpi_pixel_index_scramble(uint64_t index, unsigned bits, uint64_t key)
+{
+    unsigned sh = 64 - bits;
+    uint64_t lo = bits == 64 ? index : index & (((uint64_t)1 << bits) - 1);
+    return (index ^ lo) | (smpi_fastowen64(lo << sh, key, smpi_mix64(key) | 1) >> sh);
+}
 
 #endif

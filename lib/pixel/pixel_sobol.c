@@ -142,8 +142,9 @@ const struct smpi_pixel_backend smpi_pixel_sobol_be = {
 };
 
 /* ---- paddedsobol: Sobol' dimensions 0 and 1 for every pair of every
- * pixel, the index XORed with a hash of (pixel, pair) (an aligned block
- * again: a net at each 2^k prefix) and each value Owen-scrambled by a hash
+ * pixel, the index's low 32 bits Owen-scrambled by a hash of (pixel, pair)
+ * (smpi_pixel_index_scramble: an aligned block again, a net at each 2^k
+ * prefix, in an order of the pair's own) and each value Owen-scrambled by a hash
  * of (pixel, pair, axis).  Indices below 2^32 keep a 32-bit offset. */
 static int two_tables(smp_pixel_sampler *s)
 {
@@ -155,7 +156,7 @@ static int two_tables(smp_pixel_sampler *s)
 static inline uint64_t padded(const smp_pixel_sampler *s, uint64_t index, unsigned dim,
                               uint64_t ck)
 {
-    uint64_t i = index ^ (ck >> 32);
+    uint64_t i = smpi_pixel_index_scramble(index, 32, ck);
     return scramble(smpi_sobol_from_bytes(s->sob[dim & 1], i), smpi_mix64(ck + 1 + (dim & 1)));
 }
 

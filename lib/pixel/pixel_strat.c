@@ -164,9 +164,10 @@ const struct smpi_pixel_backend smpi_pixel_bestcandidate_be = {
 
 /* pmj02 (Christensen, Kensler, Kilpatrick 2018) through hashing rather than
  * per-pixel tables: one table of the library's pmj02 sequence, 2^m points
- * (m >= 12, 2^m >= 4 spp, up to 2^20), made at creation; pixel and pair choose a block
- * offset c (index XOR c: the points of an aligned block of a (0,2) sequence,
- * a (0,k,2)-net at every 2^k prefix) and a digital shift (XOR of the
+ * (m >= 12, 2^m >= 4 spp, up to 2^20), made at creation; pixel and pair
+ * scramble the index's low m bits (smpi_pixel_index_scramble: every 2^k
+ * prefix the points of an aligned block of a (0,2) sequence, a (0,k,2)-net,
+ * in an order of the pair's own) and a digital shift (XOR of the
  * fraction, which keeps every elementary interval count).  The bits below the
  * table's 32 are hashed.  Indices past 2^m go on in further blocks, each
  * its own offset and shift. */
@@ -205,7 +206,7 @@ static inline void pmj02_point2(const smp_pixel_sampler *s, uint64_t index, uint
 {
     uint64_t mask = ((uint64_t)1 << s->log2n) - 1;
     uint64_t h = smpi_mix64(ck ^ (index >> s->log2n));
-    uint64_t t = (index ^ h) & mask;
+    uint64_t t = smpi_pixel_index_scramble(index & mask, s->log2n, h);
     uint64_t lo = smpi_mix64(h + index) >> 32;
     out[0] = (uint64_t)s->pmj[2 * t] << 32 | lo;
     out[1] = (uint64_t)s->pmj[2 * t + 1] << 32 | lo;
@@ -216,7 +217,7 @@ static inline uint64_t pmj02_point(const smp_pixel_sampler *s, uint64_t index, u
 {
     uint64_t mask = ((uint64_t)1 << s->log2n) - 1;
     uint64_t h = smpi_mix64(ck ^ (index >> s->log2n));
-    uint64_t t = (index ^ h) & mask;
+    uint64_t t = smpi_pixel_index_scramble(index & mask, s->log2n, h);
     uint64_t hi = (uint64_t)s->pmj[2 * t + (dim & 1)] << 32;
     uint64_t lo = smpi_mix64(h + index) >> 32;
     return (hi | lo) ^ shift;
