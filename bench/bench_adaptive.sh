@@ -106,14 +106,13 @@ secs=$(( $(date +%s) - t0 ))
                          n++; if (w < 1) { l++; lst = lst sprintf(" %s %s %s tol %s (%.3f);", $1, $2, $3, $4, w) }
                          if (wc < 1) lc++
                          if (n == 1 || w < mn) mn = w; if (n == 1 || w > mx) mx = w; lw += log(w) }
-        END { printf "All filters but cosc: %d comparisons, %d losses at the budget (%d against the ceiling);\n", n, l, lc
+        END { printf "Every filter recon takes: %d comparisons, %d losses at the budget (%d against the ceiling);\n", n, l, lc
               printf "win ratio %.2f to %.2f, geometric mean %.2f.%s\n", mn, mx, exp(lw / n), l ? " Losses:" lst : ""
               if (cl != "") printf "cosc ratios below 1 (not meaningful, below):%s\n", cl }' "$tsv"
     echo
-    echo "cosc is odd and its integral is zero (smp_filter(3)), so the normalised splat divides by"
-    echo "a sum near zero: its images and their RMSE (1e2 to 1e3 here) are noise whatever the sampling,"
-    echo "and its ratios mean nothing.  constant (exact whatever the sampling) and image:FILE (a"
-    echo "texture: checker and zoneplate have its kinds of content) are not measured."
+    echo "cosc is odd and its integral is zero (smp_filter(3)): it cannot normalise a reconstruction and"
+    echo "recon refuses it as -f (recon(1)), so it has no row.  constant (exact whatever the sampling)"
+    echo "and image:FILE (a texture: checker and zoneplate have its kinds of content) are not measured."
     echo
 } > "$md"
 cat "$md"
