@@ -111,15 +111,20 @@ static void write_optimized(const smp_sampler *s, const struct smp_params *p, ui
         cli_data_error("%s: out of memory", lloyd ? "lloyd" : "random-cd");
     struct smp_optimize_report rep;
     int rc = smp_sampler_fill(s, start, n, x);
+    double md[2] = { 0, 0 };     /* lloyd: the toroidal minimum distance before, after */
+    if (rc == SMP_OK && lloyd && !quiet)
+        rc = smp_min_distance(x, (size_t)n, p->dims, 1, &md[0]);
     if (rc == SMP_OK && lloyd)
         rc = smp_optimize_lloyd(x, (size_t)n, p->dims, (unsigned)iters, p->seed, &rep);
+    if (rc == SMP_OK && lloyd && !quiet)
+        rc = smp_min_distance(x, (size_t)n, p->dims, 1, &md[1]);
     else if (rc == SMP_OK)
         rc = smp_optimize_random_cd(x, (size_t)n, p->dims, iters, p->seed, &rep);
     if (rc != SMP_OK)
         cli_data_error("%s: %s", lloyd ? "lloyd" : "random-cd", smp_strerror(rc));
     if (!quiet && lloyd)
-        fprintf(stderr, "sampgen: lloyd %llu iterations: probe energy %.4g -> %.4g\n",
-                (unsigned long long)iters, rep.before, rep.after);
+        fprintf(stderr, "sampgen: lloyd %llu iterations: min distance %.3g -> %.3g, energy %.4g -> %.4g\n",
+                (unsigned long long)rep.kept, md[0], md[1], rep.before, rep.after);
     else if (!quiet)
         fprintf(stderr, "sampgen: random-cd: CD2 %.3g -> %.3g (%llu of %llu swaps kept)\n",
                 sqrt(rep.before), sqrt(rep.after), (unsigned long long)rep.kept,

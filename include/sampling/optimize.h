@@ -34,12 +34,18 @@ int smp_optimize_random_cd(double *x, size_t n, unsigned d, uint64_t iterations,
                            struct smp_optimize_report *rep);
 
 /* Lloyd relaxation on the torus, d = 2 or 3: `iterations` times every point
- * moved to the centroid of its Voronoi cell, estimated on a fixed
- * quasi-random probe set of 64 n points (the R_d Kronecker sequence shifted
- * by the seed); the probe energy (the mean squared toroidal distance from a
- * probe to its nearest point) never increases.  rep (may be NULL): that
- * energy before and after, tried = kept = iterations.  SMP_OK, SMP_EINVAL
- * (x NULL, n 0 or above 2^26, d not 2 or 3), SMP_ENOMEM. */
+ * moved to the centroid of its Voronoi cell.  2-D: the cells exact, from the
+ * periodic Delaunay triangulation (the points snapped to multiples of
+ * 2^-52 first); the energy (the sum over cells of the second moment about
+ * their point) never increases.  A 2-D set too sparse to triangulate
+ * (a circumradius of 1/5 or more, below about 25 points) and 3-D: the
+ * centroids estimated on a fixed quasi-random probe set of 64 n points
+ * (the R_d Kronecker sequence shifted by the seed); the probe energy (the
+ * mean squared toroidal distance from a probe to its nearest point) never
+ * increases.  rep (may be NULL): that energy before and after, tried the
+ * iterations asked, kept those done (fewer only when a 2-D set stops
+ * triangulating).  SMP_OK, SMP_EINVAL (x NULL, n 0 or above 2^26, d not 2
+ * or 3), SMP_ENOMEM. */
 int smp_optimize_lloyd(double *x, size_t n, unsigned d, unsigned iterations, uint64_t seed,
                        struct smp_optimize_report *rep);
 
