@@ -427,6 +427,147 @@ int smpi_nd_disk_init(smp_sampler *s, int bridson)
 
 /* ---- best candidate ----------------------------------------------------- */
 
+/* Best candidate's query: the exact squared distance from x to its nearest
+ * point when that is above lo2, else any value at most lo2 (the candidate
+ * loses).  Both passes go ring by ring from x's own cell (R = 0, 1, ...)
+ * and read a cell only when its lower bound, the squared distance from x
+ * to the cell's box, is below a threshold; the box of rings 0..R holds
+ * every point within its margin (the least distance from x to its faces).
+ * First the test: the threshold lo2, done once a point at most lo2 is
+ * found (it loses) or the margin passes sqrt(lo2) (none is that near); for
+ * nearly every candidate only the few cells near x.  Then, for the
+ * candidates that pass, the exact nearest: the threshold the nearest found
+ * so far, done when that is within the margin.  The minimum is over the
+ * same dist2 values as any exhaustive search, so the same bits; bounds are
+ * shrunk by 2^-40 (relative) against rounding in dist2. */
+struct bc_axes {
+    uint32_t idx[SMPI_ND_MAX_DIMS][ND_MAX_G];
+    double gap[SMPI_ND_MAX_DIMS][ND_MAX_G];
+    uint8_t outer[SMPI_ND_MAX_DIMS][ND_MAX_G];
+    unsigned m[SMPI_ND_MAX_DIMS];
+    double box, margin;
+    int whole;
+};
+
+/* The box of rings 0..R round x (in cell c): per axis its cells (index,
+ * squared gap to x, on the outer ring), the whole axis once when the box
+ * wraps onto itself. */
+static void bc_axes_of(const struct smpi_ndg *G, const double *x, const uint32_t *c, int64_t R,
+                       struct bc_axes *A)
+{
+    int64_t g = G->g;
+    A->box = 1;
+    A->margin = ND_NONE;
+    A->whole = 1;
+    for (unsigned k = 0; k < G->d; k++) {
+        int all = 2 * R + 1 >= g;
+        int64_t lo = all ? 0 : -R, hi = all ? g - 1 : R, ck = c[k];
+        unsigned m = 0;
+        for (int64_t o = lo; o <= hi; o++) {
+            int64_t j = all ? o : (ck + o + g) % g;
+            int64_t u = all ? o - ck : o;            /* offset from c, unwrapped */
+            if (all && 2 * u > g)
+                u -= g;
+            else if (all && 2 * u < -g)
+                u += g;
+            double a = u > 0 ? (double)(ck + u) * G->cell - x[k]
+                     : u < 0 ? x[k] - (double)(ck + u + 1) * G->cell : 0;
+            if (all && u != 0) {                     /* the other image */
+                int64_t v = u > 0 ? u - g : u + g;
+                double b = v > 0 ? (double)(ck + v) * G->cell - x[k]
+                                 : x[k] - (double)(ck + v + 1) * G->cell;
+                a = b < a ? b : a;
+            }
+            a = a > 0 ? a : 0;
+            A->idx[k][m] = (uint32_t)j;
+            A->gap[k][m] = a * a;
+            A->outer[k][m] = (uint8_t)(u == R || u == -R);
+            m++;
+        }
+        A->m[k] = m;
+        A->whole &= all;
+        A->box *= m;
+        if (!all) {
+            double below = x[k] - (double)(ck - R) * G->cell;
+            double above = (double)(ck + R + 1) * G->cell - x[k];
+            below = below < above ? below : above;
+            A->margin = below < A->margin ? below : A->margin;
+        }
+    }
+}
+
+/* The ring R of A (every cell when whole), the cells below the threshold
+ * (*best itself when fixed is 0) read into *best; stops early once *best
+ * is at most stop. */
+static void bc_scan(const struct smpi_ndg *G, const double *x, struct bc_axes *A, int64_t R,
+                    double fixed, double stop, double *best)
+{
+    unsigned d = G->d, pos[SMPI_ND_MAX_DIMS] = { 0 };
+    /* a fixed threshold: first per axis the cells whose own gap is below
+     * it (the sum's terms are each at most the sum), in place */
+    for (unsigned k = 0; fixed > 0 && k < d; k++) {
+        unsigned m = 0;
+        for (unsigned j = 0; j < A->m[k]; j++)
+            if (A->gap[k][j] * (1 - 0x1p-40) < fixed) {
+                A->idx[k][m] = A->idx[k][j];
+                A->gap[k][m] = A->gap[k][j];
+                A->outer[k][m] = A->outer[k][j];
+                m++;
+            }
+        if (!(A->m[k] = m))
+            return;
+    }
+    for (;;) {
+        double lb = 0;
+        int ring = R == 0 || A->whole;
+        uint64_t cell = 0;
+        for (unsigned k = 0; k < d; k++) {
+            lb += A->gap[k][pos[k]];
+            ring |= A->outer[k][pos[k]];
+            cell += A->idx[k][pos[k]] * G->stride[k];
+        }
+        if (ring && lb * (1 - 0x1p-40) < (fixed > 0 ? fixed : *best))
+            for (int64_t i = G->head[cell]; i >= 0; i = G->next[i]) {
+                double e = dist2(G->pts + (uint64_t)i * d, x, d, 1);
+                *best = e < *best ? e : *best;
+            }
+        if (*best <= stop)
+            return;
+        unsigned k = 0;
+        while (k < d && ++pos[k] == A->m[k])
+            pos[k++] = 0;
+        if (k == d)
+            return;
+    }
+}
+
+static double nearest2_bc(const struct smpi_ndg *G, const double *x, double lo2, struct bc_axes *A)
+{
+    uint32_t c[SMPI_ND_MAX_DIMS];
+    for (unsigned k = 0; k < G->d; k++)
+        c[k] = cell_of(G, x[k]);
+    double best = ND_NONE;
+    for (int64_t R = 0; lo2 > 0; R++) {      /* the test */
+        bc_axes_of(G, x, c, R, A);
+        if (A->box > (double)G->count)
+            return nearest2_all(G, x, lo2);
+        bc_scan(G, x, A, R, lo2, lo2, &best);
+        if (best <= lo2)
+            return best;
+        if (A->whole || lo2 < A->margin * A->margin * (1 - 0x1p-40))
+            break;
+    }
+    best = ND_NONE;
+    for (int64_t R = 0;; R++) {               /* the exact nearest */
+        bc_axes_of(G, x, c, R, A);
+        if (A->box > (double)G->count)
+            return nearest2_all(G, x, lo2);
+        bc_scan(G, x, A, R, 0, -1, &best);
+        if (A->whole || best <= A->margin * A->margin * (1 - 0x1p-40))
+            return best;
+    }
+}
+
 int smpi_nd_best_candidate(unsigned d, uint64_t n, uint64_t k, uint64_t seed, double *pts)
 {
     /* about one point per cell at the end */
@@ -440,6 +581,11 @@ int smpi_nd_best_candidate(unsigned d, uint64_t n, uint64_t k, uint64_t seed, do
         smpi_ndg_free(&G);
         return rc;
     }
+    struct bc_axes *A = malloc(sizeof *A);      /* 100 KB: not on the stack */
+    if (!A) {
+        smpi_ndg_free(&G);
+        return SMP_ENOMEM;
+    }
     struct smpi_pcg32 rng;
     smpi_pcg32_seed(&rng, seed, 0x6e646263u);
     double x[SMPI_ND_MAX_DIMS];
@@ -448,7 +594,7 @@ int smpi_nd_best_candidate(unsigned d, uint64_t n, uint64_t k, uint64_t seed, do
         uint64_t m = i ? k * i : 1;
         for (uint64_t c = 0; c < m; c++) {
             uniform_point(&rng, d, x);
-            double e = smpi_ndg_nearest2(&G, x, best, 1);
+            double e = nearest2_bc(&G, x, best, A);
             if (e > best) {
                 best = e;
                 for (unsigned j = 0; j < d; j++)
@@ -457,6 +603,7 @@ int smpi_nd_best_candidate(unsigned d, uint64_t n, uint64_t k, uint64_t seed, do
         }
         rc = smpi_ndg_insert(&G, pts + i * d);
     }
+    free(A);
     smpi_ndg_free(&G);
     return rc;
 }
