@@ -61,7 +61,7 @@ CMOCKA_LIBS := $(shell pkg-config --libs cmocka 2>/dev/null || echo -lcmocka)
 # The library: one folder per module of include/sampling/.  lib/core, at the
 # bottom, holds the sampler object and the internals every module shares;
 # lib/registry, at the top, the look-up by name over every family built.
-LIB_MODULES := core sequence stratified discrepancy optimize filter spectrum
+LIB_MODULES := core warp sequence stratified discrepancy optimize filter spectrum pixel
 LIB_SRC    := $(sort $(foreach m,$(LIB_MODULES) registry,$(wildcard lib/$(m)/*.c lib/$(m)/*/*.c)))
 # Build switches for small static links (libsampling(3), SIZE), zstd-style,
 # in a build of their own so that lib/libsampling.a stays the full library:
@@ -69,12 +69,18 @@ LIB_SRC    := $(sort $(foreach m,$(LIB_MODULES) registry,$(wildcard lib/$(m)/*.c
 # LIB_MODULES: the modules built (core and registry always); the registry lists no
 # family of a module left out (-DSMP_NO_<MODULE>).  SMP_SOBOL_DIMS: the
 # dimensions of the Sobol' table, 2 .. 21201 (default all); sobol's max_dims.
-SMP_ALL_MODULES := core sequence stratified discrepancy optimize filter spectrum
+SMP_ALL_MODULES := core warp sequence stratified discrepancy optimize filter spectrum pixel
 ifneq ($(filter-out $(SMP_ALL_MODULES),$(LIB_MODULES)),)
   $(error LIB_MODULES: unknown module(s) $(filter-out $(SMP_ALL_MODULES),$(LIB_MODULES)) (modules: $(SMP_ALL_MODULES)))
 endif
 ifeq ($(filter core,$(LIB_MODULES)),)
   $(error LIB_MODULES: core is part of every build)
+endif
+# lib/pixel draws on the sequences, the stratified patterns and the filters.
+ifneq ($(filter pixel,$(LIB_MODULES)),)
+  ifneq ($(words $(filter sequence stratified filter,$(LIB_MODULES))),3)
+    $(error LIB_MODULES: pixel needs sequence, stratified and filter)
+  endif
 endif
 SMP_SWITCHES := $(foreach m,$(filter-out $(LIB_MODULES),$(SMP_ALL_MODULES)),-DSMP_NO_$(shell echo $(m) | tr a-z A-Z))
 ifneq ($(origin SMP_SOBOL_DIMS),undefined)
@@ -193,7 +199,10 @@ $(BUILD)/tests/%.o: tests/%.c
 
 $(BUILD)/tests/test_%: $(BUILD)/tests/test_%.o $(TEST_SUPPORT_OBJ) $(ALL_PARTS_A) $(LIBA)
 	$(say) LD $@
-	$(Q)$(CC) $(ALL_CFLAGS) $(LDFLAGS) $^ $(CMOCKA_LIBS) $(TOOL_LIBS) -o $@
+	$(Q)$(CC) $(ALL_CFLAGS) $(LDFLAGS) $(TEST_LDFLAGS_$*) $^ $(CMOCKA_LIBS) $(TOOL_LIBS) -o $@
+# The allocation-failure harness: every allocator call of the objects linked
+# (the library's) goes through the test's wrappers (tests/test_alloc_fail.c).
+TEST_LDFLAGS_alloc_fail := -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=aligned_alloc,--wrap=posix_memalign,--wrap=free
 
 # Tests: every cmocka binary and every check is a target of its own, a log
 # in $(BUILD)/tests (tests/run-one.sh: the output and the exit status, never
@@ -207,7 +216,7 @@ TEST_SLOW  := $(addprefix $(BUILD)/tests/,test_strat_bestcandidate test_discrepa
   test_stress_sequences test_recon test_spectrum)
 TEST_ORDER := $(filter $(TEST_BIN),$(TEST_SLOW)) $(filter-out $(TEST_SLOW),$(TEST_BIN))
 TEST_LOG   := $(TEST_BIN:=.log)
-CHECKS     := man-lint determinism install-check exported-symbols layout size
+CHECKS     := man-lint man-examples determinism install-check exported-symbols layout size
 CHECK_LOG  := $(CHECKS:%=$(BUILD)/tests/check-%.log)
 TEST_ENV    = SAMPLING_BIN=$(abspath $(BINDIR_B)) $(if $(filter 1,$(SANITIZE)),SAMPLING_SANITIZE=1)
 RUN_CHECK   = sh tests/run-one.sh check $(1) $@
@@ -220,6 +229,10 @@ $(BUILD)/tests/test_%.log: $(BUILD)/tests/test_% $(TOOL_BIN) FORCE
 
 $(BUILD)/tests/check-man-lint.log: FORCE
 	$(Q)$(call RUN_CHECK,man-lint) $(MAKE) --no-print-directory -s man-lint
+# Every EXAMPLES section of the man pages, run as written (C examples built
+# against this build's library, with its sanitizer flags).
+$(BUILD)/tests/check-man-examples.log: $(TOOL_BIN) $(LIBA) FORCE
+	$(Q)CC="$(CC) $(SANFLAGS)" $(call RUN_CHECK,man-examples) sh tests/man-examples.sh $(BINDIR_B) $(LIBA)
 $(BUILD)/tests/check-determinism.log: $(TOOL_BIN) FORCE
 	$(Q)$(if $(filter 1,$(SANITIZE) $(SEPARATE)),$(call RUN_CHECK,determinism) echo "determinism: skipped in this build",$(call RUN_CHECK,determinism) $(MAKE) --no-print-directory -s test-determinism)
 # (Skipped in the sanitized build: its shared library is not what is installed.)
@@ -414,8 +427,8 @@ CROSS_DEB_PKGS := qemu-user $(foreach a,$(CROSS_ARCHS),gcc-$(cross_triple_$(a)) 
 # and badinput ones) or test the tools' parts (which need OpenEXR and libpng,
 # not installed for the cross targets); test_discrepancy_star links the one
 # part it uses, tools/common/star_cost.c (plain C).
-CROSS_SKIP := badinput_images badinput_outputs badinput_points badinput_sizes \
-  discrep_cli recon_cli sampgen_cli spectrum_cli strat_cli \
+CROSS_SKIP := badinput_images badinput_links badinput_outputs badinput_points badinput_sizes \
+  discrep_cli recon_cli sampgen_cli spectrum_cli strat_cli tools_cli \
   format_double fuzz_regress imageio pointio recon
 # Per architecture: the tests that do not compile there, printed with the
 # reason by tests/cross/summary.sh.  Their references are __float128 (GCC has

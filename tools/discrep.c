@@ -19,14 +19,17 @@
 
 static const char usage_text[] =
 "usage: discrep [-m MEASURE[,MEASURE...]|all] [--squared] [--torus]\n"
-"               [--time-limit SEC] [-j N] [-q] [-h|--help] [--version] [FILE...]\n"
+"               [--time-limit SEC] [-j|--jobs N] [-q|--quiet] [-h|--help] [--version]\n"
+"               [FILE...]\n"
 "Prints 'MEASURE VALUE' for every point set of the FILEs (standard input when\n"
 "none) and every MEASURE, in input order.  Measures: star extreme l2star cd wd\n"
-"md sd gl2 ul2 diaphony mindist nmindist meandist (default: star,l2star).\n"
+"md sd gl2 ul2 diaphony mindist nmindist meandist, and capstar for sets on\n"
+"the unit sphere ('capstar-bounds LOWER UPPER'; not in 'all') (default:\n"
+"star,l2star).\n"
 "When the exact star discrepancy would take too long, prints\n"
 "'star-bounds LOWER UPPER' instead.  See discrep(1).\n";
 
-enum measure_kind { M_STAR, M_EXTREME, M_L2, M_MINDIST, M_NMINDIST, M_MEANDIST };
+enum measure_kind { M_STAR, M_EXTREME, M_L2, M_MINDIST, M_NMINDIST, M_MEANDIST, M_CAPSTAR };
 struct measure { const char *name; enum measure_kind kind; int l2; };
 
 static const struct measure measures[] = {
@@ -36,6 +39,7 @@ static const struct measure measures[] = {
     {"gl2", M_L2, SMP_L2_GENERALIZED}, {"ul2", M_L2, SMP_L2_UNANCHORED},
     {"diaphony", M_L2, SMP_L2_DIAPHONY},
     {"mindist", M_MINDIST, 0}, {"nmindist", M_NMINDIST, 0}, {"meandist", M_MEANDIST, 0},
+    {"capstar", M_CAPSTAR, 0},
 };
 enum { MEASURE_COUNT = sizeof measures / sizeof measures[0] };
 
@@ -143,8 +147,9 @@ static void clear_progress(struct star_watch *w)
 /* Rigorous bounds within about `budget` seconds: threshold accepting for a
  * quarter (about 15 N d ns a step of both searches, measured on a loaded
  * machine), then Thiemard's cover with delta halved from 1/2 until the
- * budget is spent (a cover stopped part way gives nothing; the first one
- * always finishes).  known: a lower bound already found. */
+ * budget is spent; every cover answers to the budget, one stopped part way
+ * still gives an upper bound (smp_star_upper(3)), 1 at worst.  known: a
+ * lower bound already found. */
 static void star_bounds(const struct ps_set *s, double budget, double known, int progress)
 {
     double per_step = 1.5e-8 * (double)s->n * s->d;
@@ -161,12 +166,12 @@ static void star_bounds(const struct ps_set *s, double budget, double known, int
     struct smp_progress pr = {star_report, &w};
     for (double delta = 0.5; delta > 1e-6 && !big; delta /= 2) {
         double up;
-        rc = smp_star_upper(s->x, s->n, s->d, delta, lo, delta == 0.5 ? NULL : &pr, &up);
+        rc = smp_star_upper(s->x, s->n, s->d, delta, lo, &pr, &up);
+        if (rc != SMP_OK && rc != SMP_ERANGE)
+            cli_data_error("star-bounds: %s", smp_strerror(rc));
+        hi = fmin(hi, up);   /* stopped: still an upper bound, a looser one */
         if (rc == SMP_ERANGE)
             break;
-        if (rc != SMP_OK)
-            cli_data_error("star-bounds: %s", smp_strerror(rc));
-        hi = fmin(hi, up);
         if (hi <= lo)
             break;
     }
@@ -191,6 +196,10 @@ static void star_measure(const struct ps_set *s, const struct options *o, int pr
         clear_progress(&w);
         if (rc == SMP_OK) {
             print_value("star", v);
+            return;
+        }
+        if (rc == SMP_ENOTSUP) {   /* beyond the exact search's dimensions */
+            star_bounds(s, limit, 0.0, progress);
             return;
         }
         if (rc != SMP_ERANGE)
@@ -238,6 +247,22 @@ static void geometric_measure(const struct measure *m, const struct ps_set *s,
     else cli_data_error("nmindist: defined for 2-D sets only (this one has %u)", s->d);
 }
 
+/* Every chosen measure against the set, before any is computed: a
+ * measure that cannot apply is refused at once, not after the star
+ * discrepancy has spent its time limit. */
+static void check_measures(const struct ps_set *s, const struct options *o)
+{
+    for (int c = 0; o->chosen[c] >= 0; c++) {
+        const struct measure *m = &measures[o->chosen[c]];
+        if (m->kind == M_EXTREME && s->d > 2)
+            cli_data_error("extreme: exact for d = 1 and 2 only (this set has %u)", s->d);
+        if (m->kind == M_NMINDIST && s->d != 2)
+            cli_data_error("nmindist: defined for 2-D sets only (this one has %u)", s->d);
+        if ((m->kind == M_MINDIST || m->kind == M_NMINDIST || m->kind == M_MEANDIST) && s->n < 2)
+            cli_data_error("%s: needs at least 2 points", m->name);
+    }
+}
+
 static void measure_set(const struct ps_set *s, const struct options *o)
 {
     int progress = !o->quiet && isatty(2);
@@ -257,6 +282,21 @@ static void measure_set(const struct ps_set *s, const struct options *o)
             break;
         }
         case M_L2: l2_measure(m, s, o, progress); break;
+        case M_CAPSTAR: {   /* spherical cap discrepancy, bracketed (smp_discrepancy(3)) */
+            double lo, up;
+            if (s->d != 3)
+                cli_data_error("capstar: needs points on the sphere, 3-D (this set has %u)", s->d);
+            int rc = smp_cap_discrepancy(s->x, s->n, 0, &lo, &up);
+            if (rc == SMP_EINVAL)
+                cli_data_error("capstar: a point is off the unit sphere");
+            if (rc != SMP_OK)
+                cli_data_error("capstar: %s", smp_strerror(rc));
+            char a[32], b[32];
+            ps_format_double(lo, a);
+            ps_format_double(up, b);
+            printf("capstar-bounds %s %s\n", a, b);
+            break;
+        }
         default: geometric_measure(m, s, o, &nn); break;
         }
     }
@@ -268,7 +308,8 @@ static void parse_measures(const char *arg, struct options *o)
     size_t k = 0;
     if (strcmp(arg, "all") == 0) {
         for (int m = 0; m < MEASURE_COUNT; m++)
-            o->chosen[k++] = m;
+            if (measures[m].kind != M_CAPSTAR)   /* for sphere sets only: by name */
+                o->chosen[k++] = m;
         o->chosen[k] = -1;
         return;
     }
@@ -298,12 +339,6 @@ static void parse_measures(const char *arg, struct options *o)
     o->chosen[k] = -1;
 }
 
-static unsigned default_jobs(void)
-{
-    long c = sysconf(_SC_NPROCESSORS_ONLN);
-    return c > 0 ? (unsigned)c : 1;
-}
-
 enum { OPT_SQUARED = 256, OPT_TORUS, OPT_TIME, OPT_VERSION };
 
 static void parse_options(int argc, char **argv, struct options *o)
@@ -311,20 +346,15 @@ static void parse_options(int argc, char **argv, struct options *o)
     static const struct option longopts[] = {
         {"measure", required_argument, 0, 'm'}, {"squared", no_argument, 0, OPT_SQUARED},
         {"torus", no_argument, 0, OPT_TORUS}, {"time-limit", required_argument, 0, OPT_TIME},
-        {"jobs", required_argument, 0, 'j'}, {"quiet", no_argument, 0, 'q'},
-        {"help", no_argument, 0, 'h'}, {"version", no_argument, 0, OPT_VERSION}, {0, 0, 0, 0}};
+        CLI_COMMON_LONGOPTS, {"version", no_argument, 0, OPT_VERSION}, {0, 0, 0, 0}};
     parse_measures("star,l2star", o);
-    o->jobs = default_jobs();
+    o->jobs = cli_default_jobs();
     opterr = 0;
     int c;
     while ((c = getopt_long(argc, argv, ":m:j:qh", longopts, NULL)) != -1) {
         switch (c) {
         case 'm': parse_measures(optarg, o); break;
-        case 'j':
-            o->jobs = cli_opt_unsigned("-j", optarg);
-            if (o->jobs == 0 || o->jobs > 1024)
-                cli_usage_error("-j: N must be in 1..1024");
-            break;
+        case 'j': o->jobs = cli_opt_jobs("-j", optarg); break;
         case 'q': o->quiet = 1; break;
         case OPT_SQUARED: o->squared = 1; break;
         case OPT_TORUS: o->torus = 1; break;
@@ -335,8 +365,7 @@ static void parse_options(int argc, char **argv, struct options *o)
             break;
         case 'h': fputs(usage_text, stdout); exit(0);
         case OPT_VERSION: printf("discrep (libsampling) %s\n", SMP_VERSION); exit(0);
-        case ':': cli_usage_error("option '%s' needs a value (see discrep --help)", argv[optind - 1]);
-        default: cli_usage_error("unknown option '%s' (see discrep --help)", argv[optind - 1]);
+        default: cli_bad_option(c, argv, optind);
         }
     }
 }
@@ -351,21 +380,28 @@ int main(int argc, char **argv)
     char **files = optind < argc ? argv + optind : stdin_only;
     int nfiles = optind < argc ? argc - optind : 1;
     struct ps_read_opts ro = {.lo = 0.0, .hi = 1.0, .hi_open = 0, .check_range = 1};
+    int sphere_only = 1;   /* capstar alone: sphere points, coordinates in [-1,1] */
+    for (int c = 0; o.chosen[c] >= 0; c++)
+        sphere_only &= measures[o.chosen[c]].kind == M_CAPSTAR;
+    if (sphere_only)
+        ro.lo = -1.0;
     for (int f = 0; f < nfiles; f++) {
         if (ps_format_of(files[f]) < 0)
             cli_usage_error("%s: unknown extension (.txt, .dat, .pts, .f64, .bin, .exr)", files[f]);
+        cli_stdin_notice(files[f], "points");
         struct ps_list list = {0};
         char err[512];
         if (ps_read(files[f], &ro, &list, err, sizeof err) != 0)
             cli_data_error("%s", err);
         if (list.count == 0)
-            cli_data_error("%s: no points (an empty point set)",
-                           strcmp(files[f], "-") ? files[f] : "<stdin>");
+            cli_data_error("%s: no points (an empty point set)", cli_input_name(files[f]));
         for (size_t k = 0; k < list.count; k++) {
             if (list.sets[k].n == 0 || list.sets[k].d == 0)
-                cli_data_error("%s: set %zu is empty", files[f], k + 1);
-            measure_set(&list.sets[k], &o);
+                cli_data_error("%s: set %zu is empty", cli_input_name(files[f]), k + 1);
+            check_measures(&list.sets[k], &o);
         }
+        for (size_t k = 0; k < list.count; k++)
+            measure_set(&list.sets[k], &o);
         ps_list_free(&list);
     }
     return 0;

@@ -1,5 +1,6 @@
 /* recon: reconstruct an image of a scene from samples, with its error. */
 #include <getopt.h>
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -12,7 +13,6 @@
 #include "render/film.h"
 #include "common/filter_spec.h"
 #include "imageio/imageio.h"
-#include "render/pixel_sampler.h"
 #include "pointio/pointio.h"
 #include "render/render.h"
 #include "scene/scene.h"
@@ -24,8 +24,8 @@
 static const char usage_text[] =
 "usage: recon [--scene NAME[:k=v,...]] [-r WxH] [-f FILTER[:k=v,...]]\n"
 "             [--sampler S --spp K [--seed S] [--adaptive TOL]] [--values]\n"
-"             [--fis] [--table TOL | --exact] [-o OUT.exr|OUT.png] [--ref FILE | --ref-spp K]\n"
-"             [--stats] [-j N] [-q] [-h|--help] [--version] [FILE]\n"
+"             [--fis] [--table TOL | --exact] [-o OUT.exr|OUT.png|-] [--ref FILE | --ref-spp K]\n"
+"             [--stats] [-j|--jobs N] [-q|--quiet] [-h|--help] [--version] [FILE]\n"
 "Reconstructs a WxH image from sample points (FILE, '-' or stdin: the first\n"
 "two coordinates in [0,1) on the image plane) or from samples made with\n"
 "--sampler, of a scene, or of the values the points carry (--values:\n"
@@ -41,6 +41,7 @@ struct options {
     unsigned spp, ref_spp, jobs;
     uint64_t seed;
     double adaptive, table;
+    int table_set, ref_spp_set;   /* given: 0 is then out of range, not "the default" */
     int exact;            /* --exact: the kernels evaluated directly, no table */
 };
 
@@ -71,9 +72,8 @@ static void parse_options(int argc, char **argv, struct options *o)
         {"ref", required_argument, 0, OPT_REF}, {"ref-spp", required_argument, 0, OPT_REFSPP},
         {"stats", no_argument, 0, OPT_STATS}, {"fis", no_argument, 0, OPT_FIS},
         {"table", required_argument, 0, OPT_TABLE}, {"exact", no_argument, 0, OPT_EXACT},
-        {"filter", required_argument, 0, 'f'},
-        {"jobs", required_argument, 0, 'j'}, {"quiet", no_argument, 0, 'q'},
-        {"help", no_argument, 0, 'h'}, {"version", no_argument, 0, OPT_VERSION}, {0, 0, 0, 0}};
+        {"filter", required_argument, 0, 'f'}, {"output", required_argument, 0, 'o'},
+        CLI_COMMON_LONGOPTS, {"version", no_argument, 0, OPT_VERSION}, {0, 0, 0, 0}};
     opterr = 0;
     int c;
     while ((c = getopt_long(argc, argv, ":r:f:o:j:qh", longopts, NULL)) != -1) {
@@ -89,22 +89,25 @@ static void parse_options(int argc, char **argv, struct options *o)
         case OPT_SAMPLER: o->sampler = optarg; break;
         case OPT_SPP: o->spp = cli_opt_unsigned("--spp", optarg); break;
         case OPT_SEED: o->seed = cli_opt_u64("--seed", optarg); break;
-        case OPT_ADAPTIVE: o->adaptive = cli_opt_double("--adaptive", optarg); break;
+        case OPT_ADAPTIVE:
+            o->adaptive = cli_opt_double("--adaptive", optarg);
+            if (!(o->adaptive > 0))   /* 0 would be a uniform run, silently */
+                cli_usage_error("--adaptive %s: TOL must be a positive tolerance", optarg);
+            break;
         case OPT_VALUES: o->values = 1; break;
         case OPT_REF: o->ref = optarg; break;
-        case OPT_REFSPP: o->ref_spp = cli_opt_unsigned("--ref-spp", optarg); break;
+        case OPT_REFSPP: o->ref_spp = cli_opt_unsigned("--ref-spp", optarg); o->ref_spp_set = 1; break;
         case OPT_STATS: o->stats = 1; break;
         case OPT_FIS: o->fis = 1; break;
-        case OPT_TABLE: o->table = cli_opt_double("--table", optarg); break;
+        case OPT_TABLE: o->table = cli_opt_double("--table", optarg); o->table_set = 1; break;
         case OPT_EXACT: o->exact = 1; break;
-        case ':': cli_usage_error("option %s needs a value", argv[optind - 1]);
-        default: cli_usage_error("unknown option %s", argv[optind - 1]);
+        default: cli_bad_option(c, argv, optind);
         }
     }
     if (optind < argc)
         o->input = argv[optind++];
     if (optind < argc)
-        cli_usage_error("unexpected argument '%s'", argv[optind]);
+        cli_usage_error("unexpected argument '%s' (see recon --help)", argv[optind]);
 }
 
 static void check_options(const struct options *o)
@@ -115,24 +118,36 @@ static void check_options(const struct options *o)
         cli_usage_error("--sampler needs --spp K, 1..1048576");
     if (!o->sampler && (o->spp || o->adaptive != 0.0))
         cli_usage_error("--spp and --adaptive go with --sampler");
+    if (o->sampler && !smp_pixel_find(o->sampler))
+        cli_usage_error("--sampler %s: unknown pixel sampler (see sampgen --list-pixel)", o->sampler);
+    if (o->sampler && o->adaptive > 0.0 && !smp_pixel_find(o->sampler)->progressive)
+        cli_usage_error("--adaptive: %s is not progressive (its samples come as one pattern)",
+                        o->sampler);
     if (o->adaptive < 0.0 || !isfinite(o->adaptive))
         cli_usage_error("--adaptive %g: expected a positive tolerance", o->adaptive);
     if (o->fis && !o->sampler)
         cli_usage_error("--fis needs --sampler (samples made per pixel)");
     if (o->ref && o->ref_spp)
         cli_usage_error("--ref and --ref-spp exclude each other");
-    if (o->ref_spp > 1u << 16)
-        cli_usage_error("--ref-spp %u: at most 65536", o->ref_spp);
-    if (o->table < 0.0 || !isfinite(o->table))
-        cli_usage_error("--table %g: expected a positive tolerance", o->table);
+    if (o->ref_spp_set && (o->ref_spp < 1 || o->ref_spp > 1u << 16))
+        cli_usage_error("--ref-spp %u: K must be in 1..65536", o->ref_spp);
+    if (o->table_set && !(o->table > 0.0))
+        cli_usage_error("--table %g: TOL must be a positive tolerance", o->table);
     if (o->exact && o->table > 0.0)
         cli_usage_error("--table and --exact exclude each other");
-    if (o->out) {
+    if (o->out && strcmp(o->out, "-")) {
         char ext[16];
         cli_extension(o->out, ext, sizeof ext);
         if (strcmp(ext, "exr") && strcmp(ext, "png"))
-            cli_usage_error("-o %s: the output is .exr or .png", o->out);
+            cli_usage_error("-o '%s': the output is .exr or .png (or - for EXR on standard output)", o->out);
     }
+    /* -o -: the image as EXR on standard output (the binary interchange
+     * spectrum --image - reads), never onto a terminal */
+    cli_binary_stdout("-o", o->out, "a binary EXR image");
+    if (o->out && !strcmp(o->out, "-") && o->stats)
+        cli_usage_error("-o - and --stats would share standard output");
+    if (o->out && !strcmp(o->out, "-") && (o->ref || o->ref_spp))
+        cli_usage_error("-o - and --ref/--ref-spp would share standard output (where rmse and psnr are printed)");
     if (!o->out && !o->ref && !o->ref_spp && !o->stats)
         cli_usage_error("nothing to do: give -o, --ref, --ref-spp or --stats");
 }
@@ -150,7 +165,11 @@ static void read_points(const struct options *o, struct ps_list *list)
 {
     char err[512];
     struct ps_read_opts ro = { .lo = 0.0, .hi = 1.0, .hi_open = 1, .check_range = 1,
-                               .range_coords = o->values ? 2 : 0 };
+                               .range_coords = o->values ? 2 : 0,
+                               /* the image is floats (EXR FLOAT channels): a
+                                * larger value would come out as inf, silently */
+                               .rest_max = o->values ? FLT_MAX : 0 };
+    cli_stdin_notice(o->input, "sample points");
     if (ps_read(o->input ? o->input : "-", &ro, list, err, sizeof err))
         cli_data_error("%s", err);
 }
@@ -159,7 +178,7 @@ static void read_points(const struct options *o, struct ps_list *list)
 static uint64_t check_points(const struct options *o, const struct ps_list *list,
                              const struct scene *sc, int c)
 {
-    const char *path = o->input ? o->input : "-";
+    const char *path = cli_input_name(o->input);
     uint64_t n = 0;
     unsigned need = o->values ? 2 + (unsigned)c : sc->kind->dims;
     for (size_t s = 0; s < list->count; s++) {
@@ -227,7 +246,7 @@ static int value_channels(const struct options *o, const struct ps_list *list)
     int c = list->count ? (int)list->sets[0].d - 2 : 1;
     if (c != 1 && c != 3 && c != 4)
         cli_data_error("%s: --values points carry 1, 3 or 4 values after x y, not %d",
-                       o->input ? o->input : "-", c);
+                       cli_input_name(o->input), c);
     return c;
 }
 
@@ -282,14 +301,18 @@ static uint64_t render_main(struct run *r, struct image *im, int adaptive, unsig
     cli_progress_start(&pr, r->o.quiet, "rows");
     uint64_t n;
     if (r->o.sampler) {
-        char err[512];
-        int usage;
-        struct pixel_sampler ps;
-        if (pixel_sampler_init(&ps, r->o.sampler, r->scene.kind->dims, spp, r->o.seed, &usage, err, sizeof err)) {
-            if (usage)
-                cli_usage_error("%s", err);
-            cli_data_error("%s", err);
-        }
+        /* the pixel sampler (smp_pixel(3)) for the image, the scene's
+         * dimensions and the budget: spp, or adaptive's most */
+        struct smp_pixel_params pp;
+        smp_pixel_params_default(&pp);
+        pp.width = (uint32_t)r->o.w, pp.height = (uint32_t)r->o.h, pp.spp = spp;
+        pp.dims = r->scene.kind->dims, pp.seed = r->o.seed;
+        smp_pixel_sampler *ps = NULL;
+        int rc = smp_pixel_sampler_create(r->o.sampler, &pp, &ps);
+        if (rc == SMP_ENOMEM)
+            cli_data_error("--sampler %s: %s", r->o.sampler, smp_strerror(rc));
+        if (rc != SMP_OK)
+            cli_usage_error("--sampler %s: %s", r->o.sampler, smp_strerror(rc));
         smp_filter_sampler *fis = NULL;
         if (r->o.fis && smp_filter_sampler_create(r->filter, 0, &fis) != SMP_OK)
             cli_data_error("out of memory for the filter sampler");
@@ -299,7 +322,7 @@ static uint64_t render_main(struct run *r, struct image *im, int adaptive, unsig
          * mitchell, catmull-rom and lanczos): it is kept for fewer, for
          * points input and for --fis (signed weights, one pixel each). */
         fm.robust = r->o.fis || spp < 4;
-        struct render rd = { .scene = &r->scene, .ps = &ps, .fis = fis, .spp = spp,
+        struct render rd = { .scene = &r->scene, .ps = ps, .dims = pp.dims, .fis = fis, .spp = spp,
                              .tol = r->o.adaptive, .jobs = r->o.jobs, .progress = progress_cb,
                              .progress_ctx = &pr };
         if (adaptive)
@@ -310,7 +333,7 @@ static uint64_t render_main(struct run *r, struct image *im, int adaptive, unsig
         if (n == UINT64_MAX)
             cli_data_error("out of memory for the threads");
         smp_filter_sampler_free(fis);
-        pixel_sampler_free(&ps);
+        smp_pixel_sampler_free(ps);
     } else {
         n = splat_points(&r->o, &r->points, &r->scene, &fm, &pr);
     }
@@ -361,6 +384,15 @@ static void setup(struct run *r)
     char err[512];
     if (filter_from_spec(r->o.filter, &r->filter, err, sizeof err))
         cli_usage_error("%s", err);
+    /* The image is sum w v / sum w: a kernel whose integral is 0 (cosc,
+     * the derivative-like one) makes the denominator a difference of
+     * nearly equal sums, pixels of 10^4 for a scene in [0,1].  Any family
+     * and parameters: the 2-D integral against the kernel's own scale
+     * (its support's area). */
+    double area = 4 * smp_filter_radius(r->filter) * smp_filter_radius(r->filter);
+    if (!(fabs(smp_filter_integral2(r->filter)) > 1e-9 * area))
+        cli_usage_error("-f '%s': the filter integrates to 0, so it cannot normalise a "
+                        "reconstruction (spectrum --filter shows it)", r->o.filter);
     /* The default is the table of DEFAULT_TABLE_TOL (recon(1)), cosc's an
      * odd one; should a table fail, the kernel evaluated as with --exact. */
     if (r->o.table == 0.0 && !r->o.exact) {
