@@ -229,10 +229,10 @@ static void write_optimized(const smp_sampler *s, const struct smp_params *p, ui
         rc = smp_min_distance(x, (size_t)n, p->dims, 1, &md[0]);
     if (rc == SMP_OK && lloyd)
         rc = smp_optimize_lloyd(x, (size_t)n, p->dims, (unsigned)iters, p->seed, &rep);
-    if (rc == SMP_OK && lloyd && !quiet)
-        rc = smp_min_distance(x, (size_t)n, p->dims, 1, &md[1]);
     else if (rc == SMP_OK)
         rc = smp_optimize_random_cd(x, (size_t)n, p->dims, iters, p->seed, &rep);
+    if (rc == SMP_OK && lloyd && !quiet)
+        rc = smp_min_distance(x, (size_t)n, p->dims, 1, &md[1]);
     if (rc != SMP_OK)
         cli_data_error("%s: %s", lloyd ? "lloyd" : "random-cd", smp_strerror(rc));
     if (!quiet && lloyd)
