@@ -10,7 +10,8 @@
  * that a difference is the library's.
  *
  * Lines are grouped by the first word of "what" (sampler, seq, strat,
- * discrepancy, filter, spectrum, recon) for compare.sh's summary. */
+ * discrepancy, filter, spectrum, recon, warp, pixel) for compare.sh's
+ * summary. */
 #include "sampling.h"
 
 #include <inttypes.h>
@@ -118,6 +119,158 @@ static void samplers(void)
             }
         }
     }
+}
+
+/* kronecker with its own generators (sampgen --alpha): every randomization
+ * it takes, at 1, 3 and 5 dimensions. */
+static void kronecker_alpha(void)
+{
+    static const double alpha[5] = {0.41421356237309503, 0.7548776662466927, 0.5698402909980532,
+                                    0.1234567890123, 0.987654321};
+    const struct smp_sampler_info *info = smp_sampler_find("kronecker");
+    char what[160], name[64];
+    if (!info) return;
+    for (int sc = 0; sc < SMP_SCRAMBLE_COUNT; sc++) {
+        if (sc != SMP_SCRAMBLE_NONE && !(info->scrambles & SMP_SCRAMBLE_BIT(sc))) continue;
+        for (unsigned dims = 1; dims <= 5; dims += 2) {
+            struct smp_params p;
+            smp_params_default(&p);
+            p.dims = dims;
+            p.seed = 0xa1fa;
+            p.scramble = (enum smp_scramble)sc;
+            p.alpha = alpha;
+            smp_sampler *s = NULL;
+            int rc = smp_sampler_create("kronecker", &p, &s);
+            snprintf(name, sizeof name, "kronecker/alpha");
+            snprintf(what, sizeof what, "sampler %s scramble=%s dims=%u create", name,
+                     smp_scramble_name((enum smp_scramble)sc), dims);
+            put_rc(what, rc);
+            if (rc != SMP_OK) continue;
+            sampler_points(name, smp_scramble_name((enum smp_scramble)sc), dims, s, info);
+            smp_sampler_free(s);
+        }
+    }
+}
+
+/* ---- Warps (sampgen --warp) and the spherical cap discrepancy ------------ */
+
+/* Forward and inverse on a grid of u, the ends included (u = 0, 1 - 2^-53);
+ * the cap discrepancy (discrep -m capstar) of warped Sobol' points. */
+static void warps(void)
+{
+    static const double us[] = {0.0, 0x1p-53, 0.1, 0.25, 0.3, 0.5, 0.7, 0.75, 0.9, 0x1.fffffffffffffp-1};
+    enum { NU = sizeof us / sizeof us[0] };
+    char what[200];
+    for (int w = 0; w < SMP_WARP_COUNT; w++) {
+        const char *name = smp_warp_name((enum smp_warp)w);
+        unsigned d = smp_warp_dims((enum smp_warp)w);
+        for (size_t a = 0; a < NU; a++) {
+            for (size_t b = 0; b < NU; b++) {
+                double u[2] = {us[a], us[b]}, p[3] = {0, 0, 0}, v[2] = {0, 0};
+                smp_warp((enum smp_warp)w, u, p);
+                smp_warp_inverse((enum smp_warp)w, p, v);
+                snprintf(what, sizeof what, "warp %s u=%a,%a", name, u[0], u[1]);
+                for (unsigned k = 0; k < d; k++) printf("%s p%u\t%a\n", what, k, p[k]);
+                printf("%s inverse u0\t%a\n%s inverse u1\t%a\n", what, v[0], what, v[1]);
+            }
+        }
+    }
+    /* The cap discrepancy of 128 Owen-scrambled Sobol' points warped to the
+     * sphere, at K = 8 and at the default K = 0 (48). */
+    enum { N = 128 };
+    struct smp_params p;
+    smp_params_default(&p);
+    p.dims = 2;
+    p.seed = 5;
+    p.scramble = SMP_SCRAMBLE_OWEN;
+    smp_sampler *s = NULL;
+    double *u = malloc(2 * N * sizeof *u), *x = malloc(3 * N * sizeof *x);
+    if (!u || !x || smp_sampler_create("sobol", &p, &s) != SMP_OK ||
+        smp_sampler_fill(s, 0, N, u) != SMP_OK) {
+        fprintf(stderr, "matrix: cannot make the sphere points\n");
+        exit(2);
+    }
+    smp_sampler_free(s);
+    for (size_t k = 0; k < N; k++) smp_warp_sphere(u + 2 * k, x + 3 * k);
+    unsigned ks[] = {8, 0};
+    for (size_t a = 0; a < 2; a++) {
+        double lo = 0, up = 0;
+        snprintf(what, sizeof what, "warp capdiscrepancy sobol/owen/sphere n=%d k=%u", N, ks[a]);
+        put_rc(what, smp_cap_discrepancy(x, N, ks[a], &lo, &up));
+        printf("%s lower\t%a\n%s upper\t%a\n", what, lo, what, up);
+    }
+    free(u);
+    free(x);
+}
+
+/* ---- Pixel samplers (sampgen --pixel, recon --sampler) ------------------- */
+
+/* Every back-end on a 8 x 6 image, 16 samples a pixel, 8 dimensions: values
+ * (double and float), the domain tree's draws, and the camera samples recon
+ * takes, through no filter and through a Mitchell filter's sampler. */
+static void pixels(void)
+{
+    struct smp_filter_params fp;
+    smp_filter *f = NULL;
+    smp_filter_sampler *fs = NULL;
+    if (smp_filter_params_default(&fp, "mitchell") != SMP_OK || smp_filter_create(&fp, &f) != SMP_OK ||
+        smp_filter_sampler_create(f, 8, &fs) != SMP_OK) {
+        fprintf(stderr, "matrix: cannot make the pixel filter\n");
+        exit(2);
+    }
+    static const uint32_t at[][2] = {{0, 0}, {3, 2}, {7, 5}, {1, 4}};
+    char what[200];
+    for (size_t k = 0; k < smp_pixel_list_count(); k++) {
+        const struct smp_pixel_info *info = smp_pixel_list_at(k);
+        struct smp_pixel_params p;
+        smp_pixel_params_default(&p);
+        p.width = 8, p.height = 6, p.spp = 16, p.dims = 8, p.seed = 0x9e3779b9ULL + k;
+        smp_pixel_sampler *s = NULL;
+        int rc = smp_pixel_sampler_create(info->name, &p, &s);
+        snprintf(what, sizeof what, "pixel %s create", info->name);
+        put_rc(what, rc);
+        if (rc != SMP_OK) continue;
+        uint64_t maxi = smp_pixel_sampler_max_index(s);
+        snprintf(what, sizeof what, "pixel %s max_index", info->name);
+        put_u(what, maxi);
+        uint64_t idx[6] = {0, 1, 5, 15, 16, 1000003};
+        for (size_t a = 0; a < sizeof at / sizeof at[0]; a++) {
+            for (size_t b = 0; b < 6; b++) {
+                if (idx[b] >= maxi) continue;
+                for (unsigned dim = 0; dim < 8; dim++) {
+                    snprintf(what, sizeof what, "pixel %s px=%u,%u i=%" PRIu64 " dim=%u", info->name,
+                             at[a][0], at[a][1], idx[b], dim);
+                    put(what, smp_pixel_sample(s, at[a][0], at[a][1], idx[b], dim));
+                    printf("%s float\t%a\n", what,
+                           (double)smp_pixel_sample_float(s, at[a][0], at[a][1], idx[b], dim));
+                }
+                struct smp_pixel_domain root = smp_pixel_domain_root(s, at[a][0], at[a][1], idx[b]);
+                struct smp_pixel_domain child = smp_pixel_domain_new(&root, 77);
+                double dv[4];
+                float fv[4];
+                smp_pixel_draw(&root, 4, dv);
+                smp_pixel_draw_float(&child, 4, fv);
+                snprintf(what, sizeof what, "pixel %s px=%u,%u i=%" PRIu64 " draw", info->name,
+                         at[a][0], at[a][1], idx[b]);
+                for (int c = 0; c < 4; c++) printf("%s root %d\t%a\n", what, c, dv[c]);
+                for (int c = 0; c < 4; c++) printf("%s child float %d\t%a\n", what, c, (double)fv[c]);
+                smp_pixel_draw(&child, 4, dv);
+                for (int c = 0; c < 4; c++) printf("%s child %d\t%a\n", what, c, dv[c]);
+                for (int withf = 0; withf < 2; withf++) {
+                    struct smp_camera_sample cs;
+                    smp_pixel_camera_sample(s, withf ? fs : NULL, at[a][0], at[a][1], idx[b], &cs);
+                    snprintf(what, sizeof what, "pixel %s px=%u,%u i=%" PRIu64 " camera %s", info->name,
+                             at[a][0], at[a][1], idx[b], withf ? "mitchell" : "box");
+                    printf("%s film\t%a %a\n%s lens\t%a %a\n%s time\t%a\n%s weight\t%a\n", what,
+                           cs.film[0], cs.film[1], what, cs.lens[0], cs.lens[1], what, cs.time, what,
+                           cs.weight);
+                }
+            }
+        }
+        smp_pixel_sampler_free(s);
+    }
+    smp_filter_sampler_free(fs);
+    smp_filter_free(f);
 }
 
 /* ---- The sequences' building blocks ------------------------------------- */
@@ -517,7 +670,8 @@ int main(int argc, char **argv)
     struct { const char *name; void (*run)(void); } groups[] = {
         {"sampler", samplers},         {"seq", sequence_parts},   {"strat", stratified_parts},
         {"discrepancy", discrepancies}, {"filter", filters},       {"spectrum", spectra},
-        {"recon", reconstruction},
+        {"recon", reconstruction},     {"kronecker", kronecker_alpha}, {"warp", warps},
+        {"pixel", pixels},
     };
     printf("version\t%s\n", smp_version());
     for (size_t g = 0; g < sizeof groups / sizeof groups[0]; g++) {
