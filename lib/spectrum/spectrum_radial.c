@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "core/elementary.h"
 #include "spectrum/spectrum_impl.h"
 
 /* A Neumaier-compensated running sum: rings of thousands of values of very
@@ -78,7 +79,11 @@ int smp_spectrum_radial(const double *power, unsigned res, unsigned dim, size_t 
         ring_pass(power, total, res, dim, nrings, mean, acc, NULL);
         for (size_t r = 0; r < nrings; r++) {
             double var = cnt[r] > 1 ? (acc[r].s + acc[r].c) / (double)(cnt[r] - 1) : NAN;
-            anis_db[r] = cnt[r] > 1 && mean[r] != 0 ? 10 * log10(var / (mean[r] * mean[r])) : NAN;
+            /* 10 log10 q = (10 / ln 10) ln q, with the library's own log:
+             * libm's log10 is not promised the same bits on every target */
+            anis_db[r] = cnt[r] > 1 && mean[r] != 0
+                             ? 4.3429448190325182765 * smpi_log(var / (mean[r] * mean[r]))
+                             : NAN;
         }
     }
     if (count)
