@@ -4,26 +4,19 @@
  * disk of scene_disk. */
 #include "scene/scene.h"
 
-#include <math.h>
+#include "sampling.h"
 
 /* Shirley-Chiu concentric mapping of the square onto the unit disk
- * (PBRT 13.6.2): area preserving, low distortion. */
+ * (PBRT 13.6.2): the library's smp_warp_disk, whose sine and cosine are its
+ * own (libm's differ by an ulp between platforms; the same bits on every
+ * target, as the samples themselves). */
 static void concentric_disk(double u0, double u1, double *x, double *y)
 {
-    double a = 2.0 * u0 - 1.0, b = 2.0 * u1 - 1.0, r, phi;
-    if (a == 0.0 && b == 0.0) {
-        *x = *y = 0.0;
-        return;
-    }
-    if (fabs(a) > fabs(b)) {
-        r = a;
-        phi = 0.78539816339744830962 * (b / a);
-    } else {
-        r = b;
-        phi = 1.57079632679489661923 - 0.78539816339744830962 * (a / b);
-    }
-    *x = r * cos(phi);
-    *y = r * sin(phi);
+    const double u[2] = {u0, u1};
+    double p[2];
+    smp_warp_disk(u, p);
+    *x = p[0];
+    *y = p[1];
 }
 
 /* defocus: the disk (radius r of the height) behind a lens whose circle of
