@@ -64,6 +64,18 @@ run() {
         -o "$o/recon-fis.exr" >/dev/null 2>&1
     "$b/recon" -r 30x120 -f gaussian --values -q -j "$j" -o "$o/recon-values.exr" \
         "$o/sobol-owen-0.txt" >/dev/null 2>&1
+    # lattice's randomizations (the shift, the baker's transform) and
+    # kronecker's own generators (--alpha), far indices included
+    for r in shift baker; do
+        "$b/sampgen" -s lattice -n 257 -d 5 --scramble "$r" --seed 18446744073709551615 -j "$j" \
+            >"$o/lattice-$r.txt" 2>&1
+        "$b/sampgen" -s lattice -n 100 -d 4 --scramble "$r" --seed 3 --start 4294967000 -j "$j" \
+            -o "$o/lattice-$r-far.f64" 2>"$o/lattice-$r-far.err"
+    done
+    "$b/sampgen" -s kronecker -n 300 -d 3 --alpha 0.41421356237309503,0.7548776662466927,0.5698402909980532 \
+        --seed 3 -j "$j" >"$o/kronecker-alpha.txt" 2>&1
+    "$b/sampgen" -s kronecker -n 100 -d 2 --alpha 0.1234567890123,0.987654321 --scramble shift --seed 9 \
+        --start 4503599627370496 -j "$j" -o "$o/kronecker-alpha-far.f64" 2>"$o/kronecker-alpha-far.err"
     rm -f "$o/list" "$o/names"
 }
 
