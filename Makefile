@@ -427,9 +427,12 @@ CROSS_DEB_PKGS := qemu-user $(foreach a,$(CROSS_ARCHS),gcc-$(cross_triple_$(a)) 
 # and badinput ones) or test the tools' parts (which need OpenEXR and libpng,
 # not installed for the cross targets); test_discrepancy_star links the one
 # part it uses, tools/common/star_cost.c (plain C).
+# Tests that are the library's with a few tool checks among them (bcc,
+# capstar, kronecker, pixel, warp) run whole: their run_tool() calls find the
+# native tools (SAMPLING_BIN, built first), so those checks are x86-64's.
 CROSS_SKIP := badinput_images badinput_links badinput_outputs badinput_points badinput_sizes \
-  discrep_cli recon_cli sampgen_cli spectrum_cli strat_cli tools_cli \
-  format_double fuzz_regress imageio pointio recon
+  discrep_cli progress_cli recon_cli sampgen_cli sampgen_start_cli spectrum_cli strat_cli \
+  tools_cli format_double fuzz_regress imageio pointio recon
 # Per architecture: the tests that do not compile there, printed with the
 # reason by tests/cross/summary.sh.  Their references are __float128 (GCC has
 # it on x86 only: aarch64's long double is binary128 itself, armhf's is
@@ -459,6 +462,7 @@ cross_make   = $(MAKE) --no-print-directory BUILD=build/cross-$(1) CROSS_ARCH=$(
 .PHONY: test-cross cross-deps cross-all cross-bin cross-logs
 
 test-cross: cross-deps
+	$(Q)$(MAKE) --no-print-directory tools
 	$(Q)$(MAKE) --no-print-directory cross-all
 
 cross-all: $(CROSS_DIR)/matrix.txt $(CROSS_ARCHS:%=cross-run-%)
@@ -490,12 +494,12 @@ $(CROSS_DIR)/matrix.txt: $(CROSS_DIR)/matrix FORCE
 $(CROSS_DIR)/test_%: $(BUILD)/tests/test_%.o $(CROSS_SUPPORT_OBJ) $(LIBA)
 	$(say) LD $@
 	$(Q)mkdir -p $(dir $@)
-	$(Q)$(CC) $(ALL_CFLAGS) $(LDFLAGS) $^ $(CMOCKA_LIBS) -lm -lpthread -o $@
+	$(Q)$(CC) $(ALL_CFLAGS) $(LDFLAGS) $(TEST_LDFLAGS_$*) $^ $(CMOCKA_LIBS) -lm -lpthread -o $@
 $(CROSS_DIR)/test_discrepancy_star: $(BUILD)/tools/common/star_cost.o
 $(CROSS_DIR)/test_stress_discrepancy $(CROSS_DIR)/test_stress_discrepancy_million: \
   $(BUILD)/tests/support/l2_reference.o
 $(CROSS_DIR)/test_%.log: $(CROSS_DIR)/test_% FORCE
-	$(Q)sh tests/cross/run-one.sh $@ $< $(CROSS_RUN)
+	$(Q)SAMPLING_BIN=$(abspath bin) sh tests/cross/run-one.sh $@ $< $(CROSS_RUN)
 -include $(CROSS_DIR)/matrix.d
 
 cross-deps:
