@@ -42,6 +42,18 @@ run() {
         "$b/sampgen" -s sobol -n 300 --scramble owen --warp "$w" -j "$j" >"$o/warp-$w.txt" 2>&1
     done
     "$b/discrep" -m capstar "$o/warp-sphere.txt" >"$o/capstar.txt" 2>&1
+    # lattice's randomizations (the shift, the baker's transform) and
+    # kronecker's own generators (--alpha), far indices included
+    for r in shift baker; do
+        "$b/sampgen" -s lattice -n 257 -d 5 --scramble "$r" --seed 18446744073709551615 -j "$j" \
+            >"$o/lattice-$r.txt" 2>&1
+        "$b/sampgen" -s lattice -n 100 -d 4 --scramble "$r" --seed 3 --start 4294967000 -j "$j" \
+            -o "$o/lattice-$r-far.f64" 2>"$o/lattice-$r-far.err"
+    done
+    "$b/sampgen" -s kronecker -n 300 -d 3 --alpha 0.41421356237309503,0.7548776662466927,0.5698402909980532 \
+        --seed 3 -j "$j" >"$o/kronecker-alpha.txt" 2>&1
+    "$b/sampgen" -s kronecker -n 100 -d 2 --alpha 0.1234567890123,0.987654321 --scramble shift --seed 9 \
+        --start 4503599627370496 -j "$j" -o "$o/kronecker-alpha-far.f64" 2>"$o/kronecker-alpha-far.err"
     "$b/sampgen" -s sobol -n 256 -d 2 --scramble owen --seed 5 -o "$o/set2.txt" &&
     "$b/discrep" -m all -j "$j" "$o/set2.txt" >"$o/discrep.txt" 2>&1
     "$b/discrep" -m star,l2star,cd,wd,md,sd,gl2,ul2,diaphony,mindist,meandist -j "$j" \
@@ -64,18 +76,6 @@ run() {
         -o "$o/recon-fis.exr" >/dev/null 2>&1
     "$b/recon" -r 30x120 -f gaussian --values -q -j "$j" -o "$o/recon-values.exr" \
         "$o/sobol-owen-0.txt" >/dev/null 2>&1
-    # lattice's randomizations (the shift, the baker's transform) and
-    # kronecker's own generators (--alpha), far indices included
-    for r in shift baker; do
-        "$b/sampgen" -s lattice -n 257 -d 5 --scramble "$r" --seed 18446744073709551615 -j "$j" \
-            >"$o/lattice-$r.txt" 2>&1
-        "$b/sampgen" -s lattice -n 100 -d 4 --scramble "$r" --seed 3 --start 4294967000 -j "$j" \
-            -o "$o/lattice-$r-far.f64" 2>"$o/lattice-$r-far.err"
-    done
-    "$b/sampgen" -s kronecker -n 300 -d 3 --alpha 0.41421356237309503,0.7548776662466927,0.5698402909980532 \
-        --seed 3 -j "$j" >"$o/kronecker-alpha.txt" 2>&1
-    "$b/sampgen" -s kronecker -n 100 -d 2 --alpha 0.1234567890123,0.987654321 --scramble shift --seed 9 \
-        --start 4503599627370496 -j "$j" -o "$o/kronecker-alpha-far.f64" 2>"$o/kronecker-alpha-far.err"
     rm -f "$o/list" "$o/names"
 }
 
