@@ -4,6 +4,7 @@
  * large i, the shift, the batch path, and bad input (library and sampgen). */
 #include "check.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -51,6 +52,10 @@ static void phi_closed_forms(void **state)
 static void r1_is_golden(void **state)
 {
     (void)state;
+    /* The reference needs a long double wider than double (x86's 64 bits,
+     * aarch64's 113); where it is double (armhf) it could not judge 2^-52. */
+    if (LDBL_MANT_DIG < 64)
+        skip();
     smp_sampler *s = make(1, NULL, SMP_SCRAMBLE_NONE);
     const long double g = 0.6180339887498948482045868343656381177203L;   /* 1/phi = phi - 1 */
     assert_double_eq(smp_sampler_value(s, 0, 0), 0.0);
@@ -68,6 +73,8 @@ static void r1_is_golden(void **state)
 static void r2_is_plastic(void **state)
 {
     (void)state;
+    if (LDBL_MANT_DIG < 64)   /* as r1_is_golden: no wider reference (armhf) */
+        skip();
     smp_sampler *s = make(2, NULL, SMP_SCRAMBLE_NONE);
     const long double p = 1.3247179572447460259609088544780973407344L;
     const long double a[2] = { 1 / p, 1 / (p * p) };
