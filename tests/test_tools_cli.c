@@ -221,7 +221,7 @@ static void results(void **state)
     (void)state;
     /* cosc integrates to 0 (its kernel is odd): no normalised image; every
      * other family, at its defaults, integrates to 1 and is taken */
-    bi_fails(2, "recon -f cosc --sampler jitter --spp 16 -r 16x16 --stats", "-f 'cosc'", "integrates to 0",
+    bi_fails(2, "recon -f cosc --sampler stratified --spp 16 -r 16x16 --stats", "-f 'cosc'", "integrates to 0",
              (char *)NULL);
     static const char *const fine[] = {"box", "tent", "gaussian", "mitchell", "catmull-rom", "bspline",
                                        "lanczos", "sinc", "blackman-harris"};
