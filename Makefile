@@ -432,7 +432,7 @@ CROSS_DEB_PKGS := qemu-user $(foreach a,$(CROSS_ARCHS),gcc-$(cross_triple_$(a)) 
 # native tools (SAMPLING_BIN, built first), so those checks are x86-64's.
 CROSS_SKIP := badinput_images badinput_links badinput_outputs badinput_points badinput_sizes \
   discrep_cli progress_cli recon_cli sampgen_cli sampgen_start_cli spectrum_cli strat_cli \
-  tools_cli format_double fuzz_regress imageio pointio recon
+  tools_cli badinput_specs optimize_cli format_double fuzz_regress imageio pointio recon
 # Per architecture: the tests that do not compile there, printed with the
 # reason by tests/cross/summary.sh.  Their references are __float128 (GCC has
 # it on x86 only: aarch64's long double is binary128 itself, armhf's is
