@@ -1,7 +1,7 @@
 # recon: images of scenes from samples, with their error (RMSE, PSNR).
 echo "== recon: the lecture notes' texture example, exact (256 spp) against 1 and 4 spp"
 recon -r 512x512 --scene checker --sampler sobol --spp 16 -f gaussian -o "$OUT/texture.exr"
-for s in jitter bestcandidate; do
+for s in stratified bestcandidate; do
     for spp in 1 4; do
         echo "-- $s, $spp sample(s) per pixel, box filter:"
         recon -r 128x128 --scene image:"$OUT/texture.exr" -f box --sampler $s --spp $spp \
