@@ -10,7 +10,6 @@
  * digit permutations, smp_owen_radical_inverse): dimensions 0 and 1 by a
  * hash of (key, pixel), the others by a hash of (key, dim). */
 #include <stdlib.h>
-#include <string.h>
 
 #include "pixel/pixel_impl.h"
 
@@ -68,35 +67,13 @@ static uint64_t mirror(uint64_t v, unsigned b, unsigned k)
  * first d + 1 steps of the keyed forward Fisher-Yates shuffle, all that
  * position d needs; in base 2 that is one step, a swap when the key's top
  * bit is set (smpi_bounded(key, 2) is that bit), i.e. d XOR the bit. */
-static const unsigned char identity64[64] = {
-    0,  1,  2,  3,  4,  5,  6,  7,  8,  9,  10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21,
-    22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43,
-    44, 45, 46, 47, 48, 49, 50, 51, 52, 53, 54, 55, 56, 57, 58, 59, 60, 61, 62, 63,
-};
-
 static inline unsigned permute_digit(unsigned d, unsigned base, uint64_t key)
 {
     if (base == 2)
         return d ^ (unsigned)(key >> 63);
     if (base > 64)
         return smpi_hashed_digit_permute(d, base, key);
-    unsigned char a[64];
-    memcpy(a, identity64, sizeof a);
-    uint64_t used = 1;
-    for (unsigned i = 0; i <= d && i + 1 < base; i++) {
-        uint64_t r = base - i;
-        if (used > (UINT64_C(1) << 32) / r) {
-            key = smpi_mix64(key);
-            used = 1;
-        }
-        unsigned j = i + (unsigned)smpi_bounded(key, r);
-        key *= r;
-        used *= r;
-        unsigned char t = a[i];
-        a[i] = a[j];
-        a[j] = t;
-    }
-    return a[d];
+    return smpi_shuffled_small_permute(d, base, key);
 }
 
 static double owen_ri(const struct smpi_radix *r, uint64_t i, uint64_t seed)

@@ -230,33 +230,6 @@ static unsigned bit_width(unsigned v)
     return w;
 }
 
-/* Bases up to 64: the first d+1 steps of a forward Fisher-Yates shuffle
- * (position d is final after step d).  Step i draws i + floor(x (b-i) / 2^64)
- * and keeps x (b-i) mod 2^64, so successive draws are the mixed-radix digits
- * of one word; the word is re-hashed before its draws' product passes 2^32:
- * each choice is uniform within 2^-32 relative. */
-static unsigned shuffled_small_permute(unsigned d, unsigned base, uint64_t key)
-{
-    unsigned char a[64];
-    for (unsigned k = 0; k < base; k++)
-        a[k] = (unsigned char)k;
-    uint64_t used = 1;
-    for (unsigned i = 0; i <= d && i + 1 < base; i++) {
-        uint64_t r = base - i;
-        if (used > (UINT64_C(1) << 32) / r) {
-            key = smpi_mix64(key);
-            used = 1;
-        }
-        unsigned j = i + (unsigned)smpi_bounded(key, r);
-        key *= r;
-        used *= r;
-        unsigned char t = a[i];
-        a[i] = a[j];
-        a[j] = t;
-    }
-    return a[d];
-}
-
 /* Larger bases: a 4-round balanced Feistel network (Luby-Rackoff) on the
  * digit's bit width rounded up to even, round functions hashed from key,
  * iterated until below base (cycle walking keeps it a bijection of 0..b-1).
@@ -279,7 +252,7 @@ static unsigned feistel_permute(unsigned d, unsigned base, uint64_t key)
 
 unsigned smpi_hashed_digit_permute(unsigned d, unsigned base, uint64_t key)
 {
-    return base <= 64 ? shuffled_small_permute(d, base, key) : feistel_permute(d, base, key);
+    return base <= 64 ? smpi_shuffled_small_permute(d, base, key) : feistel_permute(d, base, key);
 }
 
 double smp_owen_radical_inverse(unsigned base, uint64_t i, uint64_t seed)

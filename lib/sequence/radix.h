@@ -21,6 +21,7 @@
 #include <stdint.h>
 
 #include "sampling.h"
+#include "core/hash.h"
 
 #define SMP_RADIX_MAX_DIGITS 64
 
@@ -119,5 +120,34 @@ double smpi_radix_owen(const struct smpi_radix *r, uint64_t i, uint64_t seed);
 
 /* A keyed bijection of 0 .. base-1 (Owen scrambling in base b). */
 unsigned smpi_hashed_digit_permute(unsigned d, unsigned base, uint64_t key);
+
+/* Bases up to 64: the first d+1 steps of a forward Fisher-Yates shuffle
+ * (position d is final after step d).  Step i draws i + floor(x (b-i) / 2^64)
+ * and keeps x (b-i) mod 2^64, so successive draws are the mixed-radix digits
+ * of one word; the word is re-hashed before its draws' product passes 2^32:
+ * each choice is uniform within 2^-32 relative.  Inline: the pixel samplers'
+ * Halton permutes digits as they come (lib/pixel/pixel_halton.c). */
+static inline unsigned smpi_shuffled_small_permute(unsigned d, unsigned base, uint64_t key)
+{
+    unsigned char a[64];
+    for (unsigned k = 0; k < base; k++)
+        a[k] = (unsigned char)k;
+    uint64_t used = 1;
+    for (unsigned i = 0; i <= d && i + 1 < base; i++) {
+        uint64_t r = base - i;
+        if (used > (UINT64_C(1) << 32) / r) {
+            key = smpi_mix64(key);
+            used = 1;
+        }
+        unsigned j = i + (unsigned)smpi_bounded(key, r);
+        key *= r;
+        used *= r;
+        unsigned char t = a[i];
+        a[i] = a[j];
+        a[j] = t;
+    }
+    return a[d];
+}
+
 
 #endif
